@@ -30,7 +30,7 @@ Emitters::Emitters(const Scene& scene) : sceneRadius_(std::max(scene.bounds().ra
     const Material& m = scene.material(t);
     if (!m.emits()) continue;
     const glm::dvec3 p0 = scene.vertex(t, 0);
-    Emitter e{p0, scene.vertex(t, 1) - p0, scene.vertex(t, 2) - p0, scene.normal(t), m.emission, scene.area(t)};
+    Emitter e{p0, scene.vertex(t, 1) - p0, scene.vertex(t, 2) - p0, scene.normal(t), m.emission, scene.area(t), t};
     triangles_.push_back(e);
     emittedPower_ += M_PI * e.area * e.radiance;
     total += e.area * (e.radiance.x + e.radiance.y + e.radiance.z);
@@ -53,29 +53,22 @@ glm::dvec3 Emitters::irradiance(const EmbreeScene& embree, const glm::dvec3& x, 
   for (int k = 0; k < samples; ++k) {
     const double a = std::fmod((k + 0.5) / samples + shiftA, 1.0);
     const double b = std::fmod(radicalInverse2(std::uint32_t(k)) + shiftB, 1.0);
-    const auto pick = std::size_t(std::lower_bound(cdf_.begin(), cdf_.end(), a) - cdf_.begin());
-    const std::size_t t = std::min(pick, triangles_.size() - 1);
-    const double lo = t == 0 ? 0.0 : cdf_[t - 1];
-    const double probability = cdf_[t] - lo;
-    const double u = std::clamp((a - lo) / probability, 0.0, 1.0);
-    const Emitter& e = triangles_[t];
-    // Uniform on the triangle: the square-to-triangle map (sqrt warp).
-    const double s = std::sqrt(u);
-    const glm::dvec3 y = e.p0 + s * (1.0 - b) * e.e1 + s * b * e.e2;
+    const PointSample light = samplePoint(a, b);
+    const glm::dvec3& y = light.position;
     glm::dvec3 toLight = y - x;
     const double r2 = glm::dot(toLight, toLight);
     if (r2 <= 0.0) continue;
     const double r = std::sqrt(r2);
     toLight /= r;
     const double cosReceiver = glm::dot(n, toLight);
-    const double cosEmitter = -glm::dot(e.normal, toLight); // one-sided: the front must face x
+    const double cosEmitter = -glm::dot(light.normal, toLight); // one-sided: the front must face x
     if (cosReceiver <= 0.0 || cosEmitter <= 0.0) continue;
-    // E = integral Le cos_x cos_y / r^2 dA; area pdf = probability / area.
-    const glm::dvec3 contribution = e.radiance * (cosReceiver * cosEmitter / r2 * e.area / probability);
+    // E = integral Le cos_x cos_y / r^2 dA
+    const glm::dvec3 contribution = light.radiance * (cosReceiver * cosEmitter / (r2 * light.areaPdf));
     unoccludedSum += contribution;
     // Both ends leave their surfaces along the normals: a ray grazing either
     // surface would otherwise meet it within float rounding over a long stretch.
-    const glm::dvec3 origin = x + epsilon * n, toSample = y + epsilon * e.normal - origin;
+    const glm::dvec3 origin = x + epsilon * n, toSample = y + epsilon * light.normal - origin;
     const double distance = glm::length(toSample);
     if (!embree.occluded(origin, toSample / distance, 0.0, distance)) sum += contribution;
   }
@@ -87,6 +80,27 @@ glm::dvec3 Emitters::irradiance(const EmbreeScene& embree, const glm::dvec3& x, 
     // sliver too thin to sample, take it as unoccluded.
     result[c] = unoccludedSum[c] > 0.0 ? exact[c] * sum[c] / unoccludedSum[c] : exact[c];
   return result;
+}
+
+Emitters::PointSample Emitters::samplePoint(double a, double b) const {
+  const auto pick = std::size_t(std::lower_bound(cdf_.begin(), cdf_.end(), a) - cdf_.begin());
+  const std::size_t t = std::min(pick, triangles_.size() - 1);
+  const double lo = t == 0 ? 0.0 : cdf_[t - 1];
+  const double probability = cdf_[t] - lo;
+  const double u = std::clamp((a - lo) / probability, 0.0, 1.0);
+  const Emitter& e = triangles_[t];
+  // Uniform on the triangle: the square-to-triangle map (sqrt warp).
+  const double s = std::sqrt(u);
+  return {e.p0 + s * (1.0 - b) * e.e1 + s * b * e.e2, e.normal, e.radiance, probability / e.area};
+}
+
+double Emitters::areaPdf(std::size_t sceneTriangle) const {
+  // triangles_ is in scene order.
+  const auto found = std::lower_bound(triangles_.begin(), triangles_.end(), sceneTriangle,
+                                      [](const Emitter& e, std::size_t t) { return e.sceneTriangle < t; });
+  if (found == triangles_.end() || found->sceneTriangle != sceneTriangle) return 0.0;
+  const std::size_t k = std::size_t(found - triangles_.begin());
+  return (cdf_[k] - (k == 0 ? 0.0 : cdf_[k - 1])) / found->area;
 }
 
 glm::dvec3 Emitters::unoccludedIrradiance(const glm::dvec3& x, const glm::dvec3& n) const {

@@ -37,10 +37,23 @@ public:
   // Above this many emitter triangles the analytic term costs more than it saves.
   static constexpr std::size_t maxAnalyticTriangles = 64;
 
+  // A point on the emitters from two uniforms in [0, 1): the triangle picked
+  // with probability proportional to its power (a), then uniformly on it (a
+  // rescaled, and b). areaPdf is the density of the point per unit area.
+  struct PointSample {
+    glm::dvec3 position, normal, radiance;
+    double areaPdf;
+  };
+  PointSample samplePoint(double a, double b) const; // not empty()
+  // The density samplePoint gives to points of the scene's triangle t (per
+  // unit area): zero unless t emits.
+  double areaPdf(std::size_t sceneTriangle) const;
+
 private:
   struct Emitter {
     glm::dvec3 p0, e1, e2, normal, radiance;
     double area;
+    std::size_t sceneTriangle;
   };
   std::vector<Emitter> triangles_;
   std::vector<double> cdf_; // cumulative selection probability, last = 1

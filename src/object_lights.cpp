@@ -68,15 +68,11 @@ EmitterLights::EmitterLights(const Scene& scene) : sceneRadius_(std::max(scene.b
     const Material& material = scene.material(triangles.front());
     Scene alone;
     alone.materials.push_back(material);
-    std::vector<Triangle> parts;
-    std::vector<double> cdf;
     glm::dvec3 centre(0.0);
     double area = 0.0;
     for (std::size_t t : triangles) {
       const glm::dvec3 p0 = scene.vertex(t, 0);
-      parts.push_back({p0, scene.vertex(t, 1) - p0, scene.vertex(t, 2) - p0});
       area += scene.area(t);
-      cdf.push_back(area);
       centre += scene.area(t) * (p0 + scene.vertex(t, 1) + scene.vertex(t, 2)) / 3.0;
       const auto base = std::uint32_t(alone.positions.size());
       for (int c = 0; c < 3; ++c) alone.positions.push_back(scene.vertex(t, c));
@@ -84,11 +80,9 @@ EmitterLights::EmitterLights(const Scene& scene) : sceneRadius_(std::max(scene.b
       alone.triangleMaterial.push_back(0);
     }
     centre /= area;
-    for (double& c : cdf) c /= area;
-    cdf.back() = 1.0;
     double radius = 0.0;
     for (const glm::dvec3& p : alone.positions) radius = std::max(radius, glm::distance(p, centre));
-    lights_.push_back({std::move(parts), std::move(cdf), scene.normal(triangles.front()), material.emission, centre,
+    lights_.push_back({scene.normal(triangles.front()), material.emission, centre,
                        radius, Emitters(alone)});
   }
 }
@@ -109,14 +103,8 @@ EmitterLights::Direct EmitterLights::irradiance(std::size_t index, const EmbreeS
   for (int k = 0; k < samples; ++k) {
     const double a = std::fmod((k + 0.5) / samples + shiftA, 1.0);
     const double b = std::fmod(radicalInverse2(std::uint32_t(k)) + shiftB, 1.0);
-    const auto t = std::min(std::size_t(std::lower_bound(light.cdf.begin(), light.cdf.end(), a) - light.cdf.begin()),
-                            light.triangles.size() - 1);
-    const double lo = t == 0 ? 0.0 : light.cdf[t - 1];
-    const double u = std::clamp((a - lo) / (light.cdf[t] - lo), 0.0, 1.0);
-    const Triangle& tri = light.triangles[t];
-    // Uniform on the triangle: the square-to-triangle map (sqrt warp).
-    const double s = std::sqrt(u);
-    const glm::dvec3 y = tri.p0 + s * (1.0 - b) * tri.e1 + s * b * tri.e2;
+    // All the light's triangles share one emission, so the pick by power is a pick by area.
+    const glm::dvec3 y = light.exact.samplePoint(a, b).position;
     const glm::dvec3 toLight = y - x;
     const double r2 = glm::dot(toLight, toLight);
     if (r2 <= 0.0) continue;

@@ -43,15 +43,10 @@ public:
                     const glm::dvec3& n, int samples, std::uint64_t seed) const;
 
 private:
-  struct Triangle {
-    glm::dvec3 p0, e1, e2;
-  };
   struct Light {
-    std::vector<Triangle> triangles;
-    std::vector<double> cdf; // cumulative area fraction, the last 1
     glm::dvec3 normal, radiance, centre;
     double radius;
-    Emitters exact; // this light alone, for Lambert's formula
+    Emitters exact; // this light alone: Lambert's formula and the sample points
   };
   std::vector<Light> lights_;
   double sceneRadius_;
