@@ -15,19 +15,6 @@
 
 namespace vlf::cli {
 
-namespace {
-// The camera of the original Cornell box data (see the scene file's header).
-Camera cornellCamera(int size) {
-  Camera camera;
-  camera.eye = {278.0, 273.0, -800.0};
-  camera.at = {278.0, 273.0, 0.0};
-  camera.up = {0.0, 1.0, 0.0};
-  camera.fovDegrees = 39.3077;
-  camera.width = camera.height = size;
-  return camera;
-}
-} // namespace
-
 void addDemoCommand(CLI::App& app) {
   struct Options {
     std::string scene = VLF_DEFAULT_SCENE, output = "out";
@@ -58,7 +45,7 @@ void addDemoCommand(CLI::App& app) {
 
     RenderOptions options;
     options.samplesPerPixel = o->spp;
-    const RenderedView view = renderView(scene, field, cornellCamera(o->size), options, object, o->object);
+    const RenderedView view = renderView(scene, field, cornellBoxCamera(o->size, o->size), options, object, o->object);
     const Image& image = view.image;
     writeExr(image, exr);
     writePng(image, png);

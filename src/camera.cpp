@@ -80,4 +80,15 @@ std::optional<glm::dvec2> Camera::project(const glm::dvec3& point) const {
                     (1.0 - up / basis.tanHalfFov) * height / 2.0);
 }
 
+Camera cornellBoxCamera(int width, int height) {
+  Camera camera;
+  camera.eye = {278.0, 273.0, -800.0};
+  camera.at = {278.0, 273.0, 0.0};
+  camera.up = {0.0, 1.0, 0.0};
+  camera.fovDegrees = 39.3077;
+  camera.width = width;
+  camera.height = height;
+  return camera;
+}
+
 } // namespace vlf

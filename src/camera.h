@@ -23,4 +23,8 @@ struct Camera {
   std::optional<glm::dvec2> project(const glm::dvec3& point) const;
 };
 
+// The camera of the original Cornell box data (data/scenes/cornell-box.obj's
+// header): the canonical view of the default scene.
+Camera cornellBoxCamera(int width, int height);
+
 } // namespace vlf

@@ -52,16 +52,6 @@ RenderOptions withMode(FieldMode mode, int spp, int lightSamples = 4) {
   return o;
 }
 
-Camera cornellCamera(int size) {
-  Camera c;
-  c.eye = {278, 273, -800};
-  c.at = {278, 273, 0};
-  c.up = {0, 1, 0};
-  c.fovDegrees = 39.3077;
-  c.width = c.height = size;
-  return c;
-}
-
 const Rendered& cornell() {
   static const Rendered r(loadObj(VLF_DATA_DIR "/scenes/cornell-box.obj", true), 108, 32, 1.0 / 8.0);
   return r;
@@ -197,7 +187,7 @@ TEST(Renderer, ASmallEmitterLandsWhereTheCameraProjectsIt) {
 }
 
 TEST(Renderer, ImagesDoNotDependOnTheThreadCount) {
-  const Camera camera = cornellCamera(40);
+  const Camera camera = cornellBoxCamera(40, 40);
   Image one, two;
   {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
@@ -212,7 +202,7 @@ TEST(Renderer, ImagesDoNotDependOnTheThreadCount) {
 }
 
 TEST(Renderer, HybridDirectLightConverges) {
-  const Camera camera = cornellCamera(64);
+  const Camera camera = cornellBoxCamera(64, 64);
   const Image coarse = cornell().image(camera, withMode(FieldMode::Hybrid, 4, 16));
   const Image fine = cornell().image(camera, withMode(FieldMode::Hybrid, 4, 64));
   EXPECT_LT(meanDifference(coarse, fine), 0.02);
@@ -221,7 +211,7 @@ TEST(Renderer, HybridDirectLightConverges) {
 TEST(Renderer, ModesAgreeOnTheCornellBoxOnAverage) {
   // Below the light: the lookup blurs the light into the ceiling around it,
   // which would dominate the means.
-  const Camera camera = cornellCamera(48);
+  const Camera camera = cornellBoxCamera(48, 48);
   auto lowerMean = [&](FieldMode mode) {
     const Image image = cornell().image(camera, withMode(mode, 4, 16));
     double sum = 0.0;
@@ -238,12 +228,12 @@ TEST(Renderer, ReportsProgressToTheEnd) {
   double last = 0.0;
   RenderOptions options = withMode(FieldMode::Elements, 1);
   options.observer = [&](double fraction) { last = fraction; };
-  cornell().image(cornellCamera(20), options);
+  cornell().image(cornellBoxCamera(20, 20), options);
   EXPECT_EQ(last, 1.0);
 }
 
 TEST(Renderer, RefusesBadSampleCountsAndCameras) {
-  Camera camera = cornellCamera(8);
+  Camera camera = cornellBoxCamera(8, 8);
   EXPECT_THROW(cornell().image(camera, withMode(FieldMode::Hybrid, 0)), InputError);
   EXPECT_THROW(cornell().image(camera, withMode(FieldMode::Hybrid, 1, 0)), InputError);
   camera.at = camera.eye;

@@ -41,15 +41,6 @@ const Fixture& fixture() {
   return f;
 }
 
-Camera cornellCamera(int size) {
-  Camera c;
-  c.eye = {278, 273, -800};
-  c.at = {278, 273, 0};
-  c.fovDegrees = 39.3077;
-  c.width = c.height = size;
-  return c;
-}
-
 void RenderStoredField(benchmark::State& state, FieldMode mode) {
   const Fixture& f = fixture();
   const EmbreeScene embree(f.scene);
@@ -57,7 +48,7 @@ void RenderStoredField(benchmark::State& state, FieldMode mode) {
   RenderOptions options;
   options.mode = mode;
   options.quiet = true;
-  for (auto _ : state) benchmark::DoNotOptimize(render(f.scene, embree, shading, cornellCamera(512), options));
+  for (auto _ : state) benchmark::DoNotOptimize(render(f.scene, embree, shading, cornellBoxCamera(512, 512), options));
   state.counters["pixels_per_s"] = benchmark::Counter(512.0 * 512.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 
