@@ -23,6 +23,7 @@
 // 2 usage or I/O error.
 #include "error.h"
 #include "image.h"
+#include "image_metrics.h"
 
 #include <png.h>
 #include <spawn.h>
@@ -104,51 +105,6 @@ void mustRun(const std::vector<std::string>& argv) {
 
 // ---- linear comparison ------------------------------------------------------
 
-struct BlockMetric {
-  double relativeMeanError = 0.0, maxBlockError = 0.0;
-  int worstX = 0, worstY = 0; // the worst block, in pixels
-  bool finite = true;
-};
-
-std::vector<glm::dvec3> blockMeans(const vlf::Image& image, int& columns, int& rows) {
-  columns = (image.width + blockSize - 1) / blockSize;
-  rows = (image.height + blockSize - 1) / blockSize;
-  std::vector<glm::dvec3> sums(std::size_t(columns) * rows, glm::dvec3(0.0));
-  std::vector<int> counts(sums.size(), 0);
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      const std::size_t b = std::size_t(y / blockSize) * columns + x / blockSize;
-      sums[b] += glm::dvec3(image.at(x, y));
-      ++counts[b];
-    }
-  for (std::size_t b = 0; b < sums.size(); ++b) sums[b] /= double(counts[b]);
-  return sums;
-}
-
-BlockMetric compareBlocks(const vlf::Image& baseline, const vlf::Image& image) {
-  BlockMetric metric;
-  for (const glm::vec3& p : image.pixels)
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) metric.finite = false;
-  int columns = 0, rows = 0;
-  const std::vector<glm::dvec3> m0 = blockMeans(baseline, columns, rows), m = blockMeans(image, columns, rows);
-  double total = 0.0, error = 0.0;
-  for (const glm::dvec3& b : m0) total += b.x + b.y + b.z;
-  const double floor = blockFloor * total / (3.0 * double(m0.size()));
-  for (std::size_t b = 0; b < m0.size(); ++b)
-    for (int c = 0; c < 3; ++c) {
-      const double d = std::abs(m[b][c] - m0[b][c]);
-      error += d;
-      const double relative = d / std::max(m0[b][c], floor);
-      if (!(relative <= metric.maxBlockError)) {
-        metric.maxBlockError = relative;
-        metric.worstX = int(b % columns) * blockSize;
-        metric.worstY = int(b / columns) * blockSize;
-      }
-    }
-  metric.relativeMeanError = total > 0.0 ? error / total : (error > 0.0 ? INFINITY : 0.0);
-  return metric;
-}
-
 // |image - baseline| per channel, scaled so that 10% of the baseline mean is white.
 void writeLinearDiff(const vlf::Image& baseline, const vlf::Image& image, const fs::path& path) {
   double mean = 0.0;
@@ -176,13 +132,14 @@ bool compareExr(const fs::path& baselinePath, const fs::path& imagePath, const s
               << baseline.width << "x" << baseline.height << "\n";
     return false;
   }
-  const BlockMetric metric = compareBlocks(baseline, image);
-  const bool pass = metric.finite && metric.relativeMeanError < meanTolerance && metric.maxBlockError < blockTolerance;
+  const vlf::BlockError metric = vlf::blockError(baseline, image, blockSize, blockFloor);
+  const bool finite = vlf::allFinite(image);
+  const bool pass = finite && metric.relativeMeanError < meanTolerance && metric.maxBlockError < blockTolerance;
   std::printf("%s: %s vs %s: relative mean error of %dx%d block means %.3g%% (< %.3g%%), max block error "
               "%.3g%% (< %.3g%%) at pixel %d,%d%s\n",
               pass ? "PASS" : "FAIL", imagePath.string().c_str(), baselinePath.string().c_str(), blockSize,
               blockSize, 100.0 * metric.relativeMeanError, 100.0 * meanTolerance, 100.0 * metric.maxBlockError,
-              100.0 * blockTolerance, metric.worstX, metric.worstY, metric.finite ? "" : ", NOT FINITE pixels");
+              100.0 * blockTolerance, metric.worstX, metric.worstY, finite ? "" : ", NOT FINITE pixels");
   std::fflush(stdout);
   if (!pass && diffPath) writeLinearDiff(baseline, image, *diffPath);
   return pass;
