@@ -36,4 +36,24 @@ Stratum stratum(int k, int n) {
   return {glm::dvec2(column, row) * size, size, size.x * size.y};
 }
 
+std::uint32_t permutedIndex(std::uint32_t i, std::uint32_t n, std::uint32_t key) {
+  if (n <= 1) return 0;
+  std::uint32_t mask = n - 1;
+  mask |= mask >> 1, mask |= mask >> 2, mask |= mask >> 4, mask |= mask >> 8, mask |= mask >> 16;
+  const std::uint32_t seed = pcgHash(key);
+  // Each step is a bijection of [0, mask]: xor with a key, multiplication by
+  // an odd number and xor-shifts right, all modulo mask + 1. Cycle walking
+  // keeps the result a bijection of [0, n).
+  do {
+    i ^= seed;
+    i = (i * 0x9e3779b1u) & mask;
+    i ^= (i & mask) >> 4;
+    i = (i * (seed | 1u)) & mask;
+    i ^= (i & mask) >> 7;
+    i = (i * 0x85ebca6bu) & mask;
+    i ^= (i & mask) >> 11;
+  } while (i >= n);
+  return i;
+}
+
 } // namespace vlf

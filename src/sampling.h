@@ -36,4 +36,10 @@ struct Stratum {
 };
 Stratum stratum(int k, int n);
 
+// Element i of a pseudo-random permutation of 0..n-1 chosen by key: an
+// invertible hash on the next power of two, walked until it lands below n.
+// Padded stratified sampling pairs the strata of different dimensions through
+// it, so that each dimension is stratified and the dimensions independent.
+std::uint32_t permutedIndex(std::uint32_t i, std::uint32_t n, std::uint32_t key);
+
 } // namespace vlf
