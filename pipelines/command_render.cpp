@@ -20,20 +20,6 @@ namespace vlf::cli {
 
 namespace {
 
-// "WxH", each side 1..32768; InputError naming --size otherwise.
-std::pair<int, int> parseSize(const std::string& text) {
-  const std::size_t x = text.find_first_of("xX");
-  auto side = [&](const std::string& part) {
-    char* stop = nullptr;
-    const long value = std::strtol(part.c_str(), &stop, 10);
-    if (part.empty() || *stop != '\0' || value < 1 || value > 32768)
-      throw InputError("--size " + text + ": expected WIDTHxHEIGHT, each 1..32768 pixels");
-    return int(value);
-  };
-  if (x == std::string::npos) throw InputError("--size " + text + ": expected WIDTHxHEIGHT, e.g. 512x512");
-  return {side(text.substr(0, x)), side(text.substr(x + 1))};
-}
-
 const std::map<std::string, FieldMode> shadingModes = {
     {"hybrid", FieldMode::Hybrid}, {"elements", FieldMode::Elements}, {"lookup", FieldMode::Lookup}};
 
@@ -41,8 +27,9 @@ const std::map<std::string, FieldMode> shadingModes = {
 
 void addRenderCommand(CLI::App& app) {
   struct Options {
-    std::string scene, field, output, png, report, eye, at, up = "0,1,0", size, shading = "hybrid";
-    double fov = 40.0, exposure = 0.0;
+    std::string scene, field, output, png, report, shading = "hybrid";
+    double exposure = 0.0;
+    CameraOptions camera;
     int spp = 4, lightSamples = 4, threads = 0;
     FieldOptions build;
     ObjectOptions object;
@@ -51,11 +38,7 @@ void addRenderCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand("render", "Render a view of a static scene from its light field");
   command->add_option("scene", o->scene, "Scene file (.obj with its .mtl, or .vtp)")->required();
   command->add_option("--field", o->field, "Field file from `vlf build` (.vdb); without it the field is built here");
-  command->add_option("--eye", o->eye, "Camera position x,y,z")->required();
-  command->add_option("--at", o->at, "Point looked at x,y,z")->required();
-  command->add_option("--up", o->up, "Up direction x,y,z")->capture_default_str();
-  command->add_option("--fov", o->fov, "Vertical field of view, degrees")->capture_default_str();
-  command->add_option("--size", o->size, "Image size WIDTHxHEIGHT in pixels")->required();
+  o->camera.add(*command);
   command->add_option("-o,--output", o->output, "Radiance image to write (.exr)")->required();
   command->add_option("--png", o->png, "Also write a tone-mapped sRGB PNG");
   command->add_option("--exposure", o->exposure, "PNG exposure, in stops")->capture_default_str();
@@ -71,15 +54,7 @@ void addRenderCommand(CLI::App& app) {
   o->object.add(*command);
   command->callback([o, command] {
     limitThreads(o->threads);
-    const auto [width, height] = parseSize(o->size);
-    Camera camera;
-    camera.eye = parseVector("--eye", o->eye);
-    camera.at = parseVector("--at", o->at);
-    camera.up = parseVector("--up", o->up);
-    camera.fovDegrees = o->fov;
-    camera.width = width;
-    camera.height = height;
-    camera.validate();
+    const Camera camera = o->camera.resolve();
     RenderOptions options;
     options.samplesPerPixel = o->spp;
     options.lightSamples = o->lightSamples;
@@ -107,7 +82,7 @@ void addRenderCommand(CLI::App& app) {
 
     writeExr(image, o->output);
     if (!o->png.empty()) writePng(image, o->png, o->exposure);
-    std::cout << "render: " << width << "x" << height << ", " << o->spp << " spp, " << o->shading << " shading";
+    std::cout << "render: " << camera.width << "x" << camera.height << ", " << o->spp << " spp, " << o->shading << " shading";
     if (options.mode == FieldMode::Hybrid) std::cout << ", " << o->lightSamples << " light samples";
     std::cout << ", " << seconds << " s\n";
     if (!view.objectReport.is_null())

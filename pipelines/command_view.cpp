@@ -49,18 +49,6 @@ namespace vlf::cli {
 
 namespace {
 
-// "WIDTHxHEIGHT", each side 1 to 32768.
-std::pair<int, int> parseSize(const std::string& text) {
-  const std::size_t x = text.find('x');
-  char* end = nullptr;
-  const long width = x == std::string::npos ? 0 : std::strtol(text.c_str(), &end, 10);
-  const bool widthOk = x != std::string::npos && end == text.c_str() + x;
-  const long height = widthOk ? std::strtol(text.c_str() + x + 1, &end, 10) : 0;
-  if (!widthOk || *end != '\0' || width < 1 || height < 1 || width > 32768 || height > 32768)
-    throw InputError("--size " + text + ": expected WIDTHxHEIGHT, each from 1 to 32768, such as 800x600");
-  return {int(width), int(height)};
-}
-
 // Rendering needs an X server even off screen (Debian's VTK is built for GLX
 // only): without one VTK aborts the process, so say so first.
 void requireDisplay() {

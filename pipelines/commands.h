@@ -1,6 +1,7 @@
 #pragma once
 // The vlf command line: each subcommand lives in its own command_*.cpp and is
 // registered in vlf_main.cpp. Helpers here are the options several share.
+#include "camera.h"
 #include "light_field.h"
 #include "scene.h"
 
@@ -18,6 +19,8 @@ void addRenderCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
 void addInspectCommand(CLI::App& app);
 void addPythonCommand(CLI::App& app);
+void addReferenceCommand(CLI::App& app);
+void addBenchCommand(CLI::App& app);
 
 // Field quality: a preset, optionally overridden value by value.
 struct FieldOptions {
@@ -31,6 +34,18 @@ struct FieldOptions {
   FieldParameters resolve(const Scene& scene) const;
   BuildOptions buildOptions() const;
 };
+
+// The camera contract of `vlf render` and `vlf reference` (src/camera.h).
+struct CameraOptions {
+  std::string eye, at, up = "0,1,0", size;
+  double fov = 40.0;
+  void add(CLI::App& command);
+  // InputError naming the option for a bad value.
+  Camera resolve() const;
+};
+
+// "WIDTHxHEIGHT", each side 1..32768; InputError naming --size otherwise.
+std::pair<int, int> parseSize(const std::string& text);
 
 // "x,y,z" given to `option`; InputError naming the option otherwise.
 glm::dvec3 parseVector(const std::string& option, const std::string& text);

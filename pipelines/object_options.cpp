@@ -8,7 +8,7 @@
 
 namespace vlf::cli {
 
-void ObjectOptions::add(CLI::App& command) {
+void ObjectOptions::add(CLI::App& command, bool withModes) {
   CLI::Option* objectOption =
       command.add_option("--object", object, "Dynamic object: an OBJ file, or the built-in cube or sphere");
   const auto needsObject = [objectOption](CLI::Option* option) { option->needs(objectOption); };
@@ -21,6 +21,7 @@ void ObjectOptions::add(CLI::App& command) {
   needsObject(command.add_option("--object-sample-spacing", sampleSpacing,
                                  "Spacing of the object's shading samples, as a fraction of its bounding radius")
                   ->capture_default_str());
+  if (!withModes) return;
   needsObject(command.add_option("--object-shading", shading, "Light the object receives: simple, advanced or full")
                   ->capture_default_str());
   needsObject(command.add_option("--object-shadows", shadows,

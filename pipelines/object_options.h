@@ -20,8 +20,10 @@ struct ObjectOptions {
   double sampleSpacing = 0.25;
   std::string shading = "full", shadows = "soft"; // the defaults: see ObjectShadowSettings
 
-  // The placement and look options need --object.
-  void add(CLI::App& command);
+  // The placement and look options need --object. withModes: also
+  // --object-shading and --object-shadows, the field's approximations (the
+  // reference path tracer has none).
+  void add(CLI::App& command, bool withModes = true);
   // Nothing without --object. InputError naming the option for a bad value
   // (warnings from loading the mesh go to stderr).
   std::optional<DynamicObject> resolve() const;

@@ -71,4 +71,39 @@ void limitThreads(int threads) {
   if (threads > 0) control = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
 }
 
+// "WxH", each side 1..32768; InputError naming --size otherwise.
+std::pair<int, int> parseSize(const std::string& text) {
+  const std::size_t x = text.find_first_of("xX");
+  auto side = [&](const std::string& part) {
+    char* stop = nullptr;
+    const long value = std::strtol(part.c_str(), &stop, 10);
+    if (part.empty() || *stop != '\0' || value < 1 || value > 32768)
+      throw InputError("--size " + text + ": expected WIDTHxHEIGHT, each 1..32768 pixels");
+    return int(value);
+  };
+  if (x == std::string::npos) throw InputError("--size " + text + ": expected WIDTHxHEIGHT, e.g. 512x512");
+  return {side(text.substr(0, x)), side(text.substr(x + 1))};
+}
+
+void CameraOptions::add(CLI::App& command) {
+  command.add_option("--eye", eye, "Camera position x,y,z")->required();
+  command.add_option("--at", at, "Point looked at x,y,z")->required();
+  command.add_option("--up", up, "Up direction x,y,z")->capture_default_str();
+  command.add_option("--fov", fov, "Vertical field of view, degrees")->capture_default_str();
+  command.add_option("--size", size, "Image size WIDTHxHEIGHT in pixels")->required();
+}
+
+Camera CameraOptions::resolve() const {
+  const auto [width, height] = parseSize(size);
+  Camera camera;
+  camera.eye = parseVector("--eye", eye);
+  camera.at = parseVector("--at", at);
+  camera.up = parseVector("--up", up);
+  camera.fovDegrees = fov;
+  camera.width = width;
+  camera.height = height;
+  camera.validate();
+  return camera;
+}
+
 } // namespace vlf::cli
