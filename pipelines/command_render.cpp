@@ -30,7 +30,7 @@ void addRenderCommand(CLI::App& app) {
     std::string scene, field, output, png, report, shading = "hybrid";
     double exposure = 0.0;
     CameraOptions camera;
-    int spp = 4, lightSamples = 4, threads = 0;
+    int spp = 4, edgeSpp = RenderOptions().edgeSamplesPerPixel, lightSamples = 4, threads = 0;
     FieldOptions build;
     ObjectOptions object;
   };
@@ -43,6 +43,8 @@ void addRenderCommand(CLI::App& app) {
   command->add_option("--png", o->png, "Also write a tone-mapped sRGB PNG");
   command->add_option("--exposure", o->exposure, "PNG exposure, in stops")->capture_default_str();
   command->add_option("--spp", o->spp, "Primary samples per pixel (any count)")->capture_default_str();
+  command->add_option("--edge-spp", o->edgeSpp, "Primary samples per pixel on geometric edges (<= --spp: none extra)")
+      ->capture_default_str();
   command->add_option("--light-samples", o->lightSamples, "Shadow rays per primary sample (hybrid shading)")
       ->capture_default_str();
   command->add_option("--shading", o->shading, "hybrid (direct light per pixel), elements or lookup")
@@ -57,6 +59,7 @@ void addRenderCommand(CLI::App& app) {
     const Camera camera = o->camera.resolve();
     RenderOptions options;
     options.samplesPerPixel = o->spp;
+    options.edgeSamplesPerPixel = o->edgeSpp;
     options.lightSamples = o->lightSamples;
     options.mode = shadingModes.at(o->shading);
     options.validate(); // before the field is built: that can take minutes

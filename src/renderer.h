@@ -1,6 +1,6 @@
 #pragma once
 // The CPU renderer: primary rays through a pinhole camera, stratified
-// supersampling, shading by a SurfaceShader (FieldShading for the static
+// supersampling (more of it on geometric edges), shading by a SurfaceShader (FieldShading for the static
 // scene). Background black. The image depends on nothing but its inputs: not
 // on the thread count, nor on the order in which tiles are done.
 #include "camera.h"
@@ -14,11 +14,17 @@ namespace vlf {
 
 struct RenderOptions {
   int samplesPerPixel = 4; // primary rays per pixel, stratified over it; any count >= 1
+  // Pixels on a geometric edge (their samples, or the centres of their eight
+  // neighbours, see more than one surface) take this many primary rays
+  // instead, with the shadow rays per sample cut so that the pixel's shadow
+  // rays stay the same: the aliasing of edges is most of a render's per-pixel
+  // error at a few samples, and edges are few. Below samplesPerPixel: off.
+  int edgeSamplesPerPixel = 32;
   FieldShading::Mode mode = FieldShading::Mode::Hybrid;
   int lightSamples = 4; // shadow rays per primary sample (Hybrid)
   bool quiet = false;   // no progress on the terminal
   Progress::Observer observer = {};
-  // InputError naming --spp or --light-samples for a count below 1.
+  // InputError naming --spp, --edge-spp or --light-samples for a count below 1.
   void validate() const;
 };
 
