@@ -649,4 +649,70 @@ TEST_F(CliInterrupt, SigtermWhileWritingRemovesTemporary) {
   EXPECT_EQ(readBytes(output), previous);
 }
 
+// ---------------------------------------------------------------- reference
+
+class CliReference : public Cli {
+protected:
+  std::vector<std::string> reference(const fs::path& exr, const std::map<std::string, std::string>& options = {}) const {
+    std::map<std::string, std::string> all{{"--eye", "278,273,-800"}, {"--at", "278,273,0"}, {"--size", "8x8"},
+                                           {"-o", exr.string()}, {"--spp", "4"}, {"--threads", "1"}};
+    for (const auto& [option, value] : options) all[option] = value;
+    std::vector<std::string> args{"reference", kCornellBox.string()};
+    for (const auto& [option, value] : all)
+      if (!value.empty()) args.insert(args.end(), {option, value});
+    return args;
+  }
+};
+
+TEST_F(CliReference, WritesTheImageAndItsVarianceBesideIt) {
+  const fs::path exr = file("truth.exr"), report = file("truth.json");
+  const Outcome outcome = run(reference(exr, {{"--report", report.string()}}));
+  ASSERT_TRUE(outcome.exited && outcome.status == 0) << outcome;
+  EXPECT_TRUE(fs::exists(exr));
+  EXPECT_TRUE(fs::exists(file("truth.variance.exr")));
+  const std::string json = readBytes(report);
+  EXPECT_NE(json.find("\"samples_per_pixel\": 4"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"rays\""), std::string::npos) << json;
+}
+
+TEST_F(CliReference, OneSampleCannotEstimateTheVariance) {
+  const fs::path exr = file("truth.exr");
+  expectRefused(reference(exr, {{"--spp", "1"}}), exr, {"--spp 1", "variance"});
+}
+
+TEST_F(CliReference, VarianceOverTheImage) {
+  const fs::path exr = file("truth.exr");
+  expectRefused(reference(exr, {{"--variance", exr.string()}}), exr, {"--variance", "the output image itself"});
+}
+
+TEST_F(CliReference, FieldOptionsDoNotApply) {
+  // The path tracer has no object modes: the option is unknown to it.
+  const fs::path exr = file("truth.exr");
+  expectRefused(reference(exr, {{"--object", "sphere"}, {"--object-shading", "full"}}), exr, {"--object-shading"});
+}
+
+TEST_F(CliReference, BadCamera) {
+  const fs::path exr = file("truth.exr");
+  expectRefused(reference(exr, {{"--fov", "0"}}), exr, {"--fov 0", "(0, 180)"});
+}
+
+// -------------------------------------------------------------------- bench
+
+TEST_F(Cli, BenchSizeTooSmall) {
+  const fs::path folder = file("bench");
+  const Outcome outcome = run({"bench", "--quick", "--size", "4", "--output-dir", folder.string(), "--no-markdown"});
+  EXPECT_TRUE(outcome.exited && outcome.status == 2) << outcome;
+  EXPECT_NE(outcome.err.find("--size 4"), std::string::npos) << outcome;
+  EXPECT_FALSE(fs::exists(folder / "bench.json"));
+}
+
+TEST_F(Cli, BenchReferenceTooShort) {
+  const fs::path folder = file("bench");
+  const Outcome outcome =
+      run({"bench", "--quick", "--reference-spp", "8", "--output-dir", folder.string(), "--no-markdown"});
+  EXPECT_TRUE(outcome.exited && outcome.status == 2) << outcome;
+  EXPECT_NE(outcome.err.find("--reference-spp 8"), std::string::npos) << outcome;
+  EXPECT_FALSE(fs::exists(folder / "bench.json"));
+}
+
 } // namespace

@@ -1,0 +1,80 @@
+// `vlf bench --quick`, end to end: it runs, writes bench.json, bench.csv, a
+// plot per configuration and the summary, and replaces its own section of
+// the Markdown file, leaving the rest of it alone.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+bool isFraction(const nlohmann::json& v) {
+  return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() > 0.0 && v.get<double>() < 1.0;
+}
+
+} // namespace
+
+TEST(BenchQuick, WritesTheTablePlotsAndSummary) {
+  const fs::path folder = VLF_BENCH_DIR, docs = folder / "docs", markdown = docs / "BENCHMARKS.md";
+  fs::remove_all(folder);
+  fs::create_directories(docs);
+  const std::string head = "# Benchmarks\n\nText before.\n\n", tail = "\nText after.\n";
+  const std::string stale = "<!-- vlf bench quick: begin (written by vlf bench, do not edit) -->\nstale figures\n"
+                            "<!-- vlf bench quick: end -->\n";
+  std::ofstream(markdown) << head << stale << tail;
+
+  const std::string command = std::string(VLF_EXECUTABLE) + " bench --quick --output-dir " + folder.string() +
+                              " --markdown " + markdown.string() + " > " + (folder / "log.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << readText(folder / "log.txt");
+
+  const nlohmann::json report = nlohmann::json::parse(readText(folder / "bench.json"));
+  EXPECT_FALSE(report["machine"]["cpu"].get<std::string>().empty());
+  ASSERT_EQ(report["configurations"].size(), 2u);
+  for (const nlohmann::json& c : report["configurations"]) {
+    SCOPED_TRACE(c["name"].get<std::string>());
+    // The path tracer converges: its error falls as the samples grow.
+    const nlohmann::json& curve = c["path_tracer"];
+    ASSERT_GE(curve.size(), 3u);
+    for (std::size_t i = 1; i < curve.size(); ++i)
+      EXPECT_LT(curve[i]["relative_rmse"].get<double>(), curve[i - 1]["relative_rmse"].get<double>());
+    ASSERT_EQ(c["field"].size(), 3u); // the presets
+    for (const nlohmann::json& point : c["field"]) {
+      SCOPED_TRACE(point["label"].get<std::string>());
+      EXPECT_TRUE(isFraction(point["block_error"])) << point["block_error"];
+      EXPECT_TRUE(isFraction(point["relative_rmse"])) << point["relative_rmse"];
+      EXPECT_GT(point["build_seconds"].get<double>(), 0.0);
+      EXPECT_GT(point["file_bytes"].get<double>(), 0.0);
+      EXPECT_GT(point["peak_memory_bytes"].get<double>(), 0.0);
+      EXPECT_FALSE(point["surfaces"].empty());
+    }
+    // More directions, rays and elements: less bias.
+    EXPECT_LT(c["field"][2]["block_error"].get<double>(), c["field"][0]["block_error"].get<double>());
+    const fs::path plot = folder / ("quick-" + c["name"].get<std::string>() + ".png");
+    EXPECT_GT(fs::file_size(plot), 10000u) << plot;
+    EXPECT_TRUE(fs::exists(docs / "bench" / plot.filename())) << "the picture beside the Markdown file";
+  }
+  EXPECT_EQ(report["configurations"][1]["object_modes"].size(), 12u);
+
+  const std::string csv = readText(folder / "bench.csv");
+  EXPECT_EQ(csv.rfind("configuration,kind,label,", 0), 0u);
+  EXPECT_NE(csv.find("cornell-sphere,field,default,"), std::string::npos);
+
+  const std::string summary = readText(folder / "summary.md"), updated = readText(markdown);
+  EXPECT_NE(summary.find("| default |"), std::string::npos) << summary;
+  EXPECT_EQ(updated.find("stale figures"), std::string::npos) << updated;
+  EXPECT_EQ(updated.rfind(head, 0), 0u) << "the text before the section is kept";
+  EXPECT_NE(updated.find(summary), std::string::npos);
+  EXPECT_EQ(updated.substr(updated.size() - tail.size()), tail) << "the text after the section is kept";
+}
