@@ -28,10 +28,13 @@ FieldGather::FieldGather(const Scene& scene, const LightField& field)
 }
 
 bool FieldGather::upstream(std::size_t pair, std::size_t cell, const glm::dvec3& x, bool forward,
-                           glm::dvec3& radiance) const {
+                           const Reading& reading, glm::dvec3& radiance) const {
   const Subfield& s = field_.subfields[pair];
   const SubfieldGrid& g = s.grid;
-  const double depth = glm::dot(x - g.rayOrigin(int(cell % g.resolution), int(cell / g.resolution)), g.w);
+  const glm::dvec3 toX = x - g.rayOrigin(int(cell % g.resolution), int(cell / g.resolution));
+  // A ray parallel to the plane meets it nowhere; its weight, the cosine, is nil.
+  const double facing = reading.plane ? glm::dot(g.w, *reading.plane) : 0.0;
+  const double depth = facing != 0.0 ? glm::dot(toX, *reading.plane) / facing : glm::dot(toX, g.w);
   const std::uint32_t begin = s.rayStart[cell], end = s.rayStart[cell + 1];
   // Crossings are sorted along +w: travelling +w, the source is the last one
   // before x; travelling -w, the first one after it.
@@ -52,10 +55,13 @@ bool FieldGather::upstream(std::size_t pair, std::size_t cell, const glm::dvec3&
   // The source sends light along `travel` from its side facing that way.
   const Side side = glm::dot(scene_.normal(field_.elements.parent(element)), travel) >= 0.0 ? Front : Back;
   radiance = field_.radiance(element, side);
+  if (!reading.withEmission) radiance -= sideEmission(scene_, field_.elements, sideIndex(element, side));
   return true;
 }
 
-glm::dvec3 FieldGather::incoming(const glm::dvec3& x, std::size_t direction) const {
+glm::dvec3 FieldGather::incoming(const glm::dvec3& x, std::size_t direction) const { return incoming(x, direction, {}); }
+
+glm::dvec3 FieldGather::incoming(const glm::dvec3& x, std::size_t direction, const Reading& reading) const {
   const std::size_t pair = pairOf_[direction];
   const bool forward = forward_[direction];
   const SubfieldGrid& g = field_.subfields[pair].grid;
@@ -72,7 +78,7 @@ glm::dvec3 FieldGather::incoming(const glm::dvec3& x, std::size_t direction) con
       if (i < 0 || j < 0 || i >= g.resolution || j >= g.resolution) continue;
       const double w = (di ? fx : 1.0 - fx) * (dj ? fy : 1.0 - fy);
       glm::dvec3 L(0.0);
-      upstream(pair, std::size_t(j) * g.resolution + i, x, forward, L);
+      upstream(pair, std::size_t(j) * g.resolution + i, x, forward, reading, L);
       sum += w * L;
       weightSum += w;
     }
@@ -80,6 +86,14 @@ glm::dvec3 FieldGather::incoming(const glm::dvec3& x, std::size_t direction) con
 }
 
 glm::dvec3 FieldGather::irradiance(const glm::dvec3& x, const glm::dvec3& n, int stride) const {
+  return hemisphere(x, n, stride, {});
+}
+
+glm::dvec3 FieldGather::surfaceIrradiance(const glm::dvec3& x, const glm::dvec3& n, bool withEmission) const {
+  return hemisphere(x, n, 1, {&n, withEmission});
+}
+
+glm::dvec3 FieldGather::hemisphere(const glm::dvec3& x, const glm::dvec3& n, int stride, const Reading& reading) const {
   const DirectionSet& directions = field_.directions;
   glm::dvec3 weighted(0.0);
   double cosines = 0.0;
@@ -87,7 +101,7 @@ glm::dvec3 FieldGather::irradiance(const glm::dvec3& x, const glm::dvec3& n, int
     // Light travelling along d_i arrives from -d_i.
     const double c = -glm::dot(directions.direction(i), n);
     if (c <= 0.0) continue;
-    weighted += c * directions.solidAngle(i) * incoming(x, i);
+    weighted += c * directions.solidAngle(i) * incoming(x, i, reading);
     cosines += c * directions.solidAngle(i);
   }
   return cosines > 0.0 ? M_PI * weighted / cosines : glm::dvec3(0.0);

@@ -26,6 +26,13 @@ public:
   // for a uniform environment. `stride` 2 samples every other direction.
   glm::dvec3 irradiance(const glm::dvec3& x, const glm::dvec3& n, int stride = 1) const;
 
+  // The same on a surface through x with unit normal n, from what lies on n's
+  // side of its plane: each ray around x takes as its source the last crossing
+  // before the ray meets that plane, so a ray beside x does not take the
+  // surface itself for its source. Without emission: only what the sources
+  // reflect.
+  glm::dvec3 surfaceIrradiance(const glm::dvec3& x, const glm::dvec3& n, bool withEmission) const;
+
   // Incoming radiance from every direction, for the probe view.
   std::vector<glm::dvec3> incomingAll(const glm::dvec3& x) const;
 
@@ -34,9 +41,19 @@ public:
   bool isForward(std::size_t direction) const { return forward_[direction]; }
 
 private:
+  // How a gather reads its sources: where upstream ends on each ray (at x's
+  // depth, or where the ray meets the plane through x normal to `plane`), and
+  // whether the sources' emission counts.
+  struct Reading {
+    const glm::dvec3* plane = nullptr;
+    bool withEmission = true;
+  };
   // Radiance arriving at x along +w (forward) or -w on ray `cell` of pair p;
   // nothing when the ray has no crossing upstream of x.
-  bool upstream(std::size_t pair, std::size_t cell, const glm::dvec3& x, bool forward, glm::dvec3& radiance) const;
+  bool upstream(std::size_t pair, std::size_t cell, const glm::dvec3& x, bool forward, const Reading& reading,
+                glm::dvec3& radiance) const;
+  glm::dvec3 incoming(const glm::dvec3& x, std::size_t direction, const Reading& reading) const;
+  glm::dvec3 hemisphere(const glm::dvec3& x, const glm::dvec3& n, int stride, const Reading& reading) const;
 
   const Scene& scene_;
   const LightField& field_;

@@ -3,6 +3,7 @@
 #include "embree_scene.h"
 #include "emitters.h"
 #include "error.h"
+#include "gather.h"
 
 #include <tbb/parallel_for.h>
 #include <sys/resource.h>
@@ -57,6 +58,39 @@ DirectLight sampleDirectLight(const Scene& scene, const ElementMesh& elements, c
     }
   });
   return direct;
+}
+
+// Elements that no ray crosses (smaller than the ray spacing, or behind a
+// coincident copy that takes every ray) have no couplings, so the solve gives
+// them no light from the field: they would render without their indirect
+// light. They take it instead from a gather at their centroid just off each
+// side. They neither send nor block light in the field, so the ledger is
+// unchanged.
+void gatherUncrossedElements(const Scene& scene, LightField& field, bool directSampled) {
+  const FieldGather gather(scene, field);
+  const double offset = 1e-5 * scene.bounds().radius(); // the tracer's step past a crossing
+  Radiosity& solution = field.solution;
+  // The gather reads only crossed elements, so the writes do not race with it.
+  tbb::parallel_for(std::size_t(0), field.elements.size(), [&](std::size_t e) {
+    if (field.transport.crossings[e] > 0) return;
+    const glm::dvec3 centroid = field.elements.centroid(scene, e);
+    const glm::dvec3 n = scene.normal(field.elements.parent(e));
+    for (Side side : {Front, Back}) {
+      const std::size_t x = sideIndex(std::uint32_t(e), side);
+      const glm::dvec3 facing = side == Front ? n : -n, at = centroid + offset * facing;
+      // The field carries the light the surfaces reflect, and the emitters' too
+      // unless that is sampled apart.
+      const glm::dvec3 reflected = gather.surfaceIrradiance(at, facing, false);
+      if (directSampled) {
+        solution.irradiance[x] = solution.directIrradiance[x] + reflected;
+      } else {
+        solution.irradiance[x] = gather.surfaceIrradiance(at, facing, true);
+        solution.directIrradiance[x] = solution.irradiance[x] - reflected;
+      }
+      solution.radiance[x] = sideEmission(scene, field.elements, x) +
+                             sideReflectance(scene, field.elements, x) / M_PI * solution.irradiance[x];
+    }
+  });
 }
 
 std::string formatBytes(double bytes) {
@@ -238,6 +272,7 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
   start = Clock::now();
   field.solution = propagate(scene, field.elements, field.transport, {parameters.tolerance, parameters.maxIterations},
                              direct ? &*direct : nullptr);
+  gatherUncrossedElements(scene, field, direct.has_value());
   stats.iterations = field.solution.iterations;
   stats.converged = field.solution.converged;
   stats.secondsPropagate = since(start);
