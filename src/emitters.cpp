@@ -107,6 +107,18 @@ glm::dvec3 Emitters::unoccludedIrradiance(const glm::dvec3& x, const glm::dvec3&
   glm::dvec3 total(0.0);
   for (const Emitter& e : triangles_) {
     if (glm::dot(e.normal, x - e.p0) <= 0.0) continue; // x is behind the emitter's front
+    // Seen from far away (size / distance below 1e-4) the triangle is a
+    // point: that form is off by (size / distance)^2, while the edge terms of
+    // Lambert's formula, of the order of the triangle's angle, cancel down to
+    // its square and leave rounding of 1e-16 / angle^2.
+    const glm::dvec3 centroid = e.p0 + (e.e1 + e.e2) / 3.0, toCentroid = centroid - x;
+    const double r2 = glm::dot(toCentroid, toCentroid);
+    const double size2 = std::max({glm::dot(e.e1, e.e1), glm::dot(e.e2, e.e2), glm::dot(e.e2 - e.e1, e.e2 - e.e1)});
+    if (size2 < 1e-8 * r2) {
+      const double cosReceiver = glm::dot(n, toCentroid), cosEmitter = -glm::dot(e.normal, toCentroid);
+      if (cosReceiver > 0.0 && cosEmitter > 0.0) total += e.radiance * (e.area * cosReceiver * cosEmitter / (r2 * r2));
+      continue;
+    }
     // The triangle as seen from x, clipped to the upper hemisphere of n.
     const glm::dvec3 corners[3] = {e.p0 - x, e.p0 + e.e1 - x, e.p0 + e.e2 - x};
     glm::dvec3 polygon[4];

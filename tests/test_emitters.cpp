@@ -126,3 +126,18 @@ TEST(Emitters, NoEmittersGiveZero) {
   EXPECT_TRUE(emitters.empty());
   EXPECT_EQ(irradianceAt(scene, {0, 0, 0}, up, 16), 0.0);
 }
+
+TEST(Emitters, SmallEmittersTendToAPointSourceWithoutRoundingLoss) {
+  // A square of half side s at height 1, seen from off-axis: E / (Le A cos^2 / r^2)
+  // tends to 1 as (s / r)^2, on both sides of the switch to the point form
+  // (size / distance 1e-4), and does not drift off for tiny s.
+  const glm::dvec3 x(0.3, 0.0, 0.2), n(0.0, 1.0, 0.0);
+  for (double s : {1e-2, 1e-3, 4.0e-5, 3.0e-5, 1e-6, 1e-9}) {
+    const Emitters emitters(scenes::squareEmitterOverFloor(s, 1.0, 1.0, 2.0));
+    const glm::dvec3 d = glm::dvec3(0.0, 1.0, 0.0) - x;
+    const double r2 = glm::dot(d, d), cosine = d.y / std::sqrt(r2);
+    const double point = 4.0 * s * s * cosine * cosine / r2;
+    const double ratio = emitters.unoccludedIrradiance(x, n).x / point;
+    EXPECT_NEAR(ratio, 1.0, 4.0 * s * s / r2 + 1e-9) << "half side " << s;
+  }
+}

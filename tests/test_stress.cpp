@@ -485,10 +485,10 @@ TEST(Stress, ATinyEmitterLightsTheFloorAsAPointSource) {
     const double expected = pointSource(x);
     worstPoint = std::max(worstPoint, std::abs(emitters.irradiance(embree, x, up, 4, 7).x - expected) / expected);
   }
-  // The finite square differs from a point by (size / distance)^2 = 1e-12;
-  // what is left is rounding in Lambert's formula, whose edge terms are of the
-  // order of the emitter's angle (1e-6) and cancel down to its square.
-  EXPECT_LT(worstPoint, 1e-4);
+  // The finite square differs from a point by (size / distance)^2 = 1e-12
+  // (Emitters takes so small an emitter as a point: Lambert's formula would
+  // lose 1e-5 of it to rounding).
+  EXPECT_LT(worstPoint, 1e-9);
 
   const LightField field = build(scene);
   EXPECT_TRUE(field.solution.converged);
