@@ -28,7 +28,8 @@ RenderedView renderView(const Scene& scene, const LightField& field, const Camer
   // What one move of the object costs: its light, then its shadow and bounce.
   auto start = Clock::now();
   const ObjectShading objectShading(scene, field, embree);
-  const ObjectLighting lighting = objectShading.shade(*object, objectOptions.shadingSettings());
+  const ObjectLighting lighting =
+      shadeWithSceneResponse(objectShading, *object, objectOptions.shadingSettings(), objectOptions.shadowSettings());
   const ObjectInfluence influence(objectShading, *object, lighting, objectOptions.shadowSettings());
   const ElementChanges changes = influence.elementChanges();
   view.objectSeconds = since(start);

@@ -72,7 +72,9 @@ bool ObjectGather::upstream(std::size_t pair, std::size_t cell, const glm::dvec3
 }
 
 ObjectGather::Incoming ObjectGather::incoming(const glm::dvec3& x, std::size_t direction, double obstruction,
-                                              const std::optional<glm::dvec3>& surfaceNormal) const {
+                                              const std::optional<glm::dvec3>& surfaceNormal,
+                                              const std::vector<glm::dvec3>* indirect) const {
+  const std::vector<glm::dvec3>& sideRadiance = indirect ? *indirect : indirect_;
   const std::size_t pair = pairOf_[direction];
   const bool forward = forward_[direction];
   const SubfieldGrid& g = field_.subfields[pair].grid;
@@ -120,9 +122,9 @@ ObjectGather::Incoming ObjectGather::incoming(const glm::dvec3& x, std::size_t d
     double distance = 0.0;
     const bool seen = upstream(pair, ray.cell, x, forward, side, distance);
     if (seen && distance < obstruction) {
-      result.nearer += w * indirect_[side];
+      result.nearer += w * sideRadiance[side];
     } else {
-      if (seen) result.farther += w * indirect_[side];
+      if (seen) result.farther += w * sideRadiance[side];
       result.fartherWeight += w;
     }
   }

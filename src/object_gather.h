@@ -47,9 +47,12 @@ public:
   // For a point on a surface, `surfaceNormal` (unit, towards the side
   // gathered) leaves out the rays that pass x behind the surface: near a
   // corner and at grazing angles those come from outside, or from nowhere.
+  // `indirect`, when given, is the static sides' indirect radiance to read
+  // instead of the field's (indirectRadiance(), changed by the object).
   Incoming incoming(const glm::dvec3& x, std::size_t direction,
                     double obstruction = std::numeric_limits<double>::infinity(),
-                    const std::optional<glm::dvec3>& surfaceNormal = std::nullopt) const;
+                    const std::optional<glm::dvec3>& surfaceNormal = std::nullopt,
+                    const std::vector<glm::dvec3>* indirect = nullptr) const;
 
   // The object seen along direction `direction` from x. A single ray would
   // see it or not and alias its outline over the few directions of the set,

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 namespace vlf {
 
@@ -79,13 +80,14 @@ ObjectShading::ObjectShading(const Scene& staticScene, const LightField& field, 
   }
 }
 
-ObjectLighting ObjectShading::shade(const DynamicObject& object, const ObjectShadingSettings& settings) const {
+ObjectLighting ObjectShading::shade(const DynamicObject& object, const ObjectShadingSettings& settings,
+                                    const std::vector<glm::dvec3>* sceneRadianceChange) const {
   settings.validate();
   ObjectLighting lighting;
   switch (settings.mode) {
   case ObjectShadingMode::Simple: lighting = shadeSimple(object); break;
   case ObjectShadingMode::Advanced: lighting = shadeAdvanced(object, settings); break;
-  case ObjectShadingMode::Full: lighting = shadeFull(object, settings); break;
+  case ObjectShadingMode::Full: lighting = shadeFull(object, settings, sceneRadianceChange); break;
   }
   lighting.mode = settings.mode;
   lighting.radiance.resize(lighting.irradiance.size());
@@ -128,8 +130,19 @@ ObjectLighting ObjectShading::shadeAdvanced(const DynamicObject& object, const O
   return lighting;
 }
 
-ObjectLighting ObjectShading::shadeFull(const DynamicObject& object, const ObjectShadingSettings& settings) const {
+ObjectLighting ObjectShading::shadeFull(const DynamicObject& object, const ObjectShadingSettings& settings,
+                                        const std::vector<glm::dvec3>* sceneRadianceChange) const {
   const std::size_t sides = 2 * object.sampleCount();
+  // The static sides' indirect radiance as the object sees it: the field's,
+  // with the object's own effect on the scene when it is given.
+  std::vector<glm::dvec3> changedIndirect;
+  if (sceneRadianceChange) {
+    changedIndirect = objectGather_.indirectRadiance();
+    if (sceneRadianceChange->size() != changedIndirect.size())
+      throw std::invalid_argument("shade: the radiance changes are not one per static element side");
+    for (std::size_t k = 0; k < changedIndirect.size(); ++k) changedIndirect[k] += (*sceneRadianceChange)[k];
+  }
+  const std::vector<glm::dvec3>* indirect = sceneRadianceChange ? &changedIndirect : nullptr;
   const DirectionSet& directions = objectGather_.directions();
   const double rayOffset = objectRayOffset * object.radius();
   ObjectLighting lighting;
@@ -158,12 +171,13 @@ ObjectLighting ObjectShading::shadeFull(const DynamicObject& object, const Objec
         const double w = c * directions.solidAngle(i);
         cosines += w;
         if (!selfOccluder) {
-          const ObjectGather::Incoming in = objectGather_.incoming(p, i, std::numeric_limits<double>::infinity(), n);
+          const ObjectGather::Incoming in =
+              objectGather_.incoming(p, i, std::numeric_limits<double>::infinity(), n, indirect);
           weighted += w * (in.nearer + in.farther);
           continue;
         }
         const ObjectGather::ObjectCover cover = objectGather_.cover(object, p, i, settings.objectRays, rayOffset);
-        const ObjectGather::Incoming in = objectGather_.incoming(p, i, cover.nearest, n);
+        const ObjectGather::Incoming in = objectGather_.incoming(p, i, cover.nearest, n, indirect);
         weighted += w * (in.nearer + (1.0 - cover.coverage()) * in.farther);
         if (cover.hitCount == 0 || in.fartherWeight <= 0.0) continue;
         const double perHit = w * cover.coverage() * in.fartherWeight / cover.hitCount;

@@ -74,7 +74,12 @@ public:
   // over `staticScene` alone.
   ObjectShading(const Scene& staticScene, const LightField& field, const EmbreeScene& staticEmbree);
 
-  ObjectLighting shade(const DynamicObject& object, const ObjectShadingSettings& settings) const;
+  // `sceneRadianceChange` (full mode): per static element side, how much the
+  // object changes the radiance the side sends out (ElementChanges::radiance),
+  // so that the object sees its own shadow on the scene, not the field's lit
+  // surface. shadeWithSceneResponse (object_shadows.h) supplies it.
+  ObjectLighting shade(const DynamicObject& object, const ObjectShadingSettings& settings,
+                       const std::vector<glm::dvec3>* sceneRadianceChange = nullptr) const;
 
   // The static side, for what the object does to the scene (object_shadows).
   const Scene& staticScene() const { return scene_; }
@@ -86,7 +91,8 @@ public:
 private:
   ObjectLighting shadeSimple(const DynamicObject& object) const;
   ObjectLighting shadeAdvanced(const DynamicObject& object, const ObjectShadingSettings& settings) const;
-  ObjectLighting shadeFull(const DynamicObject& object, const ObjectShadingSettings& settings) const;
+  ObjectLighting shadeFull(const DynamicObject& object, const ObjectShadingSettings& settings,
+                           const std::vector<glm::dvec3>* sceneRadianceChange) const;
 
   struct PointLight {
     glm::dvec3 position, normal, intensity; // intensity along the normal: Le * area

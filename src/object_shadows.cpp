@@ -211,4 +211,12 @@ ElementChanges ObjectInfluence::elementChanges() const {
   return result;
 }
 
+ObjectLighting shadeWithSceneResponse(const ObjectShading& statics, const DynamicObject& object,
+                                      const ObjectShadingSettings& shading, const ObjectShadowSettings& shadows) {
+  const ObjectLighting first = statics.shade(object, shading);
+  if (shading.mode != ObjectShadingMode::Full || shadows.mode == ObjectShadowMode::None) return first;
+  const ElementChanges response = ObjectInfluence(statics, object, first, shadows).elementChanges();
+  return statics.shade(object, shading, &response.radiance);
+}
+
 } // namespace vlf

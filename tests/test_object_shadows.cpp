@@ -261,3 +261,34 @@ TEST(ObjectShadows, ElementChangesDoNotDependOnTheThreadCount) {
   EXPECT_EQ(one.directIrradiance, two.directIrradiance);
   EXPECT_EQ(one.indirectIrradiance, two.indirectIrradiance);
 }
+
+TEST(ObjectShadows, FullShadingSeesItsOwnShadowOnTheFloor) {
+  // A cube just above a grey floor under a lamp: the floor beneath it is in
+  // its shadow, so its underside, lit by that floor, must come out darker
+  // with the scene's response folded back; its top, which sees the lamp, not.
+  Scene scene = scenes::squareEmitterOverFloor(lampHalf, lampHeight, 1.0, 3.0);
+  scene.materials[0].reflectance = glm::dvec3(0.5);
+  const Placed s(std::move(scene), 0.1, DynamicObject(makeCube(), "cube", at({0, 0.25, 0}, 0.4)));
+  ObjectShadowSettings shadows;
+  shadows.mode = ObjectShadowMode::Soft;
+  const ObjectLighting plain = s.shading->shade(*s.object, {});
+  const ObjectLighting responded = shadeWithSceneResponse(*s.shading, *s.object, {}, shadows);
+  double plainBottom = 0.0, respondedBottom = 0.0, plainTop = 0.0, respondedTop = 0.0;
+  for (std::size_t k = 0; k < s.object->sampleCount(); ++k) {
+    const double ny = s.object->sampleNormal(k).y;
+    if (ny < -0.99) {
+      plainBottom += plain.irradiance[2 * k].x;
+      respondedBottom += responded.irradiance[2 * k].x;
+    } else if (ny > 0.99) {
+      plainTop += plain.irradiance[2 * k].x;
+      respondedTop += responded.irradiance[2 * k].x;
+    }
+  }
+  ASSERT_GT(plainBottom, 0.0);
+  EXPECT_GT(respondedBottom, 0.0);
+  EXPECT_LT(respondedBottom, 0.7 * plainBottom);
+  EXPECT_NEAR(respondedTop, plainTop, 0.01 * plainTop);
+  // Without shadows there is no response to fold back.
+  shadows.mode = ObjectShadowMode::None;
+  EXPECT_EQ(shadeWithSceneResponse(*s.shading, *s.object, {}, shadows).irradiance, plain.irradiance);
+}

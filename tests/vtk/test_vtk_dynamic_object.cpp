@@ -222,11 +222,21 @@ TEST_F(DynamicObject, MovingTheObjectReExecutesItAlone)
   filter->GetObjectMesh()->GetBounds(bounds);
   EXPECT_NEAR(0.5 * (bounds[0] + bounds[1]), 300.0, 1.0);
 
-  // A shadow mode alone keeps the object's lighting.
+  // Advanced shading (the fixture's) does not see the scene's response: a
+  // shadow mode alone keeps the object's lighting.
   filter->SetShadowMode(vtkLightFieldDynamicObject::SHADOWS_HARD);
   filter->Update();
   EXPECT_EQ(filterRuns.Count, 3);
   EXPECT_EQ(filter->GetLastShadingTime(), 0.0);
+  // Full shading sees the object's shadow on the scene: there a shadow mode
+  // redoes the lighting.
+  filter->SetShadingMode(vtkLightFieldDynamicObject::SHADING_FULL);
+  filter->Update();
+  filter->SetShadowMode(vtkLightFieldDynamicObject::SHADOWS_SOFT);
+  filter->Update();
+  EXPECT_EQ(filterRuns.Count, 5);
+  EXPECT_GT(filter->GetLastShadingTime(), 0.0);
+  filter->SetShadingMode(vtkLightFieldDynamicObject::SHADING_ADVANCED);
 
   // Through a transform: its changes reach the filter through GetMTime.
   vtkNew<vtkTransform> transform;
@@ -234,13 +244,13 @@ TEST_F(DynamicObject, MovingTheObjectReExecutesItAlone)
   transform->Scale(40.0, 40.0, 40.0);
   filter->SetTransform(transform);
   filter->Update();
-  EXPECT_EQ(filterRuns.Count, 4);
+  EXPECT_EQ(filterRuns.Count, 6);
   transform->Identity();
   transform->Translate(250.0, 80.0, 150.0);
   transform->RotateZ(30.0);
   transform->Scale(40.0, 40.0, 40.0);
   filter->Update();
-  EXPECT_EQ(filterRuns.Count, 5);
+  EXPECT_EQ(filterRuns.Count, 7);
   filter->GetObjectMesh()->GetBounds(bounds);
   EXPECT_NEAR(0.5 * (bounds[0] + bounds[1]), 250.0, 1.0);
   EXPECT_NEAR(bounds[3] - bounds[2], 80.0, 4.0);

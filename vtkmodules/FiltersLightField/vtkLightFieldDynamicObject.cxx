@@ -135,7 +135,7 @@ struct vtkLightFieldDynamicObject::Cache
   // The object's lighting, while placement and shading are the same.
   bool lit = false;
   vlf::ObjectTransform litAt;
-  int litMode = -1;
+  int litMode = -1, litShadowMode = -1;
   vlf::ObjectLighting lighting;
 };
 
@@ -347,14 +347,21 @@ int vtkLightFieldDynamicObject::RequestData(
     const vlf::DynamicObject& object = *c.object;
 
     // Its light.
-    if (!c.lit || c.litMode != this->ShadingMode || !sameTransform(c.litAt, transform))
+    // Full shading sees the object's shadows on the scene, so it depends on
+    // the shadow mode too; the other modes do not.
+    vlf::ObjectShadowSettings shadowSettings;
+    shadowSettings.mode = static_cast<vlf::ObjectShadowMode>(this->ShadowMode);
+    const int responseMode = this->ShadingMode == SHADING_FULL ? this->ShadowMode : -1;
+    if (!c.lit || c.litMode != this->ShadingMode || c.litShadowMode != responseMode ||
+      !sameTransform(c.litAt, transform))
     {
       const Clock::time_point shadeStart = Clock::now();
       vlf::ObjectShadingSettings settings;
       settings.mode = static_cast<vlf::ObjectShadingMode>(this->ShadingMode);
-      c.lighting = c.shading->shade(object, settings);
+      c.lighting = vlf::shadeWithSceneResponse(*c.shading, object, settings, shadowSettings);
       c.lit = true;
       c.litMode = this->ShadingMode;
+      c.litShadowMode = responseMode;
       c.litAt = transform;
       this->LastShadingMs = millisecondsSince(shadeStart);
     }
@@ -362,8 +369,6 @@ int vtkLightFieldDynamicObject::RequestData(
 
     // What it does to the scene.
     const Clock::time_point shadowStart = Clock::now();
-    vlf::ObjectShadowSettings shadowSettings;
-    shadowSettings.mode = static_cast<vlf::ObjectShadowMode>(this->ShadowMode);
     const vlf::ObjectInfluence influence(*c.shading, object, lighting, shadowSettings);
     const vlf::ElementChanges changes = influence.elementChanges();
     this->LastShadowMs = millisecondsSince(shadowStart);
