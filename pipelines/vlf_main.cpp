@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   vlf::cli::addInspectCommand(app);
   vlf::cli::addPythonCommand(app);
   vlf::cli::addReferenceCommand(app);
+  vlf::cli::addBenchCommand(app);
   try {
     // CLI11 would only say that a subcommand is required: name the one given.
     if (argc > 1 && argv[1][0] != '-' &&

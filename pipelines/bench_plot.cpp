@@ -1,0 +1,91 @@
+#include "bench_plot.h"
+
+#include "error.h"
+#include "scene_vtk.h"
+
+#include <vtkAxis.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextScene.h>
+#include <vtkContextView.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotPoints.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace vlf::cli {
+
+void writeLogLogPlot(const std::vector<PlotSeries>& series, const std::string& title, const std::string& xTitle,
+                     const std::string& yTitle, const std::filesystem::path& path) {
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+    throw InputError(path.string() + ": drawing the plot needs an X display (DISPLAY is not set); `./vlf bench` "
+                                     "starts Xvfb itself, or run under xvfb-run");
+  VtkMessages messages;
+  vtkNew<vtkContextView> view;
+  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetSize(900, 640);
+  vtkNew<vtkChartXY> chart;
+  view->GetScene()->AddItem(chart);
+  chart->SetTitle(title);
+  chart->GetTitleProperties()->SetFontSize(16);
+  chart->SetShowLegend(true);
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  for (int axis : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
+    chart->GetAxis(axis)->SetLogScale(true);
+    chart->GetAxis(axis)->SetTitle(axis == vtkAxis::BOTTOM ? xTitle : yTitle);
+  }
+  // Ranges that hold every point with a margin (the automatic ones clip the
+  // extreme points at the frame).
+  double lower[2] = {INFINITY, INFINITY}, upper[2] = {0.0, 0.0};
+  for (const PlotSeries& s : series)
+    for (std::size_t i = 0; i < s.x.size(); ++i)
+      if (s.x[i] > 0.0 && s.y[i] > 0.0) {
+        lower[0] = std::min(lower[0], s.x[i]), upper[0] = std::max(upper[0], s.x[i]);
+        lower[1] = std::min(lower[1], s.y[i]), upper[1] = std::max(upper[1], s.y[i]);
+      }
+  if (upper[0] > 0.0)
+    for (int k = 0; k < 2; ++k) {
+      vtkAxis* axis = chart->GetAxis(k == 0 ? vtkAxis::BOTTOM : vtkAxis::LEFT);
+      axis->SetBehavior(vtkAxis::FIXED);
+      axis->SetUnscaledRange(lower[k] / 1.5, upper[k] * 1.5);
+    }
+  for (const PlotSeries& s : series) {
+    vtkNew<vtkTable> table;
+    vtkNew<vtkDoubleArray> x, y;
+    x->SetName((s.name + " x").c_str());
+    y->SetName(s.name.c_str());
+    for (std::size_t i = 0; i < s.x.size(); ++i)
+      if (s.x[i] > 0.0 && s.y[i] > 0.0) {
+        x->InsertNextValue(s.x[i]);
+        y->InsertNextValue(s.y[i]);
+      }
+    if (x->GetNumberOfTuples() == 0) continue;
+    table->AddColumn(x);
+    table->AddColumn(y);
+    vtkPlot* plot = chart->AddPlot(s.line ? vtkChart::LINE : vtkChart::POINTS);
+    plot->SetInputData(table, 0, 1);
+    plot->SetColor(s.red, s.green, s.blue, 255);
+    plot->SetWidth(2.0);
+    if (auto* points = vtkPlotPoints::SafeDownCast(plot)) {
+      points->SetMarkerStyle(s.line ? vtkPlotPoints::CIRCLE : vtkPlotPoints::DIAMOND);
+      points->SetMarkerSize(s.line ? 6.0f : 12.0f);
+    }
+  }
+  view->GetRenderWindow()->Render();
+  messages.check(path.string());
+  writeWindowPng(view->GetRenderWindow(), path, messages);
+}
+
+} // namespace vlf::cli
