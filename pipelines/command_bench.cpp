@@ -277,7 +277,7 @@ void addBenchCommand(CLI::App& app) {
   command->add_flag("--no-markdown", o->noMarkdown, "Leave the Markdown file alone");
   command->add_option("--size", o->size, "Image width and height in pixels")->capture_default_str();
   command->add_option("--reference-spp", o->referenceSpp,
-                      "Paths per pixel of the ground truth (default 8192, 1024 with --quick)");
+                      "Paths per pixel of the ground truth (default 4096, 1024 with --quick)");
   command->add_option("--spp", o->spp, "Primary samples per pixel of the field's renders")->capture_default_str();
   command->add_option("--light-samples", o->lightSamples, "Shadow rays per primary sample of the field's renders")
       ->capture_default_str();
@@ -285,7 +285,7 @@ void addBenchCommand(CLI::App& app) {
   command->callback([o] {
     limitThreads(o->threads);
     if (o->size < 16 || o->size > 4096) throw InputError("--size " + std::to_string(o->size) + ": must be 16..4096");
-    const int referenceSpp = o->referenceSpp > 0 ? o->referenceSpp : (o->quick ? 1024 : 8192);
+    const int referenceSpp = o->referenceSpp > 0 ? o->referenceSpp : (o->quick ? 1024 : 4096);
     if (referenceSpp < 16) throw InputError("--reference-spp " + std::to_string(referenceSpp) + ": must be at least 16");
     RenderOptions renderOptions;
     renderOptions.samplesPerPixel = o->spp;
@@ -452,6 +452,13 @@ void addBenchCommand(CLI::App& app) {
       md << "\n![" << configuration.name << "](" << plotLink(plotName) << ")\n\nPath tracer: ";
       for (const CurvePoint& p : curve) md << p.spp << " spp " << seconds(p.seconds) << " " << percent(p.rmse) << "; ";
       md << "ground truth " << referenceSpp << " spp, " << seconds(truth.seconds) << ".\n\n";
+      if (!defaultRow.is_null()) {
+        md << "Mean radiance per surface, default field against the ground truth:";
+        for (const auto& [name, surface] : defaultRow["surfaces"].items())
+          md << " " << name << " " << (surface["relative_error"].get<double>() >= 0.0 ? "+" : "")
+             << percent(surface["relative_error"].get<double>()) << ";";
+        md << "\n\n";
+      }
       md << workSkipped(defaultRow, tightRow);
 
       json modeRows = json::array();
