@@ -73,7 +73,7 @@ void MoveObject(benchmark::State& state, ObjectShadingMode shadingMode, ObjectSh
   for (auto _ : state) {
     x = x < 420.0 ? x + 5.0 : 300.0;
     object.moveTo(sphereAt(x));
-    const ObjectLighting lighting = objectShading.shade(object, shadingSettings);
+    const ObjectLighting lighting = shadeWithSceneResponse(objectShading, object, shadingSettings, shadowSettings);
     const ObjectInfluence influence(objectShading, object, lighting, shadowSettings);
     benchmark::DoNotOptimize(influence.elementChanges());
   }
