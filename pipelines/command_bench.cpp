@@ -68,10 +68,17 @@ std::string firstLineWith(const std::string& file, const std::string& key) {
   return "unknown";
 }
 
+// "24683612 kB" -> "23.5 GiB"
+std::string memoryText(const std::string& meminfo) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(1) << std::atof(meminfo.c_str()) / 1048576.0 << " GiB";
+  return s.str();
+}
+
 json machine() {
   return {{"cpu", firstLineWith("/proc/cpuinfo", "model name")},
           {"cores", std::thread::hardware_concurrency()},
-          {"memory", firstLineWith("/proc/meminfo", "MemTotal")},
+          {"memory", memoryText(firstLineWith("/proc/meminfo", "MemTotal"))},
           {"os", firstLineWith("/etc/os-release", "PRETTY_NAME")},
           {"compiler", std::string("g++ ") + __VERSION__}};
 }
@@ -292,6 +299,8 @@ void addBenchCommand(CLI::App& app) {
     renderOptions.lightSamples = o->lightSamples;
     renderOptions.quiet = true;
     renderOptions.validate();
+    if (fs::exists(o->output) && !fs::is_directory(o->output))
+      throw InputError("--output-dir " + o->output + ": is a file, not a folder");
     fs::create_directories(o->output);
     const fs::path folder = o->output;
     for (const char* name : {"bench.json", "bench.csv", "summary.md"}) checkWritable(folder / name);
