@@ -72,9 +72,19 @@ bool ObjectGather::upstream(std::size_t pair, std::size_t cell, const glm::dvec3
 }
 
 ObjectGather::Incoming ObjectGather::incoming(const glm::dvec3& x, std::size_t direction, double obstruction,
-                                              const std::optional<glm::dvec3>& surfaceNormal,
-                                              const std::vector<glm::dvec3>* indirect) const {
-  const std::vector<glm::dvec3>& sideRadiance = indirect ? *indirect : indirect_;
+                                              const std::optional<glm::dvec3>& surfaceNormal) const {
+  const Sources found = sources(x, direction, obstruction, surfaceNormal);
+  Incoming result;
+  result.fartherWeight = found.fartherWeight;
+  for (int k = 0; k < found.count; ++k) {
+    const Source& source = found.source[std::size_t(k)];
+    (source.nearer ? result.nearer : result.farther) += source.weight * indirect_[source.side];
+  }
+  return result;
+}
+
+ObjectGather::Sources ObjectGather::sources(const glm::dvec3& x, std::size_t direction, double obstruction,
+                                            const std::optional<glm::dvec3>& surfaceNormal) const {
   const std::size_t pair = pairOf_[direction];
   const bool forward = forward_[direction];
   const SubfieldGrid& g = field_.subfields[pair].grid;
@@ -110,9 +120,12 @@ ObjectGather::Incoming ObjectGather::incoming(const glm::dvec3& x, std::size_t d
       weightSum += rays[std::size_t(k)].weight;
       ++used;
     }
+  Sources result;
   // Off the grid, x is outside the scene: only the background lies upstream.
-  if (used == 0) return {glm::dvec3(0.0), glm::dvec3(0.0), 1.0};
-  Incoming result;
+  if (used == 0) {
+    result.fartherWeight = 1.0;
+    return result;
+  }
   for (int k = 0; k < count; ++k) {
     const Ray& ray = rays[std::size_t(k)];
     if (!ray.inFront && anyInFront) continue;
@@ -121,12 +134,9 @@ ObjectGather::Incoming ObjectGather::incoming(const glm::dvec3& x, std::size_t d
     std::uint32_t side = 0;
     double distance = 0.0;
     const bool seen = upstream(pair, ray.cell, x, forward, side, distance);
-    if (seen && distance < obstruction) {
-      result.nearer += w * sideRadiance[side];
-    } else {
-      if (seen) result.farther += w * sideRadiance[side];
-      result.fartherWeight += w;
-    }
+    const bool nearer = seen && distance < obstruction;
+    if (seen) result.source[std::size_t(result.count++)] = {side, w, nearer};
+    if (!nearer) result.fartherWeight += w;
   }
   return result;
 }

@@ -47,12 +47,26 @@ public:
   // For a point on a surface, `surfaceNormal` (unit, towards the side
   // gathered) leaves out the rays that pass x behind the surface: near a
   // corner and at grazing angles those come from outside, or from nowhere.
-  // `indirect`, when given, is the static sides' indirect radiance to read
-  // instead of the field's (indirectRadiance(), changed by the object).
   Incoming incoming(const glm::dvec3& x, std::size_t direction,
                     double obstruction = std::numeric_limits<double>::infinity(),
-                    const std::optional<glm::dvec3>& surfaceNormal = std::nullopt,
-                    const std::vector<glm::dvec3>* indirect = nullptr) const;
+                    const std::optional<glm::dvec3>& surfaceNormal = std::nullopt) const;
+
+  // What incoming() sums: the static element sides upstream of x, each with
+  // its bilinear weight and whether it is nearer than the obstruction, so
+  // that a caller can weigh other radiance than the field's by the same rays.
+  struct Source {
+    std::uint32_t side;
+    double weight;
+    bool nearer;
+  };
+  struct Sources {
+    std::array<Source, 4> source;
+    int count = 0;
+    double fartherWeight = 0.0; // as Incoming's (sources beyond, and the background)
+  };
+  Sources sources(const glm::dvec3& x, std::size_t direction,
+                  double obstruction = std::numeric_limits<double>::infinity(),
+                  const std::optional<glm::dvec3>& surfaceNormal = std::nullopt) const;
 
   // The object seen along direction `direction` from x. A single ray would
   // see it or not and alias its outline over the few directions of the set,

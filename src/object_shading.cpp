@@ -80,20 +80,27 @@ ObjectShading::ObjectShading(const Scene& staticScene, const LightField& field, 
   }
 }
 
+namespace {
+// The mode and the radiance of a lighting whose irradiance is known.
+ObjectLighting& completed(ObjectLighting& lighting, const DynamicObject& object, ObjectShadingMode mode) {
+  lighting.mode = mode;
+  lighting.radiance.resize(lighting.irradiance.size());
+  for (std::size_t x = 0; x < lighting.irradiance.size(); ++x)
+    lighting.radiance[x] = object.sampleReflectance(x / 2) / std::numbers::pi * lighting.irradiance[x];
+  return lighting;
+}
+} // namespace
+
 ObjectLighting ObjectShading::shade(const DynamicObject& object, const ObjectShadingSettings& settings,
-                                    const std::vector<glm::dvec3>* sceneRadianceChange) const {
+                                    const SceneResponse& response) const {
   settings.validate();
   ObjectLighting lighting;
   switch (settings.mode) {
   case ObjectShadingMode::Simple: lighting = shadeSimple(object); break;
   case ObjectShadingMode::Advanced: lighting = shadeAdvanced(object, settings); break;
-  case ObjectShadingMode::Full: lighting = shadeFull(object, settings, sceneRadianceChange); break;
+  case ObjectShadingMode::Full: return shadeFull(object, settings, response);
   }
-  lighting.mode = settings.mode;
-  lighting.radiance.resize(lighting.irradiance.size());
-  for (std::size_t x = 0; x < lighting.irradiance.size(); ++x)
-    lighting.radiance[x] = object.sampleReflectance(x / 2) / std::numbers::pi * lighting.irradiance[x];
-  return lighting;
+  return completed(lighting, object, settings.mode);
 }
 
 ObjectLighting ObjectShading::shadeSimple(const DynamicObject& object) const {
@@ -131,26 +138,20 @@ ObjectLighting ObjectShading::shadeAdvanced(const DynamicObject& object, const O
 }
 
 ObjectLighting ObjectShading::shadeFull(const DynamicObject& object, const ObjectShadingSettings& settings,
-                                        const std::vector<glm::dvec3>* sceneRadianceChange) const {
+                                        const SceneResponse& response) const {
   const std::size_t sides = 2 * object.sampleCount();
-  // The static sides' indirect radiance as the object sees it: the field's,
-  // with the object's own effect on the scene when it is given.
-  std::vector<glm::dvec3> changedIndirect;
-  if (sceneRadianceChange) {
-    changedIndirect = objectGather_.indirectRadiance();
-    if (sceneRadianceChange->size() != changedIndirect.size())
-      throw std::invalid_argument("shade: the radiance changes are not one per static element side");
-    for (std::size_t k = 0; k < changedIndirect.size(); ++k) changedIndirect[k] += (*sceneRadianceChange)[k];
-  }
-  const std::vector<glm::dvec3>* indirect = sceneRadianceChange ? &changedIndirect : nullptr;
   const DirectionSet& directions = objectGather_.directions();
   const double rayOffset = objectRayOffset * object.radius();
-  ObjectLighting lighting;
-  lighting.irradiance.assign(sides, glm::dvec3(0.0));
-  lighting.directIrradiance.assign(sides, glm::dvec3(0.0));
-  // What each sample side receives from outside the object (direct light and
-  // the field's indirect light past the object), and its links to the object.
-  std::vector<glm::dvec3> external(sides, glm::dvec3(0.0));
+  // What each sample side receives from outside the object: direct light,
+  // and the field's indirect light past the object as a weighted sum over
+  // static element sides (linear in their radiance, so it can be evaluated
+  // again for changed radiance without tracing again); and its links to the object.
+  struct FieldTerm {
+    std::uint32_t side;
+    double coefficient;
+  };
+  std::vector<glm::dvec3> direct(sides, glm::dvec3(0.0));
+  std::vector<std::vector<FieldTerm>> fieldTerms(sides);
   std::vector<std::vector<SelfLink>> links(sides);
 
   tbb::parallel_for(std::size_t(0), object.sampleCount(), [&](std::size_t s) {
@@ -158,72 +159,91 @@ ObjectLighting ObjectShading::shadeFull(const DynamicObject& object, const Objec
       const std::size_t x = 2 * s + std::size_t(side);
       const glm::dvec3 p = object.samplePosition(s), n = facingNormal(object, s, side);
       const DynamicObject* selfOccluder = object.convex() ? nullptr : &object;
-      lighting.directIrradiance[x] =
+      direct[x] =
           lights_.irradiance(embree_, selfOccluder, p, n, settings.lightSamples, hashMix(s, std::uint64_t(side)))
               .withObject;
       // E = pi sum L_i cos_i Omega_i / sum cos_i Omega_i over the hemisphere,
       // L_i from the field or, where the object covers direction i, from the object.
-      glm::dvec3 weighted(0.0);
+      std::vector<FieldTerm>& terms = fieldTerms[x];
       double cosines = 0.0;
       for (std::size_t i = 0; i < directions.size(); i += std::size_t(settings.stride)) {
         const double c = -glm::dot(directions.direction(i), n); // light arrives travelling along direction i
         if (c <= 0.0) continue;
         const double w = c * directions.solidAngle(i);
         cosines += w;
-        if (!selfOccluder) {
-          const ObjectGather::Incoming in =
-              objectGather_.incoming(p, i, std::numeric_limits<double>::infinity(), n, indirect);
-          weighted += w * (in.nearer + in.farther);
-          continue;
+        ObjectGather::ObjectCover cover;
+        if (selfOccluder) cover = objectGather_.cover(object, p, i, settings.objectRays, rayOffset);
+        const double beyond = selfOccluder ? 1.0 - cover.coverage() : 1.0; // of the sources past the object
+        const ObjectGather::Sources found = objectGather_.sources(p, i, cover.nearest, n);
+        for (int k = 0; k < found.count; ++k) {
+          const ObjectGather::Source& source = found.source[std::size_t(k)];
+          terms.push_back({source.side, w * source.weight * (source.nearer ? 1.0 : beyond)});
         }
-        const ObjectGather::ObjectCover cover = objectGather_.cover(object, p, i, settings.objectRays, rayOffset);
-        const ObjectGather::Incoming in = objectGather_.incoming(p, i, cover.nearest, n, indirect);
-        weighted += w * (in.nearer + (1.0 - cover.coverage()) * in.farther);
-        if (cover.hitCount == 0 || in.fartherWeight <= 0.0) continue;
-        const double perHit = w * cover.coverage() * in.fartherWeight / cover.hitCount;
+        if (cover.hitCount == 0 || found.fartherWeight <= 0.0) continue;
+        const double perHit = w * cover.coverage() * found.fartherWeight / cover.hitCount;
         for (int h = 0; h < cover.hitCount; ++h) {
           const ObjectGather::ObjectHit& hit = cover.hits[std::size_t(h)];
           links[x].push_back({perHit, object.interpolation(hit.triangle, hit.u, hit.v), hit.side});
         }
       }
       if (cosines <= 0.0) {
+        terms.clear();
         links[x].clear();
         continue;
       }
-      external[x] = lighting.directIrradiance[x] + std::numbers::pi * weighted / cosines;
+      for (FieldTerm& term : terms) term.coefficient *= std::numbers::pi / cosines;
       for (SelfLink& link : links[x]) link.weight *= std::numbers::pi / cosines;
     }
   });
 
-  // Interreflection by Jacobi iteration, E = external + sum_links w L(hit),
-  // L = rho / pi E: converges like (rho times the fraction of the hemisphere
-  // the object sees of itself)^k.
-  std::vector<glm::dvec3> E = external, next(sides);
-  double largest = 0.0;
-  for (const glm::dvec3& e : external) largest = std::max({largest, e.x, e.y, e.z});
-  int bounce = 0;
-  for (; bounce < settings.maxBounces; ++bounce) {
-    std::vector<double> change(sides, 0.0);
+  // The lighting for given static radiance: external light, then interreflection.
+  const auto solve = [&](const std::vector<glm::dvec3>& indirect) {
+    std::vector<glm::dvec3> external(sides);
     tbb::parallel_for(std::size_t(0), sides, [&](std::size_t x) {
-      glm::dvec3 sum = external[x];
-      for (const SelfLink& link : links[x])
-        for (int k = 0; k < 3; ++k) {
-          const std::size_t s = link.hit.sample[k];
-          sum += link.weight * link.hit.weight[k] * object.sampleReflectance(s) / std::numbers::pi * E[2 * s + link.side];
-        }
-      next[x] = sum;
-      const glm::dvec3 d = glm::abs(sum - E[x]);
-      change[x] = std::max({d.x, d.y, d.z});
+      glm::dvec3 sum = direct[x];
+      for (const FieldTerm& term : fieldTerms[x]) sum += term.coefficient * indirect[term.side];
+      external[x] = sum;
     });
-    std::swap(E, next);
-    if (*std::max_element(change.begin(), change.end()) <= settings.tolerance * largest) {
-      ++bounce;
-      break;
+    ObjectLighting lighting;
+    lighting.directIrradiance = direct;
+    // Interreflection by Jacobi iteration, E = external + sum_links w L(hit),
+    // L = rho / pi E: converges like (rho times the fraction of the hemisphere
+    // the object sees of itself)^k.
+    std::vector<glm::dvec3> E = external, next(sides);
+    double largest = 0.0;
+    for (const glm::dvec3& e : external) largest = std::max({largest, e.x, e.y, e.z});
+    int bounce = 0;
+    for (; bounce < settings.maxBounces; ++bounce) {
+      std::vector<double> change(sides, 0.0);
+      tbb::parallel_for(std::size_t(0), sides, [&](std::size_t x) {
+        glm::dvec3 sum = external[x];
+        for (const SelfLink& link : links[x])
+          for (int k = 0; k < 3; ++k) {
+            const std::size_t s = link.hit.sample[k];
+            sum += link.weight * link.hit.weight[k] * object.sampleReflectance(s) / std::numbers::pi * E[2 * s + link.side];
+          }
+        next[x] = sum;
+        const glm::dvec3 d = glm::abs(sum - E[x]);
+        change[x] = std::max({d.x, d.y, d.z});
+      });
+      std::swap(E, next);
+      if (*std::max_element(change.begin(), change.end()) <= settings.tolerance * largest) {
+        ++bounce;
+        break;
+      }
     }
-  }
-  lighting.bounces = bounce;
-  lighting.irradiance = std::move(E);
-  return lighting;
+    lighting.bounces = bounce;
+    lighting.irradiance = std::move(E);
+    return completed(lighting, object, ObjectShadingMode::Full);
+  };
+
+  ObjectLighting lighting = solve(objectGather_.indirectRadiance());
+  if (!response) return lighting;
+  std::vector<glm::dvec3> changed = response(lighting);
+  if (changed.size() != objectGather_.indirectRadiance().size())
+    throw std::invalid_argument("shade: the scene's response is not one radiance change per static element side");
+  for (std::size_t k = 0; k < changed.size(); ++k) changed[k] += objectGather_.indirectRadiance()[k];
+  return solve(changed);
 }
 
 } // namespace vlf

@@ -33,6 +33,7 @@
 
 #include <glm/glm.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -74,12 +75,17 @@ public:
   // over `staticScene` alone.
   ObjectShading(const Scene& staticScene, const LightField& field, const EmbreeScene& staticEmbree);
 
-  // `sceneRadianceChange` (full mode): per static element side, how much the
-  // object changes the radiance the side sends out (ElementChanges::radiance),
-  // so that the object sees its own shadow on the scene, not the field's lit
-  // surface. shadeWithSceneResponse (object_shadows.h) supplies it.
+  // The scene's response to the object: given the object's lighting, how
+  // much the object changes the radiance each static element side sends out
+  // (ElementChanges::radiance). With one, full shading is done twice, the
+  // second time through the changed sides, so that the object sees its own
+  // shadow on the scene rather than the field's lit surface; the second time
+  // reuses the first's rays (the field's indirect light enters linearly).
+  // shadeWithSceneResponse (object_shadows.h) supplies it; the other modes
+  // ignore it.
+  using SceneResponse = std::function<std::vector<glm::dvec3>(const ObjectLighting&)>;
   ObjectLighting shade(const DynamicObject& object, const ObjectShadingSettings& settings,
-                       const std::vector<glm::dvec3>* sceneRadianceChange = nullptr) const;
+                       const SceneResponse& response = {}) const;
 
   // The static side, for what the object does to the scene (object_shadows).
   const Scene& staticScene() const { return scene_; }
@@ -92,7 +98,7 @@ private:
   ObjectLighting shadeSimple(const DynamicObject& object) const;
   ObjectLighting shadeAdvanced(const DynamicObject& object, const ObjectShadingSettings& settings) const;
   ObjectLighting shadeFull(const DynamicObject& object, const ObjectShadingSettings& settings,
-                           const std::vector<glm::dvec3>* sceneRadianceChange) const;
+                           const SceneResponse& response) const;
 
   struct PointLight {
     glm::dvec3 position, normal, intensity; // intensity along the normal: Le * area

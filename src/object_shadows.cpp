@@ -213,10 +213,10 @@ ElementChanges ObjectInfluence::elementChanges() const {
 
 ObjectLighting shadeWithSceneResponse(const ObjectShading& statics, const DynamicObject& object,
                                       const ObjectShadingSettings& shading, const ObjectShadowSettings& shadows) {
-  const ObjectLighting first = statics.shade(object, shading);
-  if (shading.mode != ObjectShadingMode::Full || shadows.mode == ObjectShadowMode::None) return first;
-  const ElementChanges response = ObjectInfluence(statics, object, first, shadows).elementChanges();
-  return statics.shade(object, shading, &response.radiance);
+  if (shadows.mode == ObjectShadowMode::None) return statics.shade(object, shading);
+  return statics.shade(object, shading, [&](const ObjectLighting& first) {
+    return ObjectInfluence(statics, object, first, shadows).elementChanges().radiance;
+  });
 }
 
 } // namespace vlf

@@ -105,9 +105,9 @@ private:
 
 // The object's light with the scene's response folded back once (full
 // shading): the object is shaded, its influence on the scene worked out, and
-// the object shaded again seeing the changed scene, so that its underside
-// gathers its own shadow on the floor, not the field's lit floor. Other
-// shading modes, or no shadows, are shaded once.
+// the object shaded again seeing the changed scene (ObjectShading::shade's
+// SceneResponse), so that its underside gathers its own shadow on the floor,
+// not the field's lit floor. Other shading modes, or no shadows: shade().
 ObjectLighting shadeWithSceneResponse(const ObjectShading& statics, const DynamicObject& object,
                                       const ObjectShadingSettings& shading, const ObjectShadowSettings& shadows);
 
