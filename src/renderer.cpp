@@ -137,9 +137,13 @@ Image render(const Scene& scene, const EmbreeScene& embree, const SurfaceShader&
   forEachTile([&](int x0, int y0, int x1, int y1) {
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
+        // An edge seen from the centres is known before shading; one that only
+        // the pixel's own samples find takes it again.
         bool severalSurfaces = false;
-        glm::dvec3 value = pixels.radiance(x, y, options.samplesPerPixel, settings, false, severalSurfaces);
-        if (adaptive && (severalSurfaces || nearEdge(x, y)))
+        const bool edge = adaptive && nearEdge(x, y);
+        glm::dvec3 value = edge ? pixels.radiance(x, y, options.edgeSamplesPerPixel, edgeSettings, true, severalSurfaces)
+                                : pixels.radiance(x, y, options.samplesPerPixel, settings, false, severalSurfaces);
+        if (adaptive && !edge && severalSurfaces)
           value = pixels.radiance(x, y, options.edgeSamplesPerPixel, edgeSettings, true, severalSurfaces);
         image.at(x, y) = glm::vec3(value);
       }

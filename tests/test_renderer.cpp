@@ -186,6 +186,41 @@ TEST(Renderer, ASmallEmitterLandsWhereTheCameraProjectsIt) {
   }
 }
 
+TEST(Renderer, EdgePixelsTakeMoreSamplesAndOnlyThey) {
+  // A small emitter against the black background: each pixel's exact value
+  // is the fraction of it the square covers. One sample per pixel aliases the
+  // outline; edge samples must take the error down there and leave every
+  // other pixel as it was.
+  Scene scene;
+  scene.materials.push_back({"light", glm::dvec3(0.0), glm::dvec3(1.0)});
+  scenes::addQuad(scene, {-0.2, -0.15, 0}, {0.25, -0.2, 0}, {0.2, 0.25, 0}, {-0.25, 0.2, 0}, 0);
+  const Rendered light(std::move(scene), 108, 32, 0.5);
+  Camera camera;
+  camera.eye = {0.05, 0.02, 2.0};
+  camera.at = {0.0, 0.0, 0.0};
+  camera.width = 64;
+  camera.height = 48;
+  camera.fovDegrees = 20;
+  RenderOptions truthOptions = withMode(FieldMode::Elements, 1024);
+  truthOptions.edgeSamplesPerPixel = 1;
+  RenderOptions aliased = withMode(FieldMode::Elements, 1), adaptive = aliased;
+  aliased.edgeSamplesPerPixel = 1;
+  adaptive.edgeSamplesPerPixel = 64;
+  const Image truth = light.image(camera, truthOptions), one = light.image(camera, aliased),
+              edges = light.image(camera, adaptive);
+  double errorOne = 0.0, errorEdges = 0.0;
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < truth.pixels.size(); ++i) {
+    errorOne += std::abs(one.pixels[i].x - truth.pixels[i].x);
+    errorEdges += std::abs(edges.pixels[i].x - truth.pixels[i].x);
+    if (one.pixels[i] != edges.pixels[i]) ++changed;
+  }
+  EXPECT_GT(errorOne, 10.0); // the outline is some 100 pixels long
+  EXPECT_LT(errorEdges, errorOne / 4.0);
+  EXPECT_GT(changed, 0u);
+  EXPECT_LT(changed, truth.pixels.size() / 5) << "only pixels at the outline change";
+}
+
 TEST(Renderer, ImagesDoNotDependOnTheThreadCount) {
   const Camera camera = cornellBoxCamera(40, 40);
   Image one, two;
