@@ -2,6 +2,7 @@
 
 #include "atomic_file.h"
 #include "error.h"
+#include "vdb_walk.h"
 
 #include <openvdb/openvdb.h>
 
@@ -10,6 +11,7 @@
 #include <tbb/parallel_for.h>
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -418,6 +420,22 @@ public:
   PinnedFile& operator=(const PinnedFile&) = delete;
 
   const fs::path& path() const { return path_; }
+  // The walk of vdb_walk.h over the pinned bytes, mapped rather than read:
+  // it reads little of a large file.
+  void walkStructure() const {
+    struct stat status {};
+    if (fstat(fd_, &status) != 0) refuse(path_, std::string("cannot read (") + std::strerror(errno) + ")");
+    const std::size_t size = std::size_t(status.st_size);
+    if (size == 0) return walkVdbStructure({}, path_.string());
+    void* mapped = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd_, 0);
+    if (mapped == MAP_FAILED) refuse(path_, std::string("cannot map (") + std::strerror(errno) + ")");
+    const struct Unmap {
+      void* at;
+      std::size_t size;
+      ~Unmap() { munmap(at, size); }
+    } unmap{mapped, size};
+    walkVdbStructure(std::string_view(static_cast<const char*>(mapped), size), path_.string());
+  }
   std::ifstream stream() const { return std::ifstream(pinned_, std::ios::binary); }
   std::unique_ptr<openvdb::io::File> openVdb() const {
     auto file = std::make_unique<openvdb::io::File>(pinned_);
@@ -525,6 +543,9 @@ OpenedField openField(const fs::path& path) {
   initialiseOpenVdb();
   OpenedField opened{std::make_unique<PinnedFile>(path), nullptr, {}};
   checkIntact(*opened.pinned);
+  // OpenVDB trusts every size it reads: a file made on purpose, with a valid
+  // checksum, is stopped here before it does.
+  opened.pinned->walkStructure();
   opened.file = opened.pinned->openVdb();
   FieldFileInfo& info = opened.info;
   const openvdb::MetaMap::Ptr fileMeta = opened.file->getMetadata();

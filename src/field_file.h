@@ -32,7 +32,9 @@
 // ledger (JSON text), and file_checksum: 64 bits over every byte of the file,
 // its own 16 hex digits taken as '0's. The checksum is verified before
 // OpenVDB decodes anything, since neither its codecs nor its reader detect
-// damage (OpenVDB 10 can even overrun a buffer on a damaged size).
+// damage (OpenVDB 10 can even overrun a buffer on a damaged size); then
+// vdb_walk.h bounds every size in the raw bytes, which a checksum cannot do
+// for a file made on purpose.
 //
 // Only field_file.cpp includes OpenVDB headers, which compile slowly.
 #include "light_field.h"

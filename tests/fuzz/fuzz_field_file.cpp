@@ -14,8 +14,6 @@
 
 #include <tbb/global_control.h>
 
-#include <cstdlib>
-
 namespace {
 
 using namespace vlf;
@@ -51,11 +49,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   };
   load(input);
-  // Resealed inputs reach OpenVDB's own decoding, which trusts the sizes in a
-  // file made on purpose (tests/fuzz/README.md, "Known findings"): a deep run
-  // asks for it, the test suite fuzzes what damage can do.
-  static const bool reseal = std::getenv("VLF_FUZZ_RESEAL") != nullptr;
-  if (!reseal) return 0;
+  // Resealed, an input passes the checksum and reaches the structure walk
+  // (vdb_walk.h) and OpenVDB's decoding, as a file made on purpose would.
   if (const std::optional<std::string> sealed = fuzz::resealed(input); sealed && *sealed != input) load(*sealed);
   return 0;
 }
