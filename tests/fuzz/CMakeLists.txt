@@ -12,9 +12,36 @@ option(VLF_FUZZ "Build the libFuzzer targets (clang; ./vlf fuzz sets up build-fu
 set(vlf_fuzz_targets obj_loader field_file)
 set(vlf_fuzz_seconds 15 CACHE STRING "How long each ctest fuzz.NAME entry fuzzes")
 
+# vtp_scene, the .vtp scene path, wherever VTK is found, even in build-fuzz/
+# (VLF_WITH_VTK=OFF: no VTK modules): its three vlf sources are compiled into
+# the target itself, so they are instrumented there, and Debian's VTK is
+# linked as it is. Outside their modules they export nothing, so stand-ins
+# replace the modules' generated export headers.
+find_package(VTK 9.1 QUIET COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOXML IOImage RenderingCore)
+if(VTK_FOUND)
+  list(APPEND vlf_fuzz_targets vtp_scene)
+  set(vlf_vtp_exports ${CMAKE_CURRENT_BINARY_DIR}/vtp_scene_exports)
+  file(WRITE ${vlf_vtp_exports}/vlfIOLightFieldModule.h "#pragma once\n#define VLFIOLIGHTFIELD_EXPORT\n")
+  file(WRITE ${vlf_vtp_exports}/vlfFiltersLightFieldModule.h "#pragma once\n#define VLFFILTERSLIGHTFIELD_EXPORT\n")
+  add_library(vlf_vtp_scene OBJECT
+    ${PROJECT_SOURCE_DIR}/pipelines/scene_vtk.cpp
+    ${PROJECT_SOURCE_DIR}/vtkmodules/IOLightField/vtkVLFSceneFile.cxx
+    ${PROJECT_SOURCE_DIR}/vtkmodules/FiltersLightField/vtkVLFSceneConversion.cxx)
+  target_include_directories(vlf_vtp_scene PUBLIC ${vlf_vtp_exports} ${PROJECT_SOURCE_DIR}/pipelines
+    ${PROJECT_SOURCE_DIR}/vtkmodules/IOLightField ${PROJECT_SOURCE_DIR}/vtkmodules/FiltersLightField)
+  target_link_libraries(vlf_vtp_scene PUBLIC vlfcore VTK::CommonCore VTK::CommonDataModel
+    VTK::CommonExecutionModel VTK::IOXML VTK::IOImage VTK::RenderingCore)
+  # The seeds in corpus/vtp_scene/ (README.md), built only when asked for.
+  add_executable(make_vtp_seeds EXCLUDE_FROM_ALL make_vtp_seeds.cpp)
+  target_link_libraries(make_vtp_seeds PRIVATE vlf_vtp_scene)
+endif()
+
 foreach(name ${vlf_fuzz_targets})
   add_executable(replay_${name} replay.cpp fuzz_${name}.cpp)
   target_link_libraries(replay_${name} PRIVATE vlfcore TBB::tbb)
+  if(name STREQUAL vtp_scene)
+    target_link_libraries(replay_${name} PRIVATE vlf_vtp_scene)
+  endif()
   add_test(NAME fuzz_replay.${name}
     COMMAND replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
   set_tests_properties(fuzz_replay.${name} PROPERTIES LABELS unit TIMEOUT 300)
@@ -34,6 +61,9 @@ if(VLF_FUZZ)
   foreach(name ${vlf_fuzz_targets})
     add_executable(fuzz_${name} fuzz_${name}.cpp)
     target_link_libraries(fuzz_${name} PRIVATE vlfcore TBB::tbb)
+    if(name STREQUAL vtp_scene)
+      target_link_libraries(fuzz_${name} PRIVATE vlf_vtp_scene)
+    endif()
     target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()

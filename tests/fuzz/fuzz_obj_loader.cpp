@@ -9,43 +9,18 @@
 // Each input is loaded as a static scene (an emitter and a material on every
 // face required) and as a dynamic object (neither required). InputError is
 // the expected outcome for bad input; a scene that loads must satisfy what
-// obj_loader.h and scene.h promise, checked below.
+// obj_loader.h and scene.h promise (scene_fuzz.h).
 #include "fuzz_support.h"
+#include "scene_fuzz.h"
 
 #include "error.h"
 #include "obj_loader.h"
-
-#include <cmath>
 
 namespace {
 
 using namespace vlf;
 
 constexpr std::string_view kMtlSeparator = "#@mtl\n";
-
-bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-void checkScene(const Scene& scene, bool requireEmitter) {
-  if (scene.triangles.empty()) fuzz::broken("a scene without triangles loaded");
-  if (scene.triangleMaterial.size() != scene.triangles.size()) fuzz::broken("not one material per triangle");
-  for (const glm::dvec3& p : scene.positions)
-    if (!finite(p)) fuzz::broken("a non-finite vertex position loaded");
-  for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
-    for (int corner = 0; corner < 3; ++corner)
-      if (scene.triangles[t][corner] >= scene.positions.size()) fuzz::broken("a triangle refers to a missing vertex");
-    if (scene.triangleMaterial[t] >= scene.materials.size()) fuzz::broken("a triangle refers to a missing material");
-    if (!(scene.area(t) > 0.0) || !finite(scene.normal(t))) fuzz::broken("a degenerate triangle was not dropped");
-  }
-  for (const Material& m : scene.materials) {
-    for (int c = 0; c < 3; ++c) {
-      if (!(m.reflectance[c] >= 0.0 && m.reflectance[c] < 1.0)) fuzz::broken("a reflectance outside [0, 1) loaded");
-      if (!(m.emission[c] >= 0.0) || !std::isfinite(m.emission[c])) fuzz::broken("a negative or non-finite emission loaded");
-    }
-  }
-  if (requireEmitter && !scene.hasEmitter()) fuzz::broken("a static scene without an emitter loaded");
-  (void)scene.hash();
-  (void)scene.bounds();
-}
 
 } // namespace
 
@@ -65,7 +40,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
       LoadReport report;
       const Scene scene = loadObj(obj, requireEmitter, &report);
-      checkScene(scene, requireEmitter);
+      fuzz::checkScene(scene, requireEmitter);
     } catch (const InputError&) {
       // the expected outcome for bad input
     }
