@@ -30,6 +30,7 @@ constexpr std::uint32_t kOldestFileVersion = 222, kNewestFileVersion = 224;
 constexpr std::size_t kUuidLength = 36; // ASCII 8-4-4-4-12 hex digits
 constexpr std::uint32_t kCompressZip = 0x1, kCompressActiveMask = 0x2, kCompressBlosc = 0x4;
 constexpr std::size_t kBloscHeaderBytes = 16; // also Blosc's most overhead on incompressible data
+constexpr std::uint64_t kStreamBloscPadding = 128;
 // readCompressedValues' per-block flag: which inactive values and whether a
 // selection mask follow; from 6 on, every value is stored.
 enum class BlockLayout : std::uint8_t {
@@ -185,10 +186,12 @@ private:
     const auto part = [&](std::uint64_t itemBytes, const std::string& name, bool mayBeAbsent) {
       const auto bytes = read<std::uint32_t>("the size of " + name);
       if (mayBeAbsent && bytes == std::numeric_limits<std::uint32_t>::max()) return;
+      // Compressed through points/StreamCompression, which pads what is
+      // shorter than 128 bytes to 128 first.
       if (bytes == 0)
         skip(leaves * itemBytes, name);
       else
-        bloscBlock(bytes, leaves * itemBytes, name);
+        bloscBlock(bytes, std::max<std::uint64_t>(leaves * itemBytes, kStreamBloscPadding), name);
     };
     part(1, "the leaf masks of " + what, false);
     part(8, "the compressed sizes of " + what, true);

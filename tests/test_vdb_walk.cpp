@@ -46,7 +46,10 @@ struct TinyVdb {
     put(std::int64_t(0));                               // no active values: an empty raw block
   }
 
-  TinyVdb() {
+  // withDelayedLoad: the grid's delayed-load entry as OpenVDB writes it for
+  // one leaf: the leaf mask in a Blosc block padded to 128 bytes (only its
+  // header is real: the walk decodes nothing), no compressed sizes.
+  explicit TinyVdb(bool withDelayedLoad = false) {
     put(std::uint64_t(0x56444220));
     mark("version");
     put(std::uint32_t(224));
@@ -75,7 +78,23 @@ struct TinyVdb {
     const std::size_t gridAt = bytes.size();
     put(std::uint32_t(0x4 | 0x2)); // Blosc, active values only
     mark("grid metadata");
-    put(std::uint32_t(0));
+    put(std::uint32_t(withDelayedLoad ? 1 : 0));
+    if (withDelayedLoad) {
+      constexpr std::uint32_t kBlosc = 24;
+      text("file_delayed_load");
+      text("__delayedload");
+      put(std::uint32_t(4 + 4 + kBlosc + 4));
+      mark("delayed-load leaves");
+      put(std::uint32_t(1));
+      put(kBlosc);
+      bytes += std::string(4, '\x02');
+      mark("delayed-load decoded bytes");
+      put(std::uint32_t(128));
+      put(std::uint32_t(128));
+      put(kBlosc);
+      bytes += std::string(kBlosc - 16, '\0');
+      put(std::uint32_t(0xffffffff));
+    }
     text("UniformScaleMap");
     for (int d = 0; d < 15; ++d) put(1.0);
     put(std::int32_t(1));  // buffer count
@@ -145,6 +164,20 @@ TEST(VdbWalk, RealFieldFilesPass) {
 }
 
 TEST(VdbWalk, TheHandWrittenFilePasses) { EXPECT_EQ(walkError(TinyVdb().bytes), ""); }
+
+TEST(VdbWalk, DelayedLoadMetadataMustCountTheLeaves) {
+  EXPECT_EQ(walkError(TinyVdb(true).bytes), "");
+  TinyVdb leaves(true);
+  leaves.patch("delayed-load leaves", std::uint32_t(2));
+  EXPECT_REFUSED(leaves.bytes, "the delayed-load metadata of grid pair_00000 counts 2 leaves, its tree has 1");
+  // Blosc's header sizes OpenVDB's buffer, so it cannot say more than the count.
+  TinyVdb many(true);
+  many.patch("delayed-load leaves", std::uint32_t(1u << 31));
+  EXPECT_REFUSED(many.bytes, "its Blosc header says 24 bytes decoding to 128, not 24 to 2147483648");
+  TinyVdb decoded(true);
+  decoded.patch("delayed-load decoded bytes", std::uint32_t(1u << 30));
+  EXPECT_REFUSED(decoded.bytes, "its Blosc header says 24 bytes decoding to 1073741824, not 24 to 128");
+}
 
 // Every cut of a real field is refused, at the item that runs out.
 TEST(VdbWalk, RefusesEveryTruncation) {
