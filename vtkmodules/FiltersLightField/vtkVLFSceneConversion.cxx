@@ -90,7 +90,25 @@ vtkDataArray* colourArray(vtkPolyData* polyData, const char* name, const char* m
   return array;
 }
 
-// The materials polyDataFromScene stored, when present and consistent.
+// What makes a material's colours impossible ("" when they are not): a
+// reflectance outside [0, 1), an emission negative or not finite.
+std::string colourProblem(const Material& m)
+{
+  if (!isFinite(m.reflectance) || glm::any(glm::lessThan(m.reflectance, glm::dvec3(0.0))) ||
+    glm::any(glm::greaterThanEqual(m.reflectance, glm::dvec3(1.0))))
+  {
+    return "reflectance " + formatTriple(m.reflectance) +
+      " is outside [0, 1) (a surface cannot reflect all the light it receives)";
+  }
+  if (!isFinite(m.emission) || glm::any(glm::lessThan(m.emission, glm::dvec3(0.0))))
+  {
+    return "emission " + formatTriple(m.emission) + " is negative or not finite";
+  }
+  return "";
+}
+
+// The materials polyDataFromScene stored, when present and consistent. Every
+// one is kept in the scene, used by a cell or not, so all must be possible.
 std::optional<std::vector<Material>> storedMaterials(vtkPolyData* polyData)
 {
   vtkFieldData* fieldData = polyData->GetFieldData();
@@ -110,6 +128,10 @@ std::optional<std::vector<Material>> storedMaterials(vtkPolyData* polyData)
     materials[m].name = names ? names->GetValue(i) : "material " + std::to_string(m);
     materials[m].reflectance = tuple3(reflectance, i);
     materials[m].emission = tuple3(emission, i);
+    if (!colourProblem(materials[m]).empty())
+    {
+      return std::nullopt;
+    }
   }
   return materials;
 }
@@ -219,16 +241,10 @@ Scene sceneFromPolyData(vtkPolyData* polyData, const std::string& source, bool r
     Material& m = cellMaterial[static_cast<std::size_t>(cell)];
     m.reflectance = tuple3(reflectance, cell);
     m.emission = emission ? tuple3(emission, cell) : glm::dvec3(0.0);
-    const std::string where = source + ": cell " + std::to_string(cell) + ": ";
-    if (!isFinite(m.reflectance) || glm::any(glm::lessThan(m.reflectance, glm::dvec3(0.0))) ||
-      glm::any(glm::greaterThanEqual(m.reflectance, glm::dvec3(1.0))))
+    const std::string problem = colourProblem(m);
+    if (!problem.empty())
     {
-      throw InputError(where + "reflectance " + formatTriple(m.reflectance) +
-        " is outside [0, 1) (a surface cannot reflect all the light it receives)");
-    }
-    if (!isFinite(m.emission) || glm::any(glm::lessThan(m.emission, glm::dvec3(0.0))))
-    {
-      throw InputError(where + "emission " + formatTriple(m.emission) + " is negative or not finite");
+      throw InputError(source + ": cell " + std::to_string(cell) + ": " + problem);
     }
   }
 
