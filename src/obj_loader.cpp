@@ -98,12 +98,28 @@ std::string_view withoutPlus(std::string_view token) {
   return token;
 }
 
+// The exponent written in a number ("1e-5": -5), 0 when there is none or it
+// is not all digits (from_chars then decides).
+long writtenExponent(std::string_view token) {
+  const std::size_t e = token.find_first_of("eE");
+  if (e == std::string_view::npos) return 0;
+  std::string_view digits = withoutPlus(token.substr(e + 1));
+  long exponent = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), exponent);
+  return error == std::errc() && end == digits.data() + digits.size() ? exponent : 0;
+}
+
 // Nothing on success, else the problem with the token.
 std::optional<std::string> parseNumber(std::string_view token, double& value) {
   const std::string_view digits = withoutPlus(token);
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
   if (error == std::errc::result_out_of_range) return quote(token) + " is out of range (overflows)";
   if (error != std::errc() || end != digits.data() + digits.size()) return quote(token) + " is not a number";
+  // tinyobjloader scales the digits by 10^exponent in two factors, so "0e400",
+  // which is 0, becomes 0 * infinity: NaN.
+  constexpr long kLargestExponent = std::numeric_limits<double>::max_exponent10;
+  if (std::abs(writtenExponent(token)) > kLargestExponent)
+    return quote(token) + " has an exponent beyond " + std::to_string(kLargestExponent) + " in magnitude";
   if (!std::isfinite(value)) return quote(token) + " is not a finite number";
   if (std::abs(value) > maxMagnitude) return quote(token) + " exceeds 1e30 in magnitude (overflowing)";
   return std::nullopt;
@@ -480,8 +496,15 @@ public:
     // Through tinyobjloader's real_t: single precision in the build vlfcore
     // links, about 1e-7 relative, far below what a render can show.
     scene.positions.reserve(structure_.vertexCount);
-    for (std::size_t i = 0; i < structure_.vertexCount; ++i)
+    for (std::size_t i = 0; i < structure_.vertexCount; ++i) {
       scene.positions.emplace_back(attrib.vertices[3 * i], attrib.vertices[3 * i + 1], attrib.vertices[3 * i + 2]);
+      // Every number passed the validation pass; tinyobjloader's own parsing
+      // must not make one infinite or NaN behind its back.
+      const glm::dvec3& p = scene.positions.back();
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        throw InputError(file_ + ": vertex " + std::to_string(i + 1) +
+                         ": tinyobjloader reads a coordinate as infinite or NaN (a number too long or too large)");
+    }
     addMaterials(scene, materials);
     std::size_t face = 0;
     for (const tinyobj::shape_t& shape : shapes) {

@@ -205,6 +205,12 @@ TEST_F(ObjLoader, CoordinateBeyondDouble) {
   EXPECT_EQ(loadError(path), path.string() + ":5: vertex coordinate '1e400' is out of range (overflows)");
 }
 
+// 0, but tinyobjloader would read 0 * 10^400 as NaN.
+TEST_F(ObjLoader, ZeroWithAnExponentBeyondDouble) {
+  const fs::path path = writeObj("mtllib lamp.mtl\nusemtl lamp\nv 0 0 0\nv 1 0 0\nv 0 1 0.E400\nf 1 2 3\n");
+  EXPECT_EQ(loadError(path), path.string() + ":5: vertex coordinate '0.E400' has an exponent beyond 308 in magnitude");
+}
+
 TEST_F(ObjLoader, VertexWithTwoCoordinates) {
   const fs::path path = writeObj("mtllib lamp.mtl\nusemtl lamp\nv 0 0 0\nv 1 0\nv 0 1 0\nf 1 2 3\n");
   EXPECT_EQ(loadError(path), path.string() + ":4: vertex needs 3 coordinates (x y z), found 2");
