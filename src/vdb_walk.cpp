@@ -146,29 +146,24 @@ private:
       const std::string what = "metadata " + name + " of " + owner;
       const std::string type(string("the type name of " + what, kLongestName));
       const auto size = read<std::uint32_t>("the size of " + what);
-      const auto fixed = [&](std::uint32_t bytes) {
-        if (size != bytes)
-          fail(what + " (" + type + ") has size " + std::to_string(size) + ", not " + std::to_string(bytes));
-        skip(bytes, what);
-      };
-      if (type == "bool") {
-        fixed(1);
-        --at_;
-        boolean(what);
-      } else if (type == "int32") {
-        fixed(4);
-      } else if (type == "int64" || type == "double") {
-        fixed(8);
-      } else if (type == "vec3i") {
-        fixed(12);
-      } else if (type == "vec3d") {
-        fixed(24);
-      } else if (type == "string") {
+      if (type == "string") {
         skip(size, what);
       } else if (type == "__delayedload" && delayedLoadCount) {
         *delayedLoadCount = delayedLoad(what, size);
       } else {
-        fail(what + " has type " + type + ", which vlf does not write");
+        const std::uint32_t bytes = type == "bool"                       ? 1
+                                    : type == "int32"                    ? 4
+                                    : type == "int64" || type == "double" ? 8
+                                    : type == "vec3i"                    ? 12
+                                    : type == "vec3d"                    ? 24
+                                                                         : 0;
+        if (bytes == 0) fail(what + " has type " + type + ", which vlf does not write");
+        if (size != bytes)
+          fail(what + " (" + type + ") has size " + std::to_string(size) + ", not " + std::to_string(bytes));
+        if (type == "bool")
+          boolean(what);
+        else
+          skip(bytes, what);
       }
     }
   }
