@@ -31,9 +31,15 @@ if(VTK_FOUND)
     ${PROJECT_SOURCE_DIR}/vtkmodules/IOLightField ${PROJECT_SOURCE_DIR}/vtkmodules/FiltersLightField)
   target_link_libraries(vlf_vtp_scene PUBLIC vlfcore VTK::CommonCore VTK::CommonDataModel
     VTK::CommonExecutionModel VTK::IOXML VTK::IOImage VTK::RenderingCore)
-  # The seeds in corpus/vtp_scene/ (README.md), built only when asked for.
+  # The seeds in corpus/vtp_scene/ (README.md), written only when asked for,
+  # and checked to be the scenes they were written from.
   add_executable(make_vtp_seeds EXCLUDE_FROM_ALL make_vtp_seeds.cpp)
   target_link_libraries(make_vtp_seeds PRIVATE vlf_vtp_scene)
+  add_executable(test_vtp_seeds test_vtp_seeds.cpp)
+  target_link_libraries(test_vtp_seeds PRIVATE vlf_vtp_scene GTest::gtest_main)
+  target_compile_definitions(test_vtp_seeds PRIVATE
+    VLF_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}" VLF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  gtest_discover_tests(test_vtp_seeds PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endif()
 
 foreach(name ${vlf_fuzz_targets})
