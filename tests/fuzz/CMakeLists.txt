@@ -76,12 +76,8 @@ if(VLF_FUZZ)
 else()
   # Bounded fuzzing in the suite: ./vlf fuzz builds build-fuzz/ once (a few
   # minutes the first time), then each entry fuzzes for vlf_fuzz_seconds. One
-  # at a time: they share build-fuzz/ and the machine's cores. Not vtp_scene:
-  # Debian's VTK 9.1 XML reader crashes on crafted files within seconds
-  # (README.md, "Known findings"), which vlf cannot fix.
-  set(vlf_suite_fuzz_targets ${vlf_fuzz_targets})
-  list(REMOVE_ITEM vlf_suite_fuzz_targets vtp_scene)
-  foreach(name ${vlf_suite_fuzz_targets})
+  # at a time: they share build-fuzz/ and the machine's cores.
+  foreach(name ${vlf_fuzz_targets})
     add_test(NAME fuzz.${name} COMMAND ${PROJECT_SOURCE_DIR}/vlf fuzz ${name} ${vlf_fuzz_seconds})
     set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 1200 RESOURCE_LOCK vlf_build_fuzz)
   endforeach()

@@ -72,11 +72,20 @@ mkdir -p "$scratch" "$findings"
 options=()
 [ -f "$root/tests/fuzz/$target.dict" ] && options+=("-dict=$root/tests/fuzz/$target.dict")
 [ "${VLF_FUZZ_KEEP_GOING:-0}" = 1 ] && options+=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1)
+# vtp_scene: VTK's reader runs in a child process (vtkVLFSceneFile.cxx), whose
+# crashes are the expected outcome. libFuzzer's malloc hook would report the
+# child's huge allocations as the fuzzer's own; ASan refuses them instead
+# (a null the child crashes on), so the hook is set above ASan's limit.
+sanitizer_options=""
+if [ "$target" = vtp_scene ]; then
+  options+=(-malloc_limit_mb=4096)
+  sanitizer_options="allocator_may_return_null=1:max_allocation_size_mb=2048:"
+fi
 stamp="$dir/.fuzz-$target.started"
 touch "$stamp"
 say "fuzz: $target for $seconds s (log: ${log#"$root"/})"
 set +e
-ASAN_OPTIONS="detect_leaks=1:${ASAN_OPTIONS:-}" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}" \
+ASAN_OPTIONS="${sanitizer_options}detect_leaks=1:${ASAN_OPTIONS:-}" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}" \
   LSAN_OPTIONS="suppressions=$root/tests/fuzz/lsan.supp:print_suppressions=0:${LSAN_OPTIONS:-}" \
   nice -n "$niceness" "$dir/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
   -print_final_stats=1 -artifact_prefix="$findings/$target-" "${options[@]}" \
