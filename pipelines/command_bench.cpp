@@ -271,7 +271,8 @@ void addBenchCommand(CLI::App& app) {
   struct Options {
     std::string scene = VLF_DEFAULT_SCENE, output = "out/bench", markdown = "docs/BENCHMARKS.md";
     bool quick = false, noMarkdown = false;
-    int size = 256, referenceSpp = 0, spp = 4, lightSamples = 16, threads = 0;
+    int size = 256, referenceSpp = 0, spp = 4, edgeSpp = RenderOptions().edgeSamplesPerPixel, lightSamples = 16,
+        threads = 0;
   };
   auto o = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -286,6 +287,8 @@ void addBenchCommand(CLI::App& app) {
   command->add_option("--reference-spp", o->referenceSpp,
                       "Paths per pixel of the ground truth (default 4096, 1024 with --quick)");
   command->add_option("--spp", o->spp, "Primary samples per pixel of the field's renders")->capture_default_str();
+  command->add_option("--edge-spp", o->edgeSpp, "Primary samples per pixel on geometric edges (<= --spp: none extra)")
+      ->capture_default_str();
   command->add_option("--light-samples", o->lightSamples, "Shadow rays per primary sample of the field's renders")
       ->capture_default_str();
   command->add_option("--threads", o->threads, "Worker threads (0: all cores)");
@@ -296,6 +299,7 @@ void addBenchCommand(CLI::App& app) {
     if (referenceSpp < 16) throw InputError("--reference-spp " + std::to_string(referenceSpp) + ": must be at least 16");
     RenderOptions renderOptions;
     renderOptions.samplesPerPixel = o->spp;
+    renderOptions.edgeSamplesPerPixel = o->edgeSpp;
     renderOptions.lightSamples = o->lightSamples;
     renderOptions.quiet = true;
     renderOptions.validate();
