@@ -1,6 +1,6 @@
 #include "bench_plot.h"
 
-#include "error.h"
+#include "util/error.h"
 #include "scene_vtk.h"
 
 #include <vtkAxis.h>

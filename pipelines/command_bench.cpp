@@ -4,17 +4,17 @@
 // render, further-view and move times, memory, file size and error. Writes
 // bench.json, bench.csv, a log-log plot per configuration and a Markdown
 // summary, which also replaces its section of docs/BENCHMARKS.md.
-#include "atomic_file.h"
+#include "io/atomic_file.h"
 #include "bench_plot.h"
 #include "commands.h"
-#include "error.h"
-#include "field_file.h"
-#include "image_metrics.h"
+#include "util/error.h"
+#include "io/field_file.h"
+#include "render/image_metrics.h"
 #include "object_options.h"
-#include "path_tracer.h"
+#include "render/path_tracer.h"
 #include "render_view.h"
 #include "scene_vtk.h"
-#include "text_file.h"
+#include "io/text_file.h"
 
 #include <nlohmann/json.hpp>
 

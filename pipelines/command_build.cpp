@@ -1,10 +1,10 @@
 // vlf build SCENE -o FIELD.vdb: construct the light field of a static scene.
-#include "atomic_file.h"
+#include "io/atomic_file.h"
 #include "commands.h"
 #include "scene_vtk.h"
-#include "field_file.h"
+#include "io/field_file.h"
 #include "summary.h"
-#include "text_file.h"
+#include "io/text_file.h"
 
 #include <iostream>
 #include <memory>

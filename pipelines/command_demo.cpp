@@ -1,11 +1,11 @@
 // vlf demo: the main job on the default scene, the Cornell box: build the
 // field, render the canonical view, write out/demo.exr and out/demo.png, and
 // print a one-screen summary.
-#include "atomic_file.h"
-#include "camera.h"
+#include "io/atomic_file.h"
+#include "render/camera.h"
 #include "commands.h"
 #include "scene_vtk.h"
-#include "image.h"
+#include "io/image.h"
 #include "render_view.h"
 #include "summary.h"
 

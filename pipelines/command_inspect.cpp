@@ -1,8 +1,8 @@
 // vlf inspect FIELD.vdb --scene SCENE: one diagnostic of a stored field, as
 // a picture for people (PNG) or as data for ParaView (.vti, .vtp, .csv).
-#include "atomic_file.h"
+#include "io/atomic_file.h"
 #include "commands.h"
-#include "error.h"
+#include "util/error.h"
 #include "scene_vtk.h"
 #include "vtkLightFieldDataObject.h"
 #include "vtkLightFieldEnergy.h"

@@ -2,7 +2,7 @@
 // importable (`import vlfvtk`), by replacing this process with the Python
 // that has Debian's VTK.
 #include "commands.h"
-#include "error.h"
+#include "util/error.h"
 
 #include <cerrno>
 #include <cstdlib>

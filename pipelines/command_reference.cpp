@@ -1,15 +1,15 @@
 // vlf reference SCENE --eye --at --up --fov --size WxH -o OUT.exr: the
 // unbiased path-traced image of the scene (with the dynamic object, if one is
 // given) and, beside it, the variance of each pixel's estimate.
-#include "atomic_file.h"
+#include "io/atomic_file.h"
 #include "commands.h"
-#include "error.h"
-#include "image.h"
-#include "image_metrics.h"
+#include "util/error.h"
+#include "io/image.h"
+#include "render/image_metrics.h"
 #include "object_options.h"
-#include "path_tracer.h"
+#include "render/path_tracer.h"
 #include "scene_vtk.h"
-#include "text_file.h"
+#include "io/text_file.h"
 
 #include <nlohmann/json.hpp>
 

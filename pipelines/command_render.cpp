@@ -1,15 +1,15 @@
 // vlf render SCENE [--field FIELD.vdb] --eye --at --up --fov --size WxH -o OUT.exr:
 // render a view of a static scene from its light field (loaded, or built here).
-#include "atomic_file.h"
-#include "camera.h"
+#include "io/atomic_file.h"
+#include "render/camera.h"
 #include "commands.h"
 #include "scene_vtk.h"
-#include "error.h"
-#include "field_file.h"
-#include "image.h"
+#include "util/error.h"
+#include "io/field_file.h"
+#include "io/image.h"
 #include "render_view.h"
-#include "renderer.h"
-#include "text_file.h"
+#include "render/renderer.h"
+#include "io/text_file.h"
 #include "summary.h"
 
 #include <iostream>

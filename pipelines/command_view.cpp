@@ -3,15 +3,15 @@
 // --object, the dynamic object in its own radiance and the scene with its
 // shadow and bounce (vtkLightFieldDynamicObject), moved with a box widget, or
 // along --animate keyframes off screen to numbered PNGs and an energy table.
-#include "camera.h"
-#include "atomic_file.h"
+#include "render/camera.h"
+#include "io/atomic_file.h"
 #include "commands.h"
-#include "error.h"
+#include "util/error.h"
 #include "scene_vtk.h"
 #include "object_options.h"
-#include "obj_loader.h"
-#include "shapes.h"
-#include "text_file.h"
+#include "geometry/obj_loader.h"
+#include "geometry/shapes.h"
+#include "io/text_file.h"
 #include "vtkLightFieldBuilder.h"
 #include "vtkLightFieldDynamicObject.h"
 #include "vtkLightFieldObjectView.h"

@@ -1,9 +1,9 @@
 #pragma once
 // The vlf command line: each subcommand lives in its own command_*.cpp and is
 // registered in vlf_main.cpp. Helpers here are the options several share.
-#include "camera.h"
-#include "light_field.h"
-#include "scene.h"
+#include "render/camera.h"
+#include "field/light_field.h"
+#include "geometry/scene.h"
 
 #include <CLI/CLI.hpp>
 #include <glm/glm.hpp>

@@ -1,8 +1,8 @@
 #include "object_options.h"
 
 #include "commands.h"
-#include "obj_loader.h"
-#include "shapes.h"
+#include "geometry/obj_loader.h"
+#include "geometry/shapes.h"
 
 #include <iostream>
 
@@ -22,10 +22,10 @@ void ObjectOptions::add(CLI::App& command, bool withModes) {
                                  "Spacing of the object's shading samples, as a fraction of its bounding radius")
                   ->capture_default_str());
   if (!withModes) return;
-  needsObject(command.add_option("--object-shading", shading, "Light the object receives: simple, advanced or full")
+  needsObject(command.add_option("--object-shading", shading, "Light the object receives: simple, advanced, full or field")
                   ->capture_default_str());
   needsObject(command.add_option("--object-shadows", shadows,
-                                 "What the object does to the scene: none, hard, soft or full")
+                                 "What the object does to the scene: none, hard, soft, full or field")
                   ->capture_default_str());
 }
 

@@ -2,9 +2,9 @@
 // The dynamic object's options, for the commands that place one in a field:
 // --object FILE|cube|sphere and how it is placed, coloured, shaded and
 // shadowed (src/dynamic_object.h, object_shading.h, object_shadows.h).
-#include "dynamic_object.h"
-#include "object_shading.h"
-#include "object_shadows.h"
+#include "object/dynamic_object.h"
+#include "object/shading.h"
+#include "object/shadows.h"
 
 #include <CLI/CLI.hpp>
 
@@ -18,7 +18,7 @@ struct ObjectOptions {
   double scale = 1.0;
   std::optional<std::string> rotate, translate, colour; // "x,y,z"
   double sampleSpacing = 0.25;
-  std::string shading = "full", shadows = "soft"; // the defaults: see ObjectShadowSettings
+  std::string shading = "field", shadows = "field"; // the defaults: see ObjectShadowSettings
 
   // The placement and look options need --object. withModes: also
   // --object-shading and --object-shadows, the field's approximations (the

@@ -1,6 +1,6 @@
 #include "commands.h"
 
-#include "error.h"
+#include "util/error.h"
 
 #include <tbb/global_control.h>
 

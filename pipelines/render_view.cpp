@@ -1,9 +1,10 @@
 #include "render_view.h"
 
-#include "embree_scene.h"
-#include "field_shading.h"
-#include "object_energy.h"
-#include "object_shader.h"
+#include "geometry/embree_scene.h"
+#include "render/field_shading.h"
+#include "object/energy.h"
+#include "object/placement.h"
+#include "object/shader.h"
 
 #include <chrono>
 
@@ -28,10 +29,14 @@ RenderedView renderView(const Scene& scene, const LightField& field, const Camer
   // What one move of the object costs: its light, then its shadow and bounce.
   auto start = Clock::now();
   const ObjectShading objectShading(scene, field, embree);
-  const ObjectLighting lighting =
-      shadeWithSceneResponse(objectShading, *object, objectOptions.shadingSettings(), objectOptions.shadowSettings());
+  const FieldCoupling coupling(objectShading);
+  const double staticSeconds = since(start); // once per field, not per move
+  start = Clock::now();
+  const ObjectPlacement placement =
+      placeObjectInField(coupling, *object, objectOptions.shadingSettings(), objectOptions.shadowSettings());
+  const ObjectLighting& lighting = placement.lighting;
+  const ElementChanges& changes = placement.changes;
   const ObjectInfluence influence(objectShading, *object, lighting, objectOptions.shadowSettings());
-  const ElementChanges changes = influence.elementChanges();
   view.objectSeconds = since(start);
 
   start = Clock::now();
@@ -45,7 +50,9 @@ RenderedView renderView(const Scene& scene, const LightField& field, const Camer
                        {"shading", objectOptions.shading},
                        {"shadows", objectOptions.shadows},
                        {"seconds_per_move", view.objectSeconds},
+                       {"seconds_static_setup", staticSeconds},
                        {"energy", objectEnergy(*object, lighting, scene, field.elements, changes).toJson()}};
+  if (placement.update) view.objectReport["field"] = fieldUpdateJson(*placement.update);
   return view;
 }
 

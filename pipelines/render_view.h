@@ -1,11 +1,11 @@
 #pragma once
 // One view of a static scene from its field, with the dynamic object placed in
 // it when one is given: what `vlf render` and `vlf demo` share.
-#include "camera.h"
-#include "image.h"
-#include "light_field.h"
+#include "render/camera.h"
+#include "io/image.h"
+#include "field/light_field.h"
 #include "object_options.h"
-#include "renderer.h"
+#include "render/renderer.h"
 
 #include <nlohmann/json.hpp>
 

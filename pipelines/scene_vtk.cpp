@@ -1,8 +1,8 @@
 #include "scene_vtk.h"
 
-#include "atomic_file.h"
-#include "error.h"
-#include "obj_loader.h"
+#include "io/atomic_file.h"
+#include "util/error.h"
+#include "geometry/obj_loader.h"
 #include "vtkVLFSceneFile.h"
 
 #include <vtkAlgorithm.h>

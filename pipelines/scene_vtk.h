@@ -2,7 +2,7 @@
 // VTK for the commands: scene files through VTK, and what `vlf view` and
 // `vlf inspect` share: VTK's messages turned into vlf's, and atomic writes
 // through VTK writers.
-#include "scene.h"
+#include "geometry/scene.h"
 
 #include <filesystem>
 #include <functional>

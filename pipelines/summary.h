@@ -1,6 +1,6 @@
 #pragma once
 // One-screen summaries of long jobs, for people.
-#include "light_field.h"
+#include "field/light_field.h"
 
 #include <ostream>
 

@@ -1,8 +1,8 @@
 // The vlf command: subcommands over the core library. Bad input exits with
 // status 2 and a message that names the input and the problem.
-#include "atomic_file.h"
+#include "io/atomic_file.h"
 #include "commands.h"
-#include "error.h"
+#include "util/error.h"
 
 #include <iostream>
 

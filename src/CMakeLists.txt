@@ -1,5 +1,6 @@
-# The core library: no VTK. Every .cpp here is part of it.
-file(GLOB vlfcore_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The core library: no VTK. Every .cpp in its folders (geometry, field, io,
+# render, object, util) is part of it; headers are included as "folder/name.h".
+file(GLOB_RECURSE vlfcore_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(vlfcore STATIC ${vlfcore_sources})
 target_include_directories(vlfcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(vlfcore PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,9 +1,18 @@
 include(GoogleTest)
-# tests/ mirrors src/: tests/test_X.cpp tests src/X.*, one executable each.
-file(GLOB unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# tests/ mirrors src/: tests/FOLDER/test_X.cpp tests src/FOLDER/X.*, one
+# executable each, named FOLDER_test_X (object/gather and field/gather differ).
+# tests/stress/ is the numerical stress suite.
+foreach(folder geometry field io render object util stress)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
+  list(APPEND unit_tests ${sources})
+endforeach()
 foreach(source ${unit_tests})
-  get_filename_component(name ${source} NAME_WE)
+  get_filename_component(base ${source} NAME_WE)
+  get_filename_component(dir ${source} DIRECTORY)
+  get_filename_component(folder ${dir} NAME)
+  set(name ${folder}_${base})
   add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE vlfcore GTest::gtest_main embree)
   target_compile_definitions(${name} PRIVATE
     VLF_DATA_DIR="${PROJECT_SOURCE_DIR}/data" VLF_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,6 +1,6 @@
 #pragma once
 // Small scenes with known answers, built in code.
-#include "scene.h"
+#include "geometry/scene.h"
 
 #include <glm/glm.hpp>
 

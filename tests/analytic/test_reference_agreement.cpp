@@ -1,11 +1,11 @@
 // The field against the unbiased reference on the Cornell box: the field at
 // high quality must agree with the path tracer within stated tolerances.
-#include "field_shading.h"
-#include "image_metrics.h"
-#include "light_field.h"
-#include "obj_loader.h"
-#include "path_tracer.h"
-#include "renderer.h"
+#include "render/field_shading.h"
+#include "render/image_metrics.h"
+#include "field/light_field.h"
+#include "geometry/obj_loader.h"
+#include "render/path_tracer.h"
+#include "render/renderer.h"
 
 #include <gtest/gtest.h>
 

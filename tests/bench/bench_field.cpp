@@ -1,10 +1,10 @@
 // Field construction on the Cornell box: each preset's build split by phase,
 // against Embree's own throughput for the same kind of parallel rays.
-#include "embree_scene.h"
-#include "field_file.h"
-#include "light_field.h"
-#include "obj_loader.h"
-#include "subfield.h"
+#include "geometry/embree_scene.h"
+#include "io/field_file.h"
+#include "field/light_field.h"
+#include "geometry/obj_loader.h"
+#include "field/subfield.h"
 
 #include <benchmark/benchmark.h>
 

@@ -1,16 +1,16 @@
 // Rendering from a stored field and moving the dynamic object, on the Cornell
 // box at the default preset: the figures of docs/BENCHMARKS.md.
-#include "camera.h"
-#include "embree_scene.h"
-#include "field_file.h"
-#include "field_shading.h"
-#include "light_field.h"
-#include "obj_loader.h"
-#include "object_shader.h"
-#include "object_shading.h"
-#include "object_shadows.h"
-#include "renderer.h"
-#include "shapes.h"
+#include "render/camera.h"
+#include "geometry/embree_scene.h"
+#include "io/field_file.h"
+#include "render/field_shading.h"
+#include "field/light_field.h"
+#include "geometry/obj_loader.h"
+#include "object/shader.h"
+#include "object/shading.h"
+#include "object/shadows.h"
+#include "render/renderer.h"
+#include "geometry/shapes.h"
 
 #include <benchmark/benchmark.h>
 

@@ -16,7 +16,7 @@
 // field_file.cpp's checksum (which is private to it); test_fuzz_seeds checks
 // that it reproduces the seeds' checksums, so that the two cannot drift apart
 // unnoticed.
-#include "scene.h"
+#include "geometry/scene.h"
 
 #include <bit>
 #include <cstdint>

@@ -9,8 +9,8 @@
 #include "fuzz_support.h"
 #include "field_fuzz.h"
 
-#include "error.h"
-#include "field_file.h"
+#include "util/error.h"
+#include "io/field_file.h"
 
 #include <tbb/global_control.h>
 

@@ -13,8 +13,8 @@
 #include "fuzz_support.h"
 #include "scene_fuzz.h"
 
-#include "error.h"
-#include "obj_loader.h"
+#include "util/error.h"
+#include "geometry/obj_loader.h"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include "fuzz_support.h"
 #include "scene_fuzz.h"
 
-#include "error.h"
+#include "util/error.h"
 #include "scene_vtk.h"
 #include "vtkVLFSceneFile.h"
 

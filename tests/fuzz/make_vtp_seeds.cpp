@@ -2,7 +2,7 @@
 // converted as the VTK layer converts scenes (polyDataFromScene), in VTK's
 // three XML data modes. Usage: make_vtp_seeds OUT_FOLDER SCENE.obj...
 // (tests/fuzz/README.md).
-#include "obj_loader.h"
+#include "geometry/obj_loader.h"
 #include "vtkVLFSceneConversion.h"
 
 #include <vtkNew.h>

@@ -3,7 +3,7 @@
 // what scene.h and the loaders promise.
 #include "fuzz_support.h"
 
-#include "scene.h"
+#include "geometry/scene.h"
 
 #include <cmath>
 

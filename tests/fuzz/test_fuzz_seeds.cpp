@@ -5,9 +5,9 @@
 // tests/fuzz/make_field_seeds.sh.
 #include "field_fuzz.h"
 
-#include "error.h"
-#include "field_file.h"
-#include "obj_loader.h"
+#include "util/error.h"
+#include "io/field_file.h"
+#include "geometry/obj_loader.h"
 
 #include <gtest/gtest.h>
 

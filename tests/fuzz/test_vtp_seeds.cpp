@@ -1,7 +1,7 @@
 // The vtp_scene seeds stay what they are meant to be: real scenes, each the
 // OBJ it was converted from, so that mutations of them reach the conversion
 // past VTK's reader. Rewrite them with make_vtp_seeds (README.md).
-#include "obj_loader.h"
+#include "geometry/obj_loader.h"
 #include "scene_vtk.h"
 
 #include <gtest/gtest.h>

@@ -21,9 +21,9 @@
 // On failure the difference image DIR/CASE-diff.png is written (white: 10%
 // of the baseline mean) and the metric printed. Exit status 0 pass, 1 fail,
 // 2 usage or I/O error.
-#include "error.h"
-#include "image.h"
-#include "image_metrics.h"
+#include "util/error.h"
+#include "io/image.h"
+#include "render/image_metrics.h"
 
 #include <png.h>
 #include <spawn.h>

@@ -13,7 +13,7 @@
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
-#include "image.h"
+#include "io/image.h"
 #include "scenes_for_tests.h"
 
 #include <gtest/gtest.h>

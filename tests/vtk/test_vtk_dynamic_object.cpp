@@ -17,8 +17,8 @@
 #include "vtkTable.h"
 #include "vtkTransform.h"
 
-#include "light_field.h"
-#include "shapes.h"
+#include "field/light_field.h"
+#include "geometry/shapes.h"
 
 #include <gtest/gtest.h>
 

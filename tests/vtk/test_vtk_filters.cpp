@@ -29,10 +29,10 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkXMLPolyDataWriter.h"
 
-#include "error.h"
-#include "field_file.h"
-#include "image.h"
-#include "light_field.h"
+#include "util/error.h"
+#include "io/field_file.h"
+#include "io/image.h"
+#include "field/light_field.h"
 #include "scenes_for_tests.h"
 
 #include <gtest/gtest.h>

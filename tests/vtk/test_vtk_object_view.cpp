@@ -27,7 +27,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
-#include "shapes.h"
+#include "geometry/shapes.h"
 
 #include <gtest/gtest.h>
 

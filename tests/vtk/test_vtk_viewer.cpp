@@ -17,7 +17,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
-#include "image.h"
+#include "io/image.h"
 
 #include <gtest/gtest.h>
 

@@ -1,0 +1,71 @@
+#pragma once
+// The scene's emitters, sampled by area for direct light: the first bounce off
+// the emitters is computed with shadow rays rather than carried by the field,
+// which would alias small emitters over its few directions (vlf-method.md,
+// "Where the accuracy goes").
+#include "geometry/embree_scene.h"
+#include "geometry/scene.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace vlf {
+
+class Emitters {
+public:
+  explicit Emitters(const Scene& scene);
+  bool empty() const { return triangles_.empty(); }
+  // pi * area * Le summed over the emitting triangles: what they emit (front only).
+  glm::dvec3 emittedPower() const { return emittedPower_; }
+
+  // Irradiance at x on the side whose unit normal is n. With few emitter
+  // triangles: the exact unoccluded irradiance (Lambert's polygon formula)
+  // times the visible fraction of `samples` stratified shadow rays, weighted
+  // by their contributions (Heitz et al. 2018's ratio estimator): exact where
+  // nothing occludes, low-noise in penumbrae, and bounded next to an emitter
+  // where plain area sampling has unbounded variance. With many emitter
+  // triangles: the plain area-sampling estimate. Deterministic in (seed, samples).
+  glm::dvec3 irradiance(const EmbreeScene& embree, const glm::dvec3& x, const glm::dvec3& n, int samples,
+                        std::uint64_t seed) const;
+
+  // Lambert's formula over every emitter front that faces x, clipped to the
+  // hemisphere of n: E = sum Le/2 |sum_k theta_k n . g_k|.
+  glm::dvec3 unoccludedIrradiance(const glm::dvec3& x, const glm::dvec3& n) const;
+
+  // Above this many emitter triangles the analytic term costs more than it saves.
+  static constexpr std::size_t maxAnalyticTriangles = 64;
+
+  // A point on the emitters from two uniforms in [0, 1): the triangle picked
+  // with probability proportional to its power (a), then uniformly on it (a
+  // rescaled, and b). areaPdf is the density of the point per unit area.
+  struct PointSample {
+    glm::dvec3 position, normal, radiance;
+    double areaPdf;
+  };
+  PointSample samplePoint(double a, double b) const; // not empty()
+  // The density samplePoint gives to points of the scene's triangle t (per
+  // unit area): zero unless t emits.
+  double areaPdf(std::size_t sceneTriangle) const;
+
+private:
+  struct Emitter {
+    glm::dvec3 p0, e1, e2, normal, radiance;
+    double area;
+    std::size_t sceneTriangle;
+  };
+  std::vector<Emitter> triangles_;
+  std::vector<double> cdf_; // cumulative selection probability, last = 1
+  glm::dvec3 emittedPower_{0.0};
+  double sceneRadius_ = 1.0;
+};
+
+// A 64-bit mix of its inputs (PCG-style), for deterministic sample patterns.
+std::uint64_t hashMix(std::uint64_t a, std::uint64_t b);
+// Uniform in [0, 1) from a hash.
+// Van der Corput in base 2: the bits of k mirrored behind the binary point.
+double radicalInverse2(std::uint32_t k);
+inline double unitFromHash(std::uint64_t h) { return double(h >> 11) * (1.0 / 9007199254740992.0); }
+
+} // namespace vlf

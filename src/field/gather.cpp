@@ -1,0 +1,116 @@
+#include "field/gather.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vlf {
+
+double crossingDepth(const Scene& scene, const ElementMesh& elements, const SubfieldGrid& grid, std::size_t cell,
+                     std::uint32_t element) {
+  const std::uint32_t t = elements.parent(element);
+  const glm::dvec3 n = scene.normal(t);
+  const int n_ = grid.resolution;
+  const glm::dvec3 origin = grid.rayOrigin(int(cell % n_), int(cell / n_));
+  const double facing = glm::dot(grid.w, n);
+  if (facing == 0.0) return glm::dot(elements.centroid(scene, element) - origin, grid.w);
+  return glm::dot(scene.vertex(t, 0) - origin, n) / facing;
+}
+
+FieldGather::FieldGather(const Scene& scene, const LightField& field)
+    : scene_(scene), field_(field), pairOf_(field.directions.size()), forward_(field.directions.size()) {
+  for (std::size_t p = 0; p < field.directions.pairCount(); ++p) {
+    const std::size_t d = field.directions.pairDirection(p);
+    pairOf_[d] = p;
+    forward_[d] = true;
+    pairOf_[field.directions.antipode(d)] = p;
+    forward_[field.directions.antipode(d)] = false;
+  }
+}
+
+bool FieldGather::upstream(std::size_t pair, std::size_t cell, const glm::dvec3& x, bool forward,
+                           const Reading& reading, glm::dvec3& radiance) const {
+  const Subfield& s = field_.subfields[pair];
+  const SubfieldGrid& g = s.grid;
+  const glm::dvec3 toX = x - g.rayOrigin(int(cell % g.resolution), int(cell / g.resolution));
+  // A ray parallel to the plane meets it nowhere; its weight, the cosine, is nil.
+  const double facing = reading.plane ? glm::dot(g.w, *reading.plane) : 0.0;
+  const double depth = facing != 0.0 ? glm::dot(toX, *reading.plane) / facing : glm::dot(toX, g.w);
+  const std::uint32_t begin = s.rayStart[cell], end = s.rayStart[cell + 1];
+  // Crossings are sorted along +w: travelling +w, the source is the last one
+  // before x; travelling -w, the first one after it.
+  std::int64_t found = -1;
+  for (std::uint32_t k = begin; k < end; ++k) {
+    const double d = crossingDepth(scene_, field_.elements, g, cell, s.crossings[k]);
+    if (forward) {
+      if (d < depth) found = k;
+      else break;
+    } else if (d > depth) {
+      found = k;
+      break;
+    }
+  }
+  if (found < 0) return false;
+  const std::uint32_t element = s.crossings[std::size_t(found)];
+  const glm::dvec3 travel = forward ? g.w : -g.w;
+  // The source sends light along `travel` from its side facing that way.
+  const Side side = glm::dot(scene_.normal(field_.elements.parent(element)), travel) >= 0.0 ? Front : Back;
+  radiance = field_.radiance(element, side);
+  if (!reading.withEmission) radiance -= sideEmission(scene_, field_.elements, sideIndex(element, side));
+  return true;
+}
+
+glm::dvec3 FieldGather::incoming(const glm::dvec3& x, std::size_t direction) const { return incoming(x, direction, {}); }
+
+glm::dvec3 FieldGather::incoming(const glm::dvec3& x, std::size_t direction, const Reading& reading) const {
+  const std::size_t pair = pairOf_[direction];
+  const bool forward = forward_[direction];
+  const SubfieldGrid& g = field_.subfields[pair].grid;
+  // Bilinear over the four rays around x; a ray that sees nothing upstream
+  // contributes the black background.
+  const glm::dvec2 cell = g.cellPosition(x) - 0.5;
+  const int i0 = int(std::floor(cell.x)), j0 = int(std::floor(cell.y));
+  const double fx = cell.x - i0, fy = cell.y - j0;
+  glm::dvec3 sum(0.0);
+  double weightSum = 0.0;
+  for (int dj = 0; dj < 2; ++dj)
+    for (int di = 0; di < 2; ++di) {
+      const int i = i0 + di, j = j0 + dj;
+      if (i < 0 || j < 0 || i >= g.resolution || j >= g.resolution) continue;
+      const double w = (di ? fx : 1.0 - fx) * (dj ? fy : 1.0 - fy);
+      glm::dvec3 L(0.0);
+      upstream(pair, std::size_t(j) * g.resolution + i, x, forward, reading, L);
+      sum += w * L;
+      weightSum += w;
+    }
+  return weightSum > 0.0 ? sum / weightSum : glm::dvec3(0.0);
+}
+
+glm::dvec3 FieldGather::irradiance(const glm::dvec3& x, const glm::dvec3& n, int stride) const {
+  return hemisphere(x, n, stride, {});
+}
+
+glm::dvec3 FieldGather::surfaceIrradiance(const glm::dvec3& x, const glm::dvec3& n, bool withEmission) const {
+  return hemisphere(x, n, 1, {&n, withEmission});
+}
+
+glm::dvec3 FieldGather::hemisphere(const glm::dvec3& x, const glm::dvec3& n, int stride, const Reading& reading) const {
+  const DirectionSet& directions = field_.directions;
+  glm::dvec3 weighted(0.0);
+  double cosines = 0.0;
+  for (std::size_t i = 0; i < directions.size(); i += std::size_t(std::max(1, stride))) {
+    // Light travelling along d_i arrives from -d_i.
+    const double c = -glm::dot(directions.direction(i), n);
+    if (c <= 0.0) continue;
+    weighted += c * directions.solidAngle(i) * incoming(x, i, reading);
+    cosines += c * directions.solidAngle(i);
+  }
+  return cosines > 0.0 ? M_PI * weighted / cosines : glm::dvec3(0.0);
+}
+
+std::vector<glm::dvec3> FieldGather::incomingAll(const glm::dvec3& x) const {
+  std::vector<glm::dvec3> result(field_.directions.size());
+  for (std::size_t i = 0; i < result.size(); ++i) result[i] = incoming(x, i);
+  return result;
+}
+
+} // namespace vlf

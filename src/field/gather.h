@@ -1,0 +1,69 @@
+#pragma once
+// Gathering from the field at a free point: the radiance arriving there from
+// each direction, read off the subfield rays nearest the point, and the
+// irradiance it adds up to (vlf-method.md, "Diffuse transport along rays").
+#include "field/light_field.h"
+#include "geometry/scene.h"
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace vlf {
+
+class FieldGather {
+public:
+  FieldGather(const Scene& scene, const LightField& field);
+
+  // Radiance arriving at x travelling along direction `direction` of the set
+  // (so coming from -direction(i)): the outgoing radiance of the nearest static
+  // crossing upstream of x on the subfield ray through x, bilinearly weighted
+  // over the four rays around x. Zero when nothing is upstream (background).
+  glm::dvec3 incoming(const glm::dvec3& x, std::size_t direction) const;
+
+  // Irradiance at x on the side with unit normal n, over the directions of that
+  // hemisphere: E = pi * sum L_i cos_i Omega_i / sum cos_i Omega_i, which is exact
+  // for a uniform environment. `stride` 2 samples every other direction.
+  glm::dvec3 irradiance(const glm::dvec3& x, const glm::dvec3& n, int stride = 1) const;
+
+  // The same on a surface through x with unit normal n, from what lies on n's
+  // side of its plane: each ray around x takes as its source the last crossing
+  // before the ray meets that plane, so a ray beside x does not take the
+  // surface itself for its source. Without emission: only what the sources
+  // reflect.
+  glm::dvec3 surfaceIrradiance(const glm::dvec3& x, const glm::dvec3& n, bool withEmission) const;
+
+  // Incoming radiance from every direction, for the probe view.
+  std::vector<glm::dvec3> incomingAll(const glm::dvec3& x) const;
+
+  // The pair (subfield) holding direction i, and whether i is its +w member.
+  std::size_t pairOf(std::size_t direction) const { return pairOf_[direction]; }
+  bool isForward(std::size_t direction) const { return forward_[direction]; }
+
+private:
+  // How a gather reads its sources: where upstream ends on each ray (at x's
+  // depth, or where the ray meets the plane through x normal to `plane`), and
+  // whether the sources' emission counts.
+  struct Reading {
+    const glm::dvec3* plane = nullptr;
+    bool withEmission = true;
+  };
+  // Radiance arriving at x along +w (forward) or -w on ray `cell` of pair p;
+  // nothing when the ray has no crossing upstream of x.
+  bool upstream(std::size_t pair, std::size_t cell, const glm::dvec3& x, bool forward, const Reading& reading,
+                glm::dvec3& radiance) const;
+  glm::dvec3 incoming(const glm::dvec3& x, std::size_t direction, const Reading& reading) const;
+  glm::dvec3 hemisphere(const glm::dvec3& x, const glm::dvec3& n, int stride, const Reading& reading) const;
+
+  const Scene& scene_;
+  const LightField& field_;
+  std::vector<std::size_t> pairOf_;
+  std::vector<bool> forward_;
+};
+
+// Depth along +w, from the subfield's window plane, at which ray `cell` of
+// grid meets the plane of the element's parent triangle.
+double crossingDepth(const Scene& scene, const ElementMesh& elements, const SubfieldGrid& grid, std::size_t cell,
+                     std::uint32_t element);
+
+} // namespace vlf

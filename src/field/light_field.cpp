@@ -1,0 +1,283 @@
+#include "field/light_field.h"
+
+#include "geometry/embree_scene.h"
+#include "field/emitters.h"
+#include "util/error.h"
+#include "field/gather.h"
+
+#include <tbb/parallel_for.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace vlf {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+std::uint64_t peakResidentBytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return std::uint64_t(usage.ru_maxrss) * 1024;
+}
+
+std::uint64_t availableMemoryBytes() {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  std::uint64_t value = 0;
+  std::string unit;
+  while (meminfo >> key >> value >> unit)
+    if (key == "MemAvailable:") return value * 1024;
+  return std::uint64_t(1) << 62;
+}
+
+// Irradiance straight from the emitters on both sides of every element: the
+// emitter samples split over four points of the element (the centroids of its
+// midpoint subdivision), seeds fixed per side so any thread count agrees.
+DirectLight sampleDirectLight(const Scene& scene, const ElementMesh& elements, const EmbreeScene& embree, int samples) {
+  const Emitters emitters(scene);
+  DirectLight direct;
+  direct.emittedPower = emitters.emittedPower();
+  direct.irradiance.assign(2 * elements.size(), glm::dvec3(0.0));
+  const int perPoint = std::max(1, samples / 4);
+  tbb::parallel_for(std::size_t(0), elements.size(), [&](std::size_t e) {
+    const auto c = elements.corners(scene, e);
+    const glm::dvec3 n = scene.normal(elements.parent(e));
+    const glm::dvec3 points[4] = {(4.0 * c[0] + c[1] + c[2]) / 6.0, (c[0] + 4.0 * c[1] + c[2]) / 6.0,
+                                  (c[0] + c[1] + 4.0 * c[2]) / 6.0, (c[0] + c[1] + c[2]) / 3.0};
+    for (std::uint32_t side = 0; side < 2; ++side) {
+      const glm::dvec3 facing = side == Front ? n : -n;
+      glm::dvec3 sum(0.0);
+      for (int k = 0; k < 4; ++k)
+        sum += emitters.irradiance(embree, points[k], facing, perPoint, hashMix(2 * e + side, std::uint64_t(k)));
+      direct.irradiance[2 * e + side] = sum / 4.0;
+    }
+  });
+  return direct;
+}
+
+// Elements that no ray crosses (smaller than the ray spacing, or behind a
+// coincident copy that takes every ray) have no couplings, so the solve gives
+// them no light from the field: they would render without their indirect
+// light. They take it instead from a gather at their centroid just off each
+// side. They neither send nor block light in the field, so the ledger is
+// unchanged.
+void gatherUncrossedElements(const Scene& scene, LightField& field, bool directSampled) {
+  const FieldGather gather(scene, field);
+  const double offset = 1e-5 * scene.bounds().radius(); // the tracer's step past a crossing
+  Radiosity& solution = field.solution;
+  // The gather reads only crossed elements, so the writes do not race with it.
+  tbb::parallel_for(std::size_t(0), field.elements.size(), [&](std::size_t e) {
+    if (field.transport.crossings[e] > 0) return;
+    const glm::dvec3 centroid = field.elements.centroid(scene, e);
+    const glm::dvec3 n = scene.normal(field.elements.parent(e));
+    for (Side side : {Front, Back}) {
+      const std::size_t x = sideIndex(std::uint32_t(e), side);
+      const glm::dvec3 facing = side == Front ? n : -n, at = centroid + offset * facing;
+      // The field carries the light the surfaces reflect, and the emitters' too
+      // unless that is sampled apart.
+      const glm::dvec3 reflected = gather.surfaceIrradiance(at, facing, false);
+      if (directSampled) {
+        solution.irradiance[x] = solution.directIrradiance[x] + reflected;
+      } else {
+        solution.irradiance[x] = gather.surfaceIrradiance(at, facing, true);
+        solution.directIrradiance[x] = solution.irradiance[x] - reflected;
+      }
+      solution.radiance[x] = sideEmission(scene, field.elements, x) +
+                             sideReflectance(scene, field.elements, x) / M_PI * solution.irradiance[x];
+    }
+  });
+}
+
+std::string formatBytes(double bytes) {
+  std::ostringstream s;
+  s.precision(3);
+  if (bytes >= 1e9) s << bytes / 1e9 << " GB";
+  else s << bytes / 1e6 << " MB";
+  return s.str();
+}
+} // namespace
+
+Quality parseQuality(const std::string& name) {
+  if (name == "draft") return Quality::Draft;
+  if (name == "default") return Quality::Default;
+  if (name == "high") return Quality::High;
+  throw InputError("--quality " + name + ": unknown preset (expected draft, default or high)");
+}
+
+FieldParameters FieldParameters::preset(Quality quality, const Scene& scene) {
+  const double radius = scene.bounds().radius();
+  FieldParameters p;
+  switch (quality) {
+  case Quality::Draft:
+    p.directions = 300;
+    p.resolution = 64;
+    p.elementSize = radius / 8.0;
+    p.tolerance = 1e-3;
+    break;
+  case Quality::Default:
+    p.directions = 768;
+    p.resolution = 128;
+    p.elementSize = radius / 16.0;
+    p.tolerance = 1e-4;
+    break;
+  case Quality::High:
+    p.directions = 1728;
+    p.resolution = 256;
+    p.elementSize = radius / 32.0;
+    p.tolerance = 1e-5;
+    break;
+  }
+  return p;
+}
+
+void FieldParameters::validate() const {
+  auto bad = [](const std::string& option, const std::string& value, const std::string& why) {
+    throw InputError(option + " " + value + ": " + why);
+  };
+  if (directions < 12 || directions > 200000)
+    bad("--directions", std::to_string(directions), "must be between 12 and 200000");
+  if (resolution < 1 || resolution > 8192) bad("--resolution", std::to_string(resolution), "must be between 1 and 8192");
+  if (!(elementSize > 0.0) || !std::isfinite(elementSize))
+    bad("--element-size", std::to_string(elementSize), "must be a positive length");
+  if (!(tolerance > 0.0) || !(tolerance < 1.0)) bad("--tolerance", std::to_string(tolerance), "must be in (0, 1)");
+  if (directSamples < 0 || directSamples > 1 << 20)
+    bad("--direct-samples", std::to_string(directSamples), "must be between 0 and 1048576");
+  if (maxIterations < 1) bad("--max-iterations", std::to_string(maxIterations), "must be at least 1");
+}
+
+nlohmann::json FieldParameters::toJson() const {
+  return {{"directions", directions}, {"resolution", resolution}, {"element_size", elementSize},
+          {"tolerance", tolerance}, {"max_iterations", maxIterations}, {"direct_samples", directSamples}};
+}
+
+double BuildStats::totalSeconds() const {
+  return secondsElements + secondsAccelerator + secondsTrace + secondsTransport + secondsDirect + secondsPropagate;
+}
+
+nlohmann::json BuildStats::toJson() const {
+  return {{"rays", rays},
+          {"skipped_cells", skippedCells},
+          {"crossings", crossings},
+          {"couplings", couplings},
+          {"elements", elements},
+          {"direct_shadow_rays", directShadowRays},
+          {"unsubdivided_triangles", unsubdividedTriangles},
+          {"iterations", iterations},
+          {"converged", converged},
+          {"seconds", {{"elements", secondsElements}, {"accelerator", secondsAccelerator}, {"trace", secondsTrace},
+                       {"transport", secondsTransport}, {"direct", secondsDirect}, {"propagate", secondsPropagate}, {"total", totalSeconds()}}},
+          {"peak_memory_bytes", peakMemoryBytes}};
+}
+
+nlohmann::json ledgerJson(const std::vector<LedgerEntry>& ledger) {
+  nlohmann::json rows = nlohmann::json::array();
+  auto rgb = [](const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+  for (const LedgerEntry& e : ledger)
+    rows.push_back({{"iteration", e.iteration}, {"emitted", rgb(e.emitted)}, {"absorbed", rgb(e.absorbed)},
+                    {"escaped", rgb(e.escaped)}, {"unshot", rgb(e.unshot)}, {"residual", e.residual},
+                    {"imbalance", e.imbalance()}});
+  return rows;
+}
+
+SubfieldGrid subfieldGrid(const Scene& scene, const DirectionSet& directions, std::size_t pair, int resolution) {
+  const Bounds bounds = scene.bounds();
+  return SubfieldGrid(directions.direction(directions.pairDirection(pair)), bounds.center(), bounds.radius(), resolution);
+}
+
+double fluxPerRay(const Scene& scene, const DirectionSet& directions, int resolution) {
+  const double spacing = 2.0 * scene.bounds().radius() / resolution;
+  return spacing * spacing * directions.solidAngle(0);
+}
+
+std::uint64_t estimateBuildMemory(const Scene& scene, const FieldParameters& parameters) {
+  double area = 0.0;
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t) area += scene.area(t);
+  const double pairs = double(DirectionSet::withCount(parameters.directions).pairCount());
+  const double spacing = 2.0 * scene.bounds().radius() / parameters.resolution;
+  // A surface of area A is crossed by A |cos| / d^2 rays of a pair; |cos|
+  // averages 1/2 over the sphere.
+  const double crossings = pairs * area / (2.0 * spacing * spacing);
+  const double cells = pairs * double(parameters.resolution) * parameters.resolution;
+  const double elements = area / (std::sqrt(3.0) / 4.0 * parameters.elementSize * parameters.elementSize) + scene.triangleCount();
+  // ids (4 B) and, during assembly, a key per segment (8 B) and merged
+  // couplings (16 B, twice); ray offsets (4 B a cell); per-element arrays.
+  return std::uint64_t(crossings * (4.0 + 8.0 + 2.0 * 16.0 / 4.0) + cells * 8.0 + elements * 400.0 + 64e6);
+}
+
+LightField buildLightField(const Scene& scene, const FieldParameters& parameters, const BuildOptions& options) {
+  parameters.validate();
+  const std::uint64_t needed = estimateBuildMemory(scene, parameters);
+  const std::uint64_t limit = options.memoryLimit ? *options.memoryLimit : availableMemoryBytes();
+  if (needed > limit) {
+    // The crossings grow like n^2 and the pairs like N: scale n down to fit.
+    const double fit = parameters.resolution * std::sqrt(double(limit) / double(needed)) * 0.95;
+    throw InputError("the field needs about " + formatBytes(double(needed)) + " but " + formatBytes(double(limit)) +
+                     " is available (--resolution " + std::to_string(parameters.resolution) + ", --directions " +
+                     std::to_string(parameters.directions) + "); --resolution " + std::to_string(int(fit)) +
+                     " or fewer directions would fit");
+  }
+
+  LightField field;
+  field.parameters = parameters;
+  field.sceneHash = scene.hash();
+  field.directions = DirectionSet::withCount(parameters.directions);
+  BuildStats& stats = field.stats;
+
+  auto start = Clock::now();
+  field.elements = ElementMesh(scene, parameters.elementSize);
+  stats.elements = field.elements.size();
+  stats.unsubdividedTriangles = field.elements.unsubdividedTriangles();
+  stats.secondsElements = since(start);
+
+  start = Clock::now();
+  const EmbreeScene embree(scene);
+  stats.secondsAccelerator = since(start);
+
+  start = Clock::now();
+  const std::size_t pairs = field.directions.pairCount();
+  field.subfields.resize(pairs);
+  {
+    Progress progress("tracing subfields", pairs * std::size_t(parameters.resolution) * parameters.resolution, "rays",
+                      options.quiet, options.observer);
+    tbb::parallel_for(std::size_t(0), pairs, [&](std::size_t p) {
+      field.subfields[p] = traceSubfield(embree, scene, field.elements, subfieldGrid(scene, field.directions, p, parameters.resolution));
+      progress.advance(field.subfields[p].grid.cellCount());
+    });
+  }
+  for (const Subfield& s : field.subfields) {
+    stats.rays += s.tracedRays;
+    stats.skippedCells += s.skippedCells;
+    stats.crossings += s.crossings.size();
+  }
+  stats.secondsTrace = since(start);
+
+  start = Clock::now();
+  field.transport = assembleTransport(scene, field.elements, field.subfields, fluxPerRay(scene, field.directions, parameters.resolution));
+  stats.couplings = field.transport.nonZeros();
+  stats.secondsTransport = since(start);
+
+  std::optional<DirectLight> direct;
+  if (parameters.directSamples > 0) {
+    start = Clock::now();
+    direct = sampleDirectLight(scene, field.elements, embree, parameters.directSamples);
+    stats.directShadowRays = std::uint64_t(field.elements.size()) * 2 * 4 * std::max(1, parameters.directSamples / 4);
+    stats.secondsDirect = since(start);
+  }
+
+  start = Clock::now();
+  field.solution = propagate(scene, field.elements, field.transport, {parameters.tolerance, parameters.maxIterations},
+                             direct ? &*direct : nullptr);
+  gatherUncrossedElements(scene, field, direct.has_value());
+  stats.iterations = field.solution.iterations;
+  stats.converged = field.solution.converged;
+  stats.secondsPropagate = since(start);
+  stats.peakMemoryBytes = peakResidentBytes();
+  return field;
+}
+
+} // namespace vlf

@@ -1,0 +1,88 @@
+#pragma once
+// The virtual light field of a static scene: directions, one subfield per
+// antipodal pair, surface elements, the transport they imply and the solved
+// radiance. Built once; never rebuilt when a dynamic object moves.
+#include "field/directions.h"
+#include "geometry/elements.h"
+#include "util/progress.h"
+#include "field/propagation.h"
+#include "geometry/scene.h"
+#include "field/subfield.h"
+#include "field/transport.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vlf {
+
+enum class Quality { Draft, Default, High };
+Quality parseQuality(const std::string& name); // InputError for an unknown name
+
+struct FieldParameters {
+  std::size_t directions = 768; // rounded to the nearest HEALPix count, 12 nside^2
+  int resolution = 128;         // rays per side of each subfield
+  double elementSize = 0.0;     // scene units
+  double tolerance = 1e-4;      // on the residual power, relative to the emitted power
+  int maxIterations = 5000;
+  // Shadow rays per element side for the light straight from the emitters;
+  // 0 lets the field carry it too, as the original method did.
+  int directSamples = 64;
+
+  // Presets scale with the scene: element size is a fraction of its bounding radius.
+  static FieldParameters preset(Quality quality, const Scene& scene);
+  // InputError naming the option for any value that is not positive and finite.
+  void validate() const;
+  nlohmann::json toJson() const;
+};
+
+struct BuildStats {
+  std::uint64_t rays = 0, skippedCells = 0, crossings = 0, couplings = 0;
+  std::uint64_t elements = 0, unsubdividedTriangles = 0;
+  int iterations = 0;
+  bool converged = false;
+  std::uint64_t directShadowRays = 0;
+  double secondsElements = 0, secondsAccelerator = 0, secondsTrace = 0, secondsTransport = 0, secondsDirect = 0,
+         secondsPropagate = 0;
+  std::uint64_t peakMemoryBytes = 0; // resident set high-water mark of the process
+  double totalSeconds() const;
+  nlohmann::json toJson() const;
+};
+
+// Memory the build will need, from the scene's area and the parameters (each
+// crossing costs its id plus its share of the transport assembly).
+std::uint64_t estimateBuildMemory(const Scene& scene, const FieldParameters& parameters);
+
+struct LightField {
+  FieldParameters parameters;
+  std::uint64_t sceneHash = 0;
+  DirectionSet directions{1};
+  ElementMesh elements;
+  std::vector<Subfield> subfields; // subfields[p] belongs to directions.pairDirection(p)
+  TransportMatrix transport;
+  Radiosity solution;
+  BuildStats stats;
+
+  // Radiance leaving element side sideIndex(element, side).
+  const glm::dvec3& radiance(std::uint32_t element, Side side) const { return solution.radiance[sideIndex(element, side)]; }
+};
+
+struct BuildOptions {
+  bool quiet = false;                 // no progress on the terminal
+  Progress::Observer observer = {};   // fraction of the build done
+  std::optional<std::uint64_t> memoryLimit; // refuse above this estimate (default: available memory)
+};
+
+LightField buildLightField(const Scene& scene, const FieldParameters& parameters, const BuildOptions& options = {});
+
+// The grid of the subfield of pair p: its direction, the scene's bounding sphere, n.
+SubfieldGrid subfieldGrid(const Scene& scene, const DirectionSet& directions, std::size_t pair, int resolution);
+// a * Omega: every ray tube of the field has this measure.
+double fluxPerRay(const Scene& scene, const DirectionSet& directions, int resolution);
+
+nlohmann::json ledgerJson(const std::vector<LedgerEntry>& ledger);
+
+} // namespace vlf

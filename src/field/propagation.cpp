@@ -1,0 +1,169 @@
+#include "field/propagation.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace vlf {
+
+double LedgerEntry::imbalance() const {
+  const glm::dvec3 gap = emitted - absorbed - escaped - unshot;
+  double worst = 0.0;
+  for (int c = 0; c < 3; ++c)
+    if (emitted[c] > 0.0) worst = std::max(worst, std::abs(gap[c]) / emitted[c]);
+  return worst;
+}
+
+glm::dvec3 sideEmission(const Scene& scene, const ElementMesh& elements, std::size_t side) {
+  return side % 2 == Front ? scene.material(elements.parent(side / 2)).emission : glm::dvec3(0.0);
+}
+
+glm::dvec3 sideReflectance(const Scene& scene, const ElementMesh& elements, std::size_t side) {
+  return scene.material(elements.parent(side / 2)).reflectance;
+}
+
+void multiplyTransport(const TransportMatrix& T, const std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& y) {
+  y.resize(T.sides());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, T.sides(), 256), [&](const tbb::blocked_range<std::size_t>& rows) {
+    for (std::size_t r = rows.begin(); r != rows.end(); ++r) {
+      glm::dvec3 sum(0.0);
+      for (std::uint64_t k = T.rowStart[r]; k < T.rowStart[r + 1]; ++k) sum += double(T.count[k]) * x[T.column[k]];
+      y[r] = sum;
+    }
+  });
+}
+
+namespace {
+
+using Field3 = std::vector<glm::dvec3>;
+
+glm::dvec3 dot3(const Field3& a, const Field3& b) {
+  glm::dvec3 sum(0.0);
+  for (std::size_t i = 0; i < a.size(); ++i) sum += a[i] * b[i];
+  return sum;
+}
+
+// Ledger of the field's unknown U (B, or the reflected part R), given GU = G U.
+// source = C q (q = Le, or rho E_direct / pi); received adds the direct light.
+LedgerEntry account(int iteration, const TransportMatrix& T, const Field3& source, const Field3& directReceived,
+                    const Field3& reflectance, const Field3& U, const Field3& GU, const DirectLight* direct) {
+  LedgerEntry e;
+  e.iteration = iteration;
+  glm::dvec3 residualMagnitude(0.0), received(0.0), fieldSource(0.0);
+  for (std::size_t x = 0; x < T.sides(); ++x) {
+    const double C = T.crossings[x / 2];
+    const glm::dvec3 residual = source[x] + reflectance[x] * GU[x] - C * U[x];
+    fieldSource += source[x];
+    received += directReceived[x];
+    e.absorbed += (1.0 - reflectance[x]) * (GU[x] + directReceived[x]);
+    e.escaped += double(T.escapes[x]) * U[x];
+    e.unshot += residual;
+    residualMagnitude += glm::abs(residual);
+  }
+  // Field only: the emitters' light enters as the source. Sampled direct: it
+  // arrives as directReceived, and what the emitters sent past every surface escaped.
+  e.emitted = direct ? direct->emittedPower / T.fluxPerRay : fieldSource;
+  if (direct) e.escaped += e.emitted - received;
+  for (int c = 0; c < 3; ++c)
+    if (e.emitted[c] > 0.0) e.residual = std::max(e.residual, residualMagnitude[c] / e.emitted[c]);
+  e.emitted *= T.fluxPerRay;
+  e.absorbed *= T.fluxPerRay;
+  e.escaped *= T.fluxPerRay;
+  e.unshot *= T.fluxPerRay;
+  return e;
+}
+
+} // namespace
+
+Radiosity propagate(const Scene& scene, const ElementMesh& elements, const TransportMatrix& T,
+                    const PropagationOptions& options, const DirectLight* direct) {
+  const std::size_t n = T.sides();
+  // The unknown U solves C U = C q + rho G U: q = Le with the field carrying
+  // everything, q = rho E_direct / pi with the first bounce sampled apart.
+  Field3 emission(n), reflectance(n), q(n), source(n), directReceived(n, glm::dvec3(0.0));
+  Field3 diagonal(n, glm::dvec3(0.0)), unknown(n, glm::dvec3(0.0));
+  for (std::size_t x = 0; x < n; ++x) {
+    emission[x] = sideEmission(scene, elements, x);
+    reflectance[x] = sideReflectance(scene, elements, x);
+    const double C = T.crossings[x / 2];
+    if (direct) {
+      q[x] = reflectance[x] * direct->irradiance[x] / M_PI;
+      directReceived[x] = C * direct->irradiance[x] / M_PI;
+    } else {
+      q[x] = emission[x];
+    }
+    source[x] = C * q[x];
+    for (int c = 0; c < 3; ++c) {
+      // A side that reflects nothing, or that no ray reaches, keeps U = q.
+      if (reflectance[x][c] > 0.0 && C > 0.0) {
+        unknown[x][c] = 1.0;
+        diagonal[x][c] = C / reflectance[x][c];
+      }
+    }
+  }
+
+  Radiosity result;
+  Field3 U = q, GU, Gp, r(n), z(n), p(n, glm::dvec3(0.0)), Mp(n);
+  multiplyTransport(T, U, GU);
+  // r = b - M U on the unknowns, with b = C q / rho and M = C / rho - G.
+  for (std::size_t x = 0; x < n; ++x)
+    for (int c = 0; c < 3; ++c)
+      r[x][c] = unknown[x][c] > 0.0 ? source[x][c] / reflectance[x][c] - diagonal[x][c] * U[x][c] + GU[x][c] : 0.0;
+  result.ledger.push_back(account(0, T, source, directReceived, reflectance, U, GU, direct));
+
+  glm::dvec3 rz(0.0), rzPrevious(0.0);
+  int iteration = 0;
+  while (result.ledger.back().residual > options.tolerance && iteration < options.maxIterations) {
+    ++iteration;
+    for (std::size_t x = 0; x < n; ++x)
+      for (int c = 0; c < 3; ++c) z[x][c] = unknown[x][c] > 0.0 ? r[x][c] / diagonal[x][c] : 0.0;
+    rz = dot3(r, z);
+    for (std::size_t x = 0; x < n; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const double beta = iteration > 1 && rzPrevious[c] > 0.0 ? rz[c] / rzPrevious[c] : 0.0;
+        p[x][c] = z[x][c] + beta * p[x][c];
+      }
+    multiplyTransport(T, p, Gp);
+    for (std::size_t x = 0; x < n; ++x) Mp[x] = unknown[x] * (diagonal[x] * p[x] - Gp[x]);
+    const glm::dvec3 pMp = dot3(p, Mp);
+    glm::dvec3 alpha(0.0);
+    for (int c = 0; c < 3; ++c) alpha[c] = pMp[c] > 0.0 ? rz[c] / pMp[c] : 0.0;
+    for (std::size_t x = 0; x < n; ++x) {
+      U[x] += alpha * p[x];
+      r[x] -= alpha * Mp[x];
+      GU[x] += alpha * Gp[x];
+    }
+    rzPrevious = rz;
+    result.ledger.push_back(account(iteration, T, source, directReceived, reflectance, U, GU, direct));
+  }
+  result.iterations = iteration;
+
+  // G U afresh: the running product gathers rounding over the iterations.
+  multiplyTransport(T, U, GU);
+  result.ledger.back() = account(iteration, T, source, directReceived, reflectance, U, GU, direct);
+  result.converged = result.ledger.back().residual <= options.tolerance;
+
+  result.radiance.resize(n);
+  result.irradiance.resize(n);
+  result.directIrradiance.resize(n);
+  Field3 GLe;
+  if (!direct) multiplyTransport(T, emission, GLe);
+  for (std::size_t x = 0; x < n; ++x) {
+    const double C = T.crossings[x / 2];
+    const glm::dvec3 fieldIrradiance = C > 0.0 ? M_PI * GU[x] / C : glm::dvec3(0.0);
+    if (direct) {
+      result.directIrradiance[x] = direct->irradiance[x];
+      result.irradiance[x] = direct->irradiance[x] + fieldIrradiance;
+      result.radiance[x] = emission[x] + U[x];
+    } else {
+      result.directIrradiance[x] = C > 0.0 ? M_PI * GLe[x] / C : glm::dvec3(0.0);
+      result.irradiance[x] = fieldIrradiance;
+      result.radiance[x] = U[x];
+    }
+  }
+  return result;
+}
+
+} // namespace vlf

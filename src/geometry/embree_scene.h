@@ -1,0 +1,46 @@
+#pragma once
+// Embree scene over the static triangles. Embree works in float, so geometry is
+// handed to it in a normalised frame (centre at the origin, bounding radius 1):
+// results then do not depend on the scene's scale or translation.
+#include "geometry/scene.h"
+
+#include <embree3/rtcore.h>
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <optional>
+
+namespace vlf {
+
+class EmbreeScene {
+public:
+  explicit EmbreeScene(const Scene& scene);
+  ~EmbreeScene();
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+  RTCScene handle() const { return scene_; }
+  // local = (world - centre) / scale
+  const glm::dvec3& centre() const { return centre_; }
+  double scale() const { return scale_; }
+  glm::dvec3 toLocal(const glm::dvec3& world) const { return (world - centre_) / scale_; }
+
+  struct Hit {
+    double t;              // world units along the unit direction
+    std::uint32_t triangle;
+    double u, v;           // hit = (1-u-v) p0 + u p1 + v p2
+  };
+  // World-space ray with a unit direction; tnear and tfar in world units.
+  std::optional<Hit> intersect(const glm::dvec3& origin, const glm::dvec3& direction, double tnear, double tfar) const;
+  bool occluded(const glm::dvec3& origin, const glm::dvec3& direction, double tnear, double tfar) const;
+
+private:
+  RTCScene scene_ = nullptr;
+  glm::dvec3 centre_{0.0};
+  double scale_ = 1.0;
+};
+
+// The process-wide Embree device.
+RTCDevice embreeDevice();
+
+} // namespace vlf

@@ -1,0 +1,327 @@
+#include "object/field_update.h"
+
+#include "field/emitters.h"
+#include "util/error.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+namespace vlf {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+using Field3 = std::vector<glm::dvec3>;
+
+// Rays leave an object sample this far (relative to the object's radius), as
+// in object_shading.
+constexpr double objectRayOffset = 1e-5;
+
+// y = G' x: the static transport on the static sides, plus the cut's change.
+void multiplyCoupled(const TransportMatrix& G, const CutTransport& cut, const Field3& x, Field3& y) {
+  y.assign(cut.sides(), glm::dvec3(0.0));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, G.sides(), 256), [&](const tbb::blocked_range<std::size_t>& rows) {
+    for (std::size_t r = rows.begin(); r != rows.end(); ++r) {
+      glm::dvec3 sum(0.0);
+      for (std::uint64_t k = G.rowStart[r]; k < G.rowStart[r + 1]; ++k) sum += double(G.count[k]) * x[G.column[k]];
+      y[r] = sum;
+    }
+  });
+  cut.addProduct(x, y);
+}
+
+// Sum of a per-side quantity, in a fixed order (blocks combined left to right).
+template <class F> glm::dvec3 sumOver(std::size_t n, F f) {
+  return tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<std::size_t>(0, n, 1024), glm::dvec3(0.0),
+      [&](const tbb::blocked_range<std::size_t>& range, glm::dvec3 sum) {
+        for (std::size_t x = range.begin(); x != range.end(); ++x) sum += f(x);
+        return sum;
+      },
+      [](const glm::dvec3& a, const glm::dvec3& b) { return a + b; });
+}
+
+double largest(const glm::dvec3& v) { return std::max({v.x, v.y, v.z}); }
+} // namespace
+
+void FieldUpdateSettings::validate() const {
+  if (lightSamples < 1)
+    throw InputError("object in the field: " + std::to_string(lightSamples) + " light samples; at least 1 is needed");
+  if (!(tolerance > 0.0) || !(tolerance < 1.0))
+    throw InputError("object in the field: tolerance " + std::to_string(tolerance) + " must be in (0, 1)");
+  if (maxIterations < 1)
+    throw InputError("object in the field: " + std::to_string(maxIterations) + " iterations; at least 1 is needed");
+}
+
+double CoupledLedger::imbalance() const {
+  const glm::dvec3 gap = emitted - absorbedByScene - absorbedByObject - escaped - unshot;
+  double worst = 0.0;
+  for (int c = 0; c < 3; ++c)
+    if (emitted[c] > 0.0) worst = std::max(worst, std::abs(gap[c]) / emitted[c]);
+  return worst;
+}
+
+nlohmann::json fieldUpdateJson(const FieldUpdate& update) {
+  auto rgb = [](const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+  const CoupledLedger& l = update.ledger;
+  return {{"cut_rays", update.cutRays},
+          {"object_crossings", update.objectHits},
+          {"iterations", update.iterations},
+          {"residual", update.residual},
+          {"seconds", {{"cut", update.secondsCut}, {"direct", update.secondsDirect}, {"solve", update.secondsSolve}}},
+          {"ledger",
+           {{"emitted", rgb(l.emitted)}, {"absorbed_by_scene", rgb(l.absorbedByScene)},
+            {"absorbed_by_object", rgb(l.absorbedByObject)}, {"escaped", rgb(l.escaped)}, {"unshot", rgb(l.unshot)},
+            {"intercepted_by_object", rgb(l.interceptedByObject)}, {"imbalance", l.imbalance()}}}};
+}
+
+FieldCoupling::FieldCoupling(const ObjectShading& statics) : statics_(statics) {
+  const LightField& field = statics.field();
+  const Scene& scene = statics.staticScene();
+  const std::size_t n = field.transport.sides();
+  directApart_ = field.parameters.directSamples > 0;
+  U_.resize(n);
+  reflectance_.resize(n);
+  emission_.resize(n);
+  q_.resize(n);
+  crossings_.resize(n);
+  for (std::size_t x = 0; x < n; ++x) {
+    emission_[x] = sideEmission(scene, field.elements, x);
+    reflectance_[x] = sideReflectance(scene, field.elements, x);
+    crossings_[x] = field.transport.crossings[x / 2];
+    // The field's unknown as propagate() solved it.
+    U_[x] = directApart_ ? field.solution.radiance[x] - emission_[x] : field.solution.radiance[x];
+    q_[x] = directApart_ ? reflectance_[x] * field.solution.directIrradiance[x] / std::numbers::pi : emission_[x];
+  }
+  multiplyTransport(field.transport, U_, GU_);
+  emittedPower_ = Emitters(scene).emittedPower();
+}
+
+FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateSettings& settings) const {
+  settings.validate();
+  const LightField& field = statics_.field();
+  const TransportMatrix& G = field.transport;
+  const std::size_t S = G.sides();
+  FieldUpdate result;
+
+  // 1. The links the object cuts and makes.
+  auto start = Clock::now();
+  const CutTransport cut = cutTransport(statics_.staticScene(), field, object);
+  const std::size_t n = cut.sides();
+  result.cutRays = cut.cutRays;
+  result.objectHits = cut.objectHits;
+  result.secondsCut = since(start);
+
+  // 2. The direct light with the object in place: at the object's samples,
+  // and its change on the static element sides.
+  start = Clock::now();
+  const std::size_t samples = object.sampleCount();
+  ObjectLighting& lighting = result.lighting;
+  lighting.mode = ObjectShadingMode::Full;
+  lighting.directIrradiance.assign(2 * samples, glm::dvec3(0.0));
+  if (directApart_) {
+    const DynamicObject* selfOccluder = object.convex() ? nullptr : &object;
+    tbb::parallel_for(std::size_t(0), samples, [&](std::size_t s) {
+      for (int side = 0; side < object.sides(); ++side) {
+        const glm::dvec3 normal = side == Front ? object.sampleNormal(s) : -object.sampleNormal(s);
+        const glm::dvec3 p = object.samplePosition(s) + objectRayOffset * object.radius() * normal;
+        lighting.directIrradiance[2 * s + std::size_t(side)] =
+            statics_.lights()
+                .irradiance(statics_.staticEmbree(), selfOccluder, p, normal, settings.lightSamples,
+                            hashMix(s, std::uint64_t(side)))
+                .withObject;
+      }
+    });
+  }
+  lighting.irradiance = lighting.directIrradiance; // ObjectInfluence checks the layout only
+  Field3 directChange(S, glm::dvec3(0.0));
+  if (directApart_) {
+    ObjectShadowSettings soft;
+    soft.mode = ObjectShadowMode::Soft;
+    soft.lightSamples = settings.lightSamples;
+    directChange = ObjectInfluence(statics_, object, lighting, soft).elementChanges().directIrradiance;
+  }
+  result.secondsDirect = since(start);
+
+  // 3. The balance with the object, from the static state.
+  start = Clock::now();
+  const ElementMesh& cells = object.cells();
+  Field3 C(n, glm::dvec3(0.0)), rho(n), q(n), U(n), emission(n, glm::dvec3(0.0)), directReceived(n, glm::dvec3(0.0));
+  for (std::size_t x = 0; x < S; ++x) {
+    C[x] = glm::dvec3(crossings_[x]);
+    rho[x] = reflectance_[x];
+    q[x] = q_[x] + reflectance_[x] * directChange[x] / std::numbers::pi;
+    U[x] = U_[x];
+    emission[x] = emission_[x];
+    if (directApart_)
+      directReceived[x] = C[x] * (field.solution.directIrradiance[x] + directChange[x]) / std::numbers::pi;
+  }
+  for (std::uint32_t c = 0; c < cells.size(); ++c) {
+    const Material& material = object.mesh().material(cells.parent(c));
+    const auto corners = object.cellSamples(c);
+    for (Side side : {Front, Back}) {
+      const std::size_t x = cut.objectSide(c, side);
+      glm::dvec3 direct(0.0);
+      for (std::uint32_t s : corners) direct += lighting.directIrradiance[2 * s + side] / 3.0;
+      C[x] = glm::dvec3(cut.objectCrossings[c]);
+      rho[x] = material.reflectance;
+      emission[x] = side == Front ? material.emission : glm::dvec3(0.0);
+      q[x] = emission[x] + rho[x] * direct / std::numbers::pi;
+      U[x] = q[x];
+      directReceived[x] = C[x] * direct / std::numbers::pi;
+    }
+  }
+  // Rows solved for: some reflectance, some crossing; the others keep U = q
+  // (static ones their static U).
+  Field3 diagonal(n, glm::dvec3(0.0));
+  for (std::size_t x = 0; x < n; ++x)
+    for (int k = 0; k < 3; ++k)
+      if (rho[x][k] > 0.0 && C[x][k] > 0.0) diagonal[x][k] = C[x][k] / rho[x][k];
+
+  // The residual of the static U under G' (the static solve's own residual
+  // left out, so that nothing changes where the object changes nothing).
+  Field3 cutU(n, glm::dvec3(0.0)), r(n, glm::dvec3(0.0));
+  cut.addProduct(U, cutU);
+  for (std::size_t x = 0; x < n; ++x) {
+    const glm::dvec3 residual = x < S ? C[x] * (q[x] - q_[x]) + rho[x] * cutU[x] : rho[x] * cutU[x];
+    for (int k = 0; k < 3; ++k) r[x][k] = diagonal[x][k] > 0.0 ? residual[k] / rho[x][k] : 0.0;
+  }
+
+  // Conjugate gradients on (C / rho - G') dU = r / rho.
+  Field3 dU(n, glm::dvec3(0.0)), z(n), p(n, glm::dvec3(0.0)), Gp, Mp(n);
+  auto magnitude = [&](const Field3& v) {
+    return largest(sumOver(n, [&](std::size_t x) { return glm::abs(v[x] * rho[x]); }));
+  };
+  const double first = magnitude(r);
+  double current = first;
+  glm::dvec3 rzPrevious(0.0);
+  int iteration = 0;
+  while (current > settings.tolerance * first && iteration < settings.maxIterations) {
+    ++iteration;
+    for (std::size_t x = 0; x < n; ++x)
+      for (int k = 0; k < 3; ++k) z[x][k] = diagonal[x][k] > 0.0 ? r[x][k] / diagonal[x][k] : 0.0;
+    const glm::dvec3 rz = sumOver(n, [&](std::size_t x) { return r[x] * z[x]; });
+    for (std::size_t x = 0; x < n; ++x)
+      for (int k = 0; k < 3; ++k) {
+        const double beta = iteration > 1 && rzPrevious[k] > 0.0 ? rz[k] / rzPrevious[k] : 0.0;
+        p[x][k] = z[x][k] + beta * p[x][k];
+      }
+    multiplyCoupled(G, cut, p, Gp);
+    for (std::size_t x = 0; x < n; ++x)
+      for (int k = 0; k < 3; ++k) Mp[x][k] = diagonal[x][k] > 0.0 ? diagonal[x][k] * p[x][k] - Gp[x][k] : 0.0;
+    const glm::dvec3 pMp = sumOver(n, [&](std::size_t x) { return p[x] * Mp[x]; });
+    glm::dvec3 alpha(0.0);
+    for (int k = 0; k < 3; ++k) alpha[k] = pMp[k] > 0.0 ? rz[k] / pMp[k] : 0.0;
+    for (std::size_t x = 0; x < n; ++x) {
+      dU[x] += alpha * p[x];
+      r[x] -= alpha * Mp[x];
+    }
+    rzPrevious = rz;
+    current = magnitude(r);
+  }
+  result.iterations = iteration;
+  result.residual = first > 0.0 ? current / first : 0.0;
+  for (std::size_t x = 0; x < n; ++x) U[x] += dU[x];
+
+  // G' U afresh, as the static G U plus what changed: G dU + Delta G U, which
+  // is exactly zero where nothing changed.
+  Field3 change(n, glm::dvec3(0.0));
+  {
+    Field3 dStatic(dU.begin(), dU.begin() + std::ptrdiff_t(S)), GdU;
+    multiplyTransport(G, dStatic, GdU);
+    for (std::size_t x = 0; x < S; ++x) change[x] = GdU[x];
+    cut.addProduct(U, change);
+  }
+  auto coupledGU = [&](std::size_t x) { return x < S ? GU_[x] + change[x] : change[x]; };
+
+  // The ledger over every side (propagation.cpp's account(), with the object).
+  CoupledLedger& ledger = result.ledger;
+  const double flux = G.fluxPerRay;
+  std::vector<glm::dvec3> escapes(n);
+  for (std::size_t x = 0; x < n; ++x)
+    escapes[x] = glm::dvec3(double(x < S ? G.escapes[x] : 0u) + double(cut.escapeChange[x]));
+  auto absorbedAt = [&](std::size_t x) { return (1.0 - rho[x]) * (coupledGU(x) + directReceived[x]); };
+  ledger.absorbedByScene = flux * sumOver(S, absorbedAt);
+  ledger.absorbedByObject = flux * sumOver(n - S, [&](std::size_t o) { return absorbedAt(S + o); });
+  ledger.interceptedByObject =
+      flux * sumOver(n - S, [&](std::size_t o) { return coupledGU(S + o) + directReceived[S + o]; });
+  ledger.unshot = flux * sumOver(n, [&](std::size_t x) {
+    const bool fixed = x < S && !(crossings_[x] > 0.0);
+    return fixed ? glm::dvec3(0.0) : C[x] * q[x] + rho[x] * coupledGU(x) - C[x] * U[x];
+  });
+  const glm::dvec3 escapedAlongRays = flux * sumOver(n, [&](std::size_t x) { return escapes[x] * U[x]; });
+  if (directApart_) {
+    // The emitters' power, of which what reached no side escaped; the
+    // object's own emission enters the field as a source.
+    const glm::dvec3 objectEmission = flux * sumOver(n - S, [&](std::size_t o) { return C[S + o] * emission[S + o]; });
+    const glm::dvec3 received = flux * sumOver(n, [&](std::size_t x) { return directReceived[x]; });
+    ledger.emitted = emittedPower_ + objectEmission;
+    ledger.escaped = escapedAlongRays + emittedPower_ - received;
+  } else {
+    ledger.emitted = flux * sumOver(n, [&](std::size_t x) { return C[x] * q[x]; });
+    ledger.escaped = escapedAlongRays;
+  }
+
+  // The static sides' changes, as the renderer reads them.
+  ElementChanges& changes = result.changes;
+  changes.directIrradiance.assign(S, glm::dvec3(0.0));
+  changes.indirectIrradiance.assign(S, glm::dvec3(0.0));
+  changes.radiance.assign(S, glm::dvec3(0.0));
+  for (std::size_t x = 0; x < S; ++x) {
+    changes.directIrradiance[x] = directChange[x];
+    if (crossings_[x] > 0.0) {
+      changes.indirectIrradiance[x] = std::numbers::pi * change[x] / crossings_[x];
+      changes.radiance[x] = dU[x];
+    } else {
+      changes.radiance[x] = reflectance_[x] * directChange[x] / std::numbers::pi;
+    }
+    (changes.radiance[x] != glm::dvec3(0.0) ? changes.evaluated : changes.skipped) += 1;
+  }
+  if (!directApart_) {
+    // The field carries the emitters' light too: split the change as the
+    // static solution splits it, direct = pi (G' Le) / C.
+    Field3 cutLe(n, glm::dvec3(0.0));
+    cut.addProduct(emission, cutLe);
+    for (std::size_t x = 0; x < S; ++x)
+      if (crossings_[x] > 0.0) {
+        changes.directIrradiance[x] = std::numbers::pi * cutLe[x] / crossings_[x];
+        changes.indirectIrradiance[x] -= changes.directIrradiance[x];
+      }
+  }
+
+  // The object's light at its samples: the exact direct light plus the
+  // field's, pooled over the cells around each sample (crossings added, so
+  // that cells smaller than the ray spacing lean on their neighbours).
+  Field3 arriving(2 * samples, glm::dvec3(0.0)), emitted(2 * samples, glm::dvec3(0.0));
+  std::vector<double> pooled(2 * samples, 0.0), area(2 * samples, 0.0);
+  for (std::uint32_t c = 0; c < cells.size(); ++c) {
+    const Material& material = object.mesh().material(cells.parent(c));
+    for (std::uint32_t s : object.cellSamples(c))
+      for (Side side : {Front, Back}) {
+        const std::size_t x = cut.objectSide(c, side), k = 2 * s + side;
+        arriving[k] += coupledGU(x);
+        pooled[k] += C[x].x;
+        area[k] += object.cellArea(c);
+        if (side == Front) emitted[k] += object.cellArea(c) * material.emission;
+      }
+  }
+  lighting.irradiance.assign(2 * samples, glm::dvec3(0.0));
+  lighting.radiance.assign(2 * samples, glm::dvec3(0.0));
+  for (std::size_t k = 0; k < 2 * samples; ++k) {
+    const glm::dvec3 indirect = pooled[k] > 0.0 ? std::numbers::pi * arriving[k] / pooled[k] : glm::dvec3(0.0);
+    if (int(k % 2) >= object.sides()) continue;
+    lighting.irradiance[k] = lighting.directIrradiance[k] + indirect;
+    const glm::dvec3 le = area[k] > 0.0 ? emitted[k] / area[k] : glm::dvec3(0.0);
+    lighting.radiance[k] = le + object.sampleReflectance(k / 2) / std::numbers::pi * lighting.irradiance[k];
+  }
+  result.secondsSolve = since(start);
+  return result;
+}
+
+} // namespace vlf

@@ -1,0 +1,150 @@
+#include "object/lights.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <tuple>
+
+namespace vlf {
+
+namespace {
+
+// Shadow rays start this far (relative to the radius of the scene they are
+// traced in) from their origin and stop as far before the light: as in the
+// build's direct light, well above Embree's float precision in its
+// normalised frame and well below any feature of a scene.
+constexpr double shadowOffset = 1e-5;
+// Emitting triangles are one light when their normals agree this closely.
+constexpr double coplanarCosine = 1.0 - 1e-9;
+
+std::size_t findRoot(std::vector<std::size_t>& parent, std::size_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+} // namespace
+
+bool segmentMeetsSphere(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& centre, double radius) {
+  const glm::dvec3 ab = b - a;
+  const double length2 = glm::dot(ab, ab);
+  const double t = length2 > 0.0 ? std::clamp(glm::dot(centre - a, ab) / length2, 0.0, 1.0) : 0.0;
+  const glm::dvec3 nearest = a + t * ab - centre;
+  return glm::dot(nearest, nearest) <= radius * radius;
+}
+
+EmitterLights::EmitterLights(const Scene& scene) : sceneRadius_(std::max(scene.bounds().radius(), 1e-300)) {
+  std::vector<std::size_t> emitting;
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t)
+    if (scene.material(t).emits()) emitting.push_back(t);
+
+  // Join emitting triangles that share a vertex position, a material and a plane.
+  std::vector<std::size_t> parent(emitting.size());
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  std::map<std::tuple<double, double, double>, std::vector<std::size_t>> byVertex;
+  for (std::size_t i = 0; i < emitting.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      const glm::dvec3 p = scene.vertex(emitting[i], c);
+      byVertex[{p.x, p.y, p.z}].push_back(i);
+    }
+  for (const auto& [position, sharing] : byVertex)
+    for (std::size_t k = 1; k < sharing.size(); ++k)
+      for (std::size_t j = 0; j < k; ++j) {
+        const std::size_t a = emitting[sharing[j]], b = emitting[sharing[k]];
+        if (scene.triangleMaterial[a] == scene.triangleMaterial[b] &&
+            glm::dot(scene.normal(a), scene.normal(b)) > coplanarCosine)
+          parent[findRoot(parent, sharing[k])] = findRoot(parent, sharing[j]);
+      }
+
+  // One light per root, in the order of their first triangle.
+  std::map<std::size_t, std::size_t> lightOfRoot;
+  std::vector<std::vector<std::size_t>> members;
+  for (std::size_t i = 0; i < emitting.size(); ++i) {
+    const auto [entry, added] = lightOfRoot.try_emplace(findRoot(parent, i), members.size());
+    if (added) members.emplace_back();
+    members[entry->second].push_back(emitting[i]);
+  }
+  for (const std::vector<std::size_t>& triangles : members) {
+    const Material& material = scene.material(triangles.front());
+    Scene alone;
+    alone.materials.push_back(material);
+    glm::dvec3 centre(0.0);
+    double area = 0.0;
+    for (std::size_t t : triangles) {
+      const glm::dvec3 p0 = scene.vertex(t, 0);
+      area += scene.area(t);
+      centre += scene.area(t) * (p0 + scene.vertex(t, 1) + scene.vertex(t, 2)) / 3.0;
+      const auto base = std::uint32_t(alone.positions.size());
+      for (int c = 0; c < 3; ++c) alone.positions.push_back(scene.vertex(t, c));
+      alone.triangles.emplace_back(base, base + 1, base + 2);
+      alone.triangleMaterial.push_back(0);
+    }
+    centre /= area;
+    double radius = 0.0;
+    for (const glm::dvec3& p : alone.positions) radius = std::max(radius, glm::distance(p, centre));
+    lights_.push_back({scene.normal(triangles.front()), material.emission, centre,
+                       radius, Emitters(alone)});
+  }
+}
+
+EmitterLights::Direct EmitterLights::irradiance(std::size_t index, const EmbreeScene& staticOccluders,
+                                                const DynamicObject* object, const glm::dvec3& x, const glm::dvec3& n,
+                                                int samples, std::uint64_t seed) const {
+  const Light& light = lights_[index];
+  const glm::dvec3 exact = light.exact.unoccludedIrradiance(x, n);
+  if (exact == glm::dvec3(0.0) || samples <= 0) return {exact, exact};
+  const double epsilon = shadowOffset * sceneRadius_;
+  const double objectEpsilon = object ? shadowOffset * object->radius() : 0.0;
+  // A Hammersley set shifted by a per-seed offset (Cranley-Patterson
+  // rotation); the first coordinate picks the triangle and, rescaled, serves
+  // on it as well.
+  const double shiftA = unitFromHash(hashMix(seed, 0x51)), shiftB = unitFromHash(hashMix(seed, 0x52));
+  double total = 0.0, visibleStatic = 0.0, visibleBoth = 0.0;
+  for (int k = 0; k < samples; ++k) {
+    const double a = std::fmod((k + 0.5) / samples + shiftA, 1.0);
+    const double b = std::fmod(radicalInverse2(std::uint32_t(k)) + shiftB, 1.0);
+    // All the light's triangles share one emission, so the pick by power is a pick by area.
+    const glm::dvec3 y = light.exact.samplePoint(a, b).position;
+    const glm::dvec3 toLight = y - x;
+    const double r2 = glm::dot(toLight, toLight);
+    if (r2 <= 0.0) continue;
+    const double r = std::sqrt(r2);
+    const glm::dvec3 d = toLight / r;
+    const double cosReceiver = glm::dot(n, d), cosEmitter = -glm::dot(light.normal, d);
+    if (cosReceiver <= 0.0 || cosEmitter <= 0.0) continue;
+    // The integrand Le cos_x cos_y / r^2 over a uniform area density: Le and
+    // the density are the same for every sample and cancel in the ratio.
+    const double weight = cosReceiver * cosEmitter / r2;
+    total += weight;
+    // Both ends leave their surfaces along the normals (as Emitters does): a
+    // ray grazing either surface would meet it within float rounding.
+    const glm::dvec3 origin = x + epsilon * n, toSample = y + epsilon * light.normal - origin;
+    const double distance = glm::length(toSample);
+    const glm::dvec3 shadowRay = toSample / distance;
+    // Static visibility first: where a static occluder already blocks the
+    // ray, the object has nothing to take.
+    if (staticOccluders.occluded(origin, shadowRay, 0.0, distance)) continue;
+    visibleStatic += weight;
+    if (object && segmentMeetsSphere(x, y, object->centre(), object->radius()) &&
+        object->embree().occluded(origin, shadowRay, objectEpsilon, distance))
+      continue;
+    visibleBoth += weight;
+  }
+  // No sample landed where the light is seen (a sliver at the horizon): take it as unoccluded.
+  if (total <= 0.0) return {exact, exact};
+  return {exact * (visibleStatic / total), exact * (visibleBoth / total)};
+}
+
+EmitterLights::Direct EmitterLights::irradiance(const EmbreeScene& staticOccluders, const DynamicObject* object,
+                                                const glm::dvec3& x, const glm::dvec3& n, int samples,
+                                                std::uint64_t seed) const {
+  Direct sum;
+  for (std::size_t l = 0; l < lights_.size(); ++l) {
+    const Direct d = irradiance(l, staticOccluders, object, x, n, samples, hashMix(seed, l));
+    sum.withoutObject += d.withoutObject;
+    sum.withObject += d.withObject;
+  }
+  return sum;
+}
+
+} // namespace vlf

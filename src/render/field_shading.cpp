@@ -1,0 +1,282 @@
+#include "render/field_shading.h"
+
+#include "util/error.h"
+#include "field/gather.h"
+#include "field/transport.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace vlf {
+
+namespace {
+
+// Lattice vertices closer than this (relative to the scene's radius) are one.
+constexpr double weldTolerance = 1e-6;
+// Normals of triangles whose shared vertices are welded agree this closely.
+constexpr double weldCosine = 0.999;
+// Lookup: a ray's crossing belongs to the shaded surface if its depth is this
+// close to the point's, in ray spacings.
+constexpr double lookupDepthTolerance = 1.5;
+
+// Merges coinciding lattice vertices of triangles with the same material and
+// normal. Positions are relative to the scene's centre (so cell indices stay
+// small); a match lies within `tolerance`, so in one of the at most 8 cells
+// that the box position +- tolerance touches.
+class VertexWelder {
+public:
+  explicit VertexWelder(double tolerance) : tolerance_(tolerance), cellSize_(4.0 * tolerance) {}
+
+  std::uint32_t weld(const glm::dvec3& position, const glm::dvec3& normal, std::uint32_t material) {
+    const glm::i64vec3 lo = cellOf(position - tolerance_), hi = cellOf(position + tolerance_);
+    for (std::int64_t x = lo.x; x <= hi.x; ++x)
+      for (std::int64_t y = lo.y; y <= hi.y; ++y)
+        for (std::int64_t z = lo.z; z <= hi.z; ++z) {
+          const auto found = head_.find(key({x, y, z}));
+          if (found == head_.end()) continue;
+          for (std::uint32_t i = found->second; i != none; i = vertices_[i].next) {
+            const Vertex& v = vertices_[i];
+            if (v.material == material && glm::dot(v.normal, normal) > weldCosine &&
+                glm::length(v.position - position) <= tolerance_)
+              return i;
+          }
+        }
+    const auto id = std::uint32_t(vertices_.size());
+    auto [slot, inserted] = head_.try_emplace(key(cellOf(position)), id);
+    vertices_.push_back({position, normal, material, inserted ? none : slot->second});
+    slot->second = id;
+    return id;
+  }
+  std::size_t size() const { return vertices_.size(); }
+
+private:
+  static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  struct Vertex {
+    glm::dvec3 position, normal;
+    std::uint32_t material, next; // next: the previous vertex added to the same key
+  };
+  glm::i64vec3 cellOf(const glm::dvec3& p) const { return glm::i64vec3(glm::floor(p / cellSize_)); }
+  // Distinct cells may share a key; the distance test keeps them apart.
+  static std::uint64_t key(const glm::i64vec3& c) {
+    return std::uint64_t(c.x) * 0x9e3779b97f4a7c15ull ^ std::uint64_t(c.y) * 0xc2b2ae3d27d4eb4full ^
+           std::uint64_t(c.z) * 0x165667b19e3779f9ull;
+  }
+
+  double tolerance_, cellSize_;
+  std::unordered_map<std::uint64_t, std::uint32_t> head_;
+  std::vector<Vertex> vertices_;
+};
+
+// Index of lattice vertex (a, b), a + b <= m, of a triangle cut m x m: row b
+// holds m + 1 - b vertices.
+std::uint64_t latticeVertexIndex(std::uint64_t m, std::uint64_t a, std::uint64_t b) {
+  return b * (m + 1) - b * (b - 1) / 2 + a;
+}
+
+} // namespace
+
+FieldShading::FieldShading(const Scene& scene, const LightField& field)
+    : scene_(scene), field_(field), emitters_(scene), pairOf_(field.directions.size()) {
+  const std::size_t sides = 2 * field.elements.size();
+  if (field.sceneHash != scene.hash())
+    throw InputError("the light field was built for another scene");
+  if (field.solution.radiance.size() != sides || field.solution.irradiance.size() != sides ||
+      field.solution.directIrradiance.size() != sides)
+    throw InputError("the light field holds no complete solution (radiance, irradiance and direct irradiance per side)");
+  normals_.reserve(scene.triangleCount());
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t) normals_.push_back(scene.normal(t));
+  for (std::size_t p = 0; p < field.directions.pairCount(); ++p) {
+    const std::size_t d = field.directions.pairDirection(p);
+    pairOf_[d] = std::uint32_t(p);
+    pairOf_[field.directions.antipode(d)] = std::uint32_t(p);
+  }
+  computeVertexValues();
+}
+
+void FieldShading::computeVertexValues() {
+  const ElementMesh& mesh = field_.elements;
+  const Radiosity& solution = field_.solution;
+  const Bounds bounds = scene_.bounds();
+
+  // Every lattice vertex of every triangle, welded.
+  std::vector<std::uint64_t> firstVertex(scene_.triangleCount() + 1, 0);
+  for (std::size_t t = 0; t < scene_.triangleCount(); ++t) {
+    const std::uint64_t m = mesh.subdivision(t);
+    firstVertex[t + 1] = firstVertex[t] + (m + 1) * (m + 2) / 2;
+  }
+  std::vector<std::uint32_t> welded(firstVertex.back());
+  VertexWelder welder(weldTolerance * bounds.radius());
+  for (std::size_t t = 0; t < scene_.triangleCount(); ++t) {
+    const std::uint32_t m = mesh.subdivision(t);
+    const glm::dvec3 p0 = scene_.vertex(t, 0) - bounds.center();
+    const glm::dvec3 e1 = scene_.vertex(t, 1) - scene_.vertex(t, 0), e2 = scene_.vertex(t, 2) - scene_.vertex(t, 0);
+    for (std::uint32_t b = 0; b <= m; ++b)
+      for (std::uint32_t a = 0; a + b <= m; ++a)
+        welded[firstVertex[t] + latticeVertexIndex(m, a, b)] =
+            welder.weld(p0 + (double(a) / m) * e1 + (double(b) / m) * e2, normals_[t], scene_.triangleMaterial[t]);
+  }
+
+  // Per welded vertex, the area-weighted mean over its incident elements.
+  struct Sums {
+    glm::dvec3 radiance[2]{glm::dvec3(0.0), glm::dvec3(0.0)};
+    glm::dvec3 indirectIrradiance[2]{glm::dvec3(0.0), glm::dvec3(0.0)};
+    double area = 0.0;
+  };
+  std::vector<Sums> sums(welder.size());
+  elementVertices_.resize(mesh.size());
+  for (std::uint32_t e = 0; e < mesh.size(); ++e) {
+    const std::uint32_t t = mesh.parent(e), m = mesh.subdivision(t);
+    const auto corners = mesh.latticeCorners(e);
+    const double area = mesh.area(e);
+    for (int c = 0; c < 3; ++c) {
+      const auto a = std::uint64_t(std::lround(corners[c].x * m)), b = std::uint64_t(std::lround(corners[c].y * m));
+      const std::uint32_t vertex = welded[firstVertex[t] + latticeVertexIndex(m, a, b)];
+      elementVertices_[e][c] = vertex;
+      Sums& s = sums[vertex];
+      s.area += area;
+      for (Side side : {Front, Back}) {
+        const std::uint32_t x = sideIndex(e, side);
+        s.radiance[side] += area * solution.radiance[x];
+        s.indirectIrradiance[side] += area * (solution.irradiance[x] - solution.directIrradiance[x]);
+      }
+    }
+  }
+  vertexValues_.resize(sums.size());
+  vertexArea_.resize(sums.size());
+  for (std::size_t v = 0; v < sums.size(); ++v) vertexArea_[v] = sums[v].area;
+  for (std::size_t v = 0; v < sums.size(); ++v)
+    for (Side side : {Front, Back}) {
+      vertexValues_[v].radiance[side] = glm::vec3(sums[v].radiance[side] / sums[v].area);
+      vertexValues_[v].indirectIrradiance[side] = glm::vec3(sums[v].indirectIrradiance[side] / sums[v].area);
+    }
+}
+
+FieldShading::Interpolation FieldShading::interpolation(const SurfacePoint& point) const {
+  const ElementMesh& mesh = field_.elements;
+  Interpolation result;
+  result.element = mesh.elementAt(point.triangle, point.u, point.v);
+  // Barycentric coordinates of (u, v) in the element's lattice triangle.
+  const auto c = mesh.latticeCorners(result.element);
+  const glm::dvec2 d1 = c[1] - c[0], d2 = c[2] - c[0], p = glm::dvec2(point.u, point.v) - c[0];
+  const double det = d1.x * d2.y - d1.y * d2.x;
+  const double w1 = (p.x * d2.y - p.y * d2.x) / det, w2 = (d1.x * p.y - d1.y * p.x) / det;
+  // A float hit may fall a hair outside its element: clamp onto it.
+  std::array<double, 3> w{std::max(0.0, 1.0 - w1 - w2), std::max(0.0, w1), std::max(0.0, w2)};
+  const double sum = w[0] + w[1] + w[2];
+  for (double& x : w) x /= sum;
+  result.weights = w;
+  return result;
+}
+
+glm::dvec3 FieldShading::smoothRadiance(const SurfacePoint& point, Side side) const {
+  const Interpolation in = interpolation(point);
+  glm::dvec3 value(0.0);
+  for (int c = 0; c < 3; ++c)
+    value += in.weights[c] * glm::dvec3(vertexValues_[elementVertices_[in.element][c]].radiance[side]);
+  return value;
+}
+
+glm::dvec3 FieldShading::smoothIndirectIrradiance(const SurfacePoint& point, Side side) const {
+  const Interpolation in = interpolation(point);
+  glm::dvec3 value(0.0);
+  for (int c = 0; c < 3; ++c)
+    value += in.weights[c] * glm::dvec3(vertexValues_[elementVertices_[in.element][c]].indirectIrradiance[side]);
+  // The solver's residual can leave the difference of the two a hair below zero.
+  return glm::max(value, glm::dvec3(0.0));
+}
+
+FieldShading::VertexField FieldShading::smoothed(const std::vector<glm::dvec3>& perSide) const {
+  const ElementMesh& mesh = field_.elements;
+  if (perSide.size() != 2 * mesh.size()) throw std::invalid_argument("FieldShading::smoothed: not one value per element side");
+  std::vector<std::array<glm::dvec3, 2>> sums(vertexArea_.size(), {glm::dvec3(0.0), glm::dvec3(0.0)});
+  for (std::uint32_t e = 0; e < mesh.size(); ++e)
+    for (int c = 0; c < 3; ++c)
+      for (Side side : {Front, Back}) sums[elementVertices_[e][c]][side] += mesh.area(e) * perSide[sideIndex(e, side)];
+  VertexField field;
+  field.values.resize(sums.size());
+  for (std::size_t v = 0; v < sums.size(); ++v)
+    for (Side side : {Front, Back}) field.values[v][side] = glm::vec3(sums[v][side] / vertexArea_[v]);
+  return field;
+}
+
+glm::dvec3 FieldShading::interpolate(const VertexField& field, const SurfacePoint& point, Side side) const {
+  const Interpolation in = interpolation(point);
+  glm::dvec3 value(0.0);
+  for (int c = 0; c < 3; ++c) value += in.weights[c] * glm::dvec3(field.values[elementVertices_[in.element][c]][side]);
+  return value;
+}
+
+glm::dvec3 FieldShading::lookupRadiance(const SurfacePoint& point, const glm::dvec3& toEye) const {
+  const ElementMesh& mesh = field_.elements;
+  glm::dvec3 sum(0.0);
+  double weightSum = 0.0;
+  for (const DirectionSet::Weight& direction : field_.directions.interpolation(toEye)) {
+    if (direction.weight <= 0.0) continue;
+    const Subfield& subfield = field_.subfields[pairOf_[direction.index]];
+    const SubfieldGrid& grid = subfield.grid;
+    // Depth along +w from the window plane, the same for every ray of the grid.
+    const double depth = glm::dot(point.position - grid.centre, grid.w) + grid.radius;
+    const double tolerance = lookupDepthTolerance * grid.spacing();
+    // Bilinear over the four rays around the point (rays sit at cell centres).
+    const glm::dvec2 cell = grid.cellPosition(point.position) - 0.5;
+    const int i0 = int(std::floor(cell.x)), j0 = int(std::floor(cell.y));
+    const double fx = cell.x - i0, fy = cell.y - j0;
+    for (int dj = 0; dj < 2; ++dj)
+      for (int di = 0; di < 2; ++di) {
+        const int i = i0 + di, j = j0 + dj;
+        if (i < 0 || j < 0 || i >= grid.resolution || j >= grid.resolution) continue;
+        const double weight = direction.weight * (di ? fx : 1.0 - fx) * (dj ? fy : 1.0 - fy);
+        if (weight <= 0.0) continue;
+        const std::size_t ray = std::size_t(j) * grid.resolution + i;
+        // The crossing nearest the point's depth; crossings are sorted along +w.
+        double nearest = tolerance;
+        std::int64_t found = -1;
+        for (std::uint32_t k = subfield.rayStart[ray]; k < subfield.rayStart[ray + 1]; ++k) {
+          const double offset = crossingDepth(scene_, mesh, grid, ray, subfield.crossings[k]) - depth;
+          if (std::abs(offset) <= nearest) {
+            nearest = std::abs(offset);
+            found = k;
+          }
+          if (offset > nearest) break;
+        }
+        if (found < 0) continue; // the ray misses this surface: leave it out
+        const std::uint32_t element = subfield.crossings[std::size_t(found)];
+        sum += weight * field_.radiance(element, sideFacing(scene_, mesh, element, toEye));
+        weightSum += weight;
+      }
+  }
+  if (weightSum > 0.0) return sum / weightSum;
+  // No ray near the point in any of the directions (grazing views of small
+  // surfaces): the point's own element.
+  const std::uint32_t element = mesh.elementAt(point.triangle, point.u, point.v);
+  return field_.radiance(element, sideFacing(scene_, mesh, element, toEye));
+}
+
+glm::dvec3 FieldShading::radiance(const EmbreeScene& occluders, const SurfacePoint& point, const glm::dvec3& toEye,
+                                  const ShadingSettings& settings, SampleRandom& random) const {
+  const glm::dvec3& normal = normals_[point.triangle];
+  const Side side = glm::dot(normal, toEye) >= 0.0 ? Front : Back;
+  switch (settings.mode) {
+  case Mode::Elements:
+    return smoothRadiance(point, side);
+  case Mode::Lookup:
+    return lookupRadiance(point, toEye);
+  case Mode::Hybrid:
+    break;
+  }
+  const Material& material = scene_.material(point.triangle);
+  const glm::dvec3 emitted = side == Front ? material.emission : glm::dvec3(0.0);
+  if (material.reflectance == glm::dvec3(0.0)) return emitted;
+  // The shading point's pattern over the emitters, keyed by this sample's stream.
+  const auto seed = std::uint64_t(random.uniform() * 0x1p53);
+  const glm::dvec3 direct = emitters_.irradiance(occluders, point.position, side == Front ? normal : -normal,
+                                                 settings.lightSamples, seed);
+  // L = Le + rho / pi * (E_direct + E_indirect)
+  return emitted + material.reflectance / std::numbers::pi * (direct + smoothIndirectIrradiance(point, side));
+}
+
+} // namespace vlf

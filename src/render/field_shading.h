@@ -1,0 +1,117 @@
+#pragma once
+// Shading of surface points from a built light field: the radiance a point
+// sends towards the eye. Lambertian on both sides; emission from the front
+// (counter-clockwise) side only.
+#include "field/emitters.h"
+#include "render/sampling.h"
+#include "geometry/embree_scene.h"
+#include "field/light_field.h"
+#include "geometry/scene.h"
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace vlf {
+
+// How the radiance of a surface point is read from the field.
+enum class FieldMode {
+  Elements, // element radiance, interpolated smoothly across elements
+  Lookup,   // the original VLF lookup: the subfield rays nearest the eye direction
+  Hybrid,   // Le + rho / pi (exact direct irradiance + the field's smooth indirect irradiance)
+};
+
+struct ShadingSettings {
+  FieldMode mode = FieldMode::Hybrid;
+  int lightSamples = 4; // shadow rays per shading point (Hybrid)
+};
+
+// A point on triangle `triangle` of the rendered scene.
+struct SurfacePoint {
+  std::uint32_t triangle;
+  double u, v;         // barycentric: position = (1-u-v) p0 + u p1 + v p2
+  glm::dvec3 position; // in double, from the barycentrics
+};
+
+// What the renderer asks of a scene's surfaces. The static scene is shaded by
+// FieldShading; a dynamic object can wrap it, adding its own triangles (after
+// the static ones) to the rendered geometry and to `occluders`, so that it
+// casts shadows on the static surfaces' direct light.
+class SurfaceShader {
+public:
+  virtual ~SurfaceShader() = default;
+  // Radiance leaving `point` towards the eye (toEye: unit, from the point).
+  // `occluders` is the geometry that casts shadows; `random` is the stream of
+  // this image sample.
+  virtual glm::dvec3 radiance(const EmbreeScene& occluders, const SurfacePoint& point, const glm::dvec3& toEye,
+                              const ShadingSettings& settings, SampleRandom& random) const = 0;
+};
+
+class FieldShading : public SurfaceShader {
+public:
+  using Mode = FieldMode;
+
+  // Keeps references to both, which must outlive it. Precomputes the smooth
+  // per-vertex values, O(elements). InputError if the field was built for
+  // another scene.
+  FieldShading(const Scene& scene, const LightField& field);
+
+  glm::dvec3 radiance(const EmbreeScene& occluders, const SurfacePoint& point, const glm::dvec3& toEye,
+                      const ShadingSettings& settings, SampleRandom& random) const override;
+
+  // The parts the modes are made of, for shaders that build on this one.
+  // Element radiance of `side`, interpolated across elements: each lattice
+  // vertex holds the area-weighted mean of the elements around it, over every
+  // triangle of the same material and normal whose lattice vertex coincides
+  // with it (so the two halves of a quad show no seam); within an element,
+  // barycentric interpolation of its corners. Where neighbouring triangles
+  // are cut differently (lattice T-junctions) it is continuous within each
+  // triangle only.
+  glm::dvec3 smoothRadiance(const SurfacePoint& point, Side side) const;
+  // The field's irradiance minus its direct part on `side`, interpolated alike.
+  glm::dvec3 smoothIndirectIrradiance(const SurfacePoint& point, Side side) const;
+  // The original lookup: over the four directions interpolating toEye and,
+  // bilinearly, the four rays of each around the point, the radiance towards
+  // the eye of the crossing nearest the point's depth (within 1.5 ray
+  // spacings; rays without one are left out and the weights renormalised).
+  // The point's own element where no ray has one.
+  glm::dvec3 lookupRadiance(const SurfacePoint& point, const glm::dvec3& toEye) const;
+  const Emitters& emitters() const { return emitters_; }
+
+  // Any per-side quantity of the elements (2 per element, e.g. a dynamic
+  // object's changes), averaged onto the welded lattice vertices the way
+  // smoothRadiance's are, then interpolated at a point: continuous across
+  // elements, with no element blocks.
+  struct VertexField {
+    std::vector<std::array<glm::vec3, 2>> values; // per welded vertex, per side
+  };
+  VertexField smoothed(const std::vector<glm::dvec3>& perSide) const;
+  glm::dvec3 interpolate(const VertexField& field, const SurfacePoint& point, Side side) const;
+
+private:
+  // Per welded lattice vertex, per side: the area-weighted mean over the
+  // incident elements.
+  struct VertexValues {
+    glm::vec3 radiance[2];
+    glm::vec3 indirectIrradiance[2];
+  };
+  struct Interpolation {
+    std::uint32_t element;
+    std::array<double, 3> weights; // of the element's corners, as in latticeCorners
+  };
+  Interpolation interpolation(const SurfacePoint& point) const;
+  void computeVertexValues();
+
+  const Scene& scene_;
+  const LightField& field_;
+  Emitters emitters_;
+  std::vector<glm::dvec3> normals_; // per triangle, unit, front side
+  std::vector<std::array<std::uint32_t, 3>> elementVertices_; // welded vertex of each corner
+  std::vector<VertexValues> vertexValues_;
+  std::vector<double> vertexArea_; // of the elements around each welded vertex
+  std::vector<std::uint32_t> pairOf_; // direction -> the pair (subfield) carrying it
+};
+
+} // namespace vlf

@@ -1,0 +1,88 @@
+#include "render/image_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace vlf {
+
+namespace {
+
+void checkSameSize(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height)
+    throw std::invalid_argument("images of different sizes: " + std::to_string(a.width) + "x" +
+                                std::to_string(a.height) + " and " + std::to_string(b.width) + "x" +
+                                std::to_string(b.height));
+}
+
+std::vector<glm::dvec3> blockMeans(const Image& image, int blockSize, int columns, int rows) {
+  std::vector<glm::dvec3> sums(std::size_t(columns) * rows, glm::dvec3(0.0));
+  std::vector<int> counts(sums.size(), 0);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const std::size_t b = std::size_t(y / blockSize) * columns + x / blockSize;
+      sums[b] += glm::dvec3(image.at(x, y));
+      ++counts[b];
+    }
+  for (std::size_t b = 0; b < sums.size(); ++b) sums[b] /= double(counts[b]);
+  return sums;
+}
+
+} // namespace
+
+BlockError blockError(const Image& reference, const Image& image, int blockSize, double floorFraction) {
+  checkSameSize(reference, image);
+  const int columns = (image.width + blockSize - 1) / blockSize, rows = (image.height + blockSize - 1) / blockSize;
+  const std::vector<glm::dvec3> m0 = blockMeans(reference, blockSize, columns, rows),
+                                m = blockMeans(image, blockSize, columns, rows);
+  double total = 0.0, error = 0.0;
+  for (const glm::dvec3& b : m0) total += b.x + b.y + b.z;
+  const double floor = floorFraction * total / (3.0 * double(m0.size()));
+  BlockError result;
+  for (std::size_t b = 0; b < m0.size(); ++b)
+    for (int c = 0; c < 3; ++c) {
+      const double d = std::abs(m[b][c] - m0[b][c]);
+      error += d;
+      const double relative = d / std::max(m0[b][c], floor);
+      if (!(relative <= result.maxBlockError)) { // a NaN is the worst block
+        result.maxBlockError = relative;
+        result.worstX = int(b % columns) * blockSize;
+        result.worstY = int(b / columns) * blockSize;
+      }
+    }
+  result.relativeMeanError =
+      total > 0.0 ? error / total : (error > 0.0 ? std::numeric_limits<double>::infinity() : 0.0);
+  return result;
+}
+
+double relativeRmse(const Image& reference, const Image& image, const Image* referenceVariance, double floorFraction) {
+  checkSameSize(reference, image);
+  if (referenceVariance) checkSameSize(reference, *referenceVariance);
+  const double floor = floorFraction * meanValue(reference);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < image.pixels.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double r = reference.pixels[i][c], d = double(image.pixels[i][c]) - r;
+      double squared = d * d;
+      if (referenceVariance) squared -= referenceVariance->pixels[i][c];
+      const double scale = r * r + floor * floor;
+      if (scale > 0.0) sum += squared / scale;
+    }
+  return std::sqrt(std::max(0.0, sum / (3.0 * double(image.pixels.size()))));
+}
+
+double meanValue(const Image& image) {
+  double sum = 0.0;
+  for (const glm::vec3& p : image.pixels) sum += double(p.x) + p.y + p.z;
+  return image.pixels.empty() ? 0.0 : sum / (3.0 * double(image.pixels.size()));
+}
+
+bool allFinite(const Image& image) {
+  return std::all_of(image.pixels.begin(), image.pixels.end(), [](const glm::vec3& p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+  });
+}
+
+} // namespace vlf

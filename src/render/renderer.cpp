@@ -1,0 +1,156 @@
+#include "render/renderer.h"
+
+#include "util/error.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+#include <vector>
+#include <limits>
+#include <string>
+
+namespace vlf {
+
+namespace {
+
+constexpr int tileSize = 16;
+
+// Which surface each triangle belongs to: triangles of one material in one
+// plane (a quad's two halves, a wall cut into strips) are one surface, so
+// that the diagonal of a quad is not taken for an edge.
+std::vector<std::uint32_t> surfaceIds(const Scene& scene) {
+  std::map<std::tuple<std::uint32_t, std::int64_t, std::int64_t, std::int64_t, std::int64_t>, std::uint32_t> ids;
+  const double scale = std::max(scene.bounds().radius(), 1e-300);
+  std::vector<std::uint32_t> result(scene.triangleCount());
+  auto quantise = [](double v) { return std::int64_t(std::llround(v * 1e6)); };
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
+    const glm::dvec3 n = scene.normal(t);
+    const double offset = glm::dot(n, scene.vertex(t, 0) - scene.bounds().center()) / scale;
+    const auto key = std::make_tuple(scene.triangleMaterial[t], quantise(n.x), quantise(n.y), quantise(n.z), quantise(offset));
+    result[t] = ids.try_emplace(key, std::uint32_t(ids.size())).first->second;
+  }
+  return result;
+}
+
+constexpr std::uint32_t background = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t edgeKey = 1u << 24; // sample keys of edge pixels start here
+
+class PixelRenderer {
+public:
+  PixelRenderer(const Scene& scene, const EmbreeScene& embree, const SurfaceShader& shader, const Camera& camera)
+      : scene_(scene), embree_(embree), shader_(shader), camera_(camera), surface_(surfaceIds(scene)) {}
+
+  // The surface seen through (px, py), or background.
+  std::uint32_t surfaceAt(double px, double py) const {
+    const auto hit = embree_.intersect(camera_.eye, camera_.rayDirection(px, py), 0.0, std::numeric_limits<double>::infinity());
+    return hit ? surface_[hit->triangle] : background;
+  }
+
+  // `samples` stratified primary rays; severalSurfaces: whether they saw more than one surface.
+  // Edge samples are keyed apart from the pixel's first samples: a fresh set.
+  glm::dvec3 radiance(int x, int y, int samples, const ShadingSettings& settings, bool edge,
+                      bool& severalSurfaces) const {
+    const auto pixel = std::uint32_t(y) * std::uint32_t(camera_.width) + std::uint32_t(x);
+    glm::dvec3 sum(0.0);
+    std::uint32_t first = 0;
+    severalSurfaces = false;
+    for (int k = 0; k < samples; ++k) {
+      SampleRandom random(pixel, std::uint32_t(k) + (edge ? edgeKey : 0u));
+      const Stratum cell = stratum(k, samples);
+      const glm::dvec2 offset = cell.lower + cell.size * glm::dvec2(random.uniform(), random.uniform());
+      const glm::dvec3 direction = camera_.rayDirection(x + offset.x, y + offset.y);
+      const auto hit = embree_.intersect(camera_.eye, direction, 0.0, std::numeric_limits<double>::infinity());
+      const std::uint32_t surface = hit ? surface_[hit->triangle] : background;
+      if (k == 0) first = surface;
+      else if (surface != first) severalSurfaces = true;
+      if (!hit) continue; // the black background
+      const glm::dvec3 p0 = scene_.vertex(hit->triangle, 0), p1 = scene_.vertex(hit->triangle, 1),
+                       p2 = scene_.vertex(hit->triangle, 2);
+      const SurfacePoint point{hit->triangle, hit->u, hit->v, (1.0 - hit->u - hit->v) * p0 + hit->u * p1 + hit->v * p2};
+      sum += cell.weight * shader_.radiance(embree_, point, -direction, settings, random);
+    }
+    return sum;
+  }
+
+private:
+  const Scene& scene_;
+  const EmbreeScene& embree_;
+  const SurfaceShader& shader_;
+  const Camera& camera_;
+  std::vector<std::uint32_t> surface_;
+};
+
+} // namespace
+
+void RenderOptions::validate() const {
+  if (samplesPerPixel < 1) throw InputError("--spp " + std::to_string(samplesPerPixel) + ": must be at least 1");
+  if (edgeSamplesPerPixel < 1)
+    throw InputError("--edge-spp " + std::to_string(edgeSamplesPerPixel) + ": must be at least 1");
+  if (lightSamples < 1)
+    throw InputError("--light-samples " + std::to_string(lightSamples) + ": must be at least 1");
+}
+
+Image render(const Scene& scene, const EmbreeScene& embree, const SurfaceShader& shader, const Camera& camera,
+             const RenderOptions& options) {
+  camera.validate();
+  options.validate();
+
+  Image image(camera.width, camera.height);
+  const PixelRenderer pixels(scene, embree, shader, camera);
+  const int tilesX = (camera.width + tileSize - 1) / tileSize, tilesY = (camera.height + tileSize - 1) / tileSize;
+  const auto forEachTile = [&](auto&& work) {
+    tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY, 1), [&](const tbb::blocked_range<int>& tiles) {
+      for (int tile = tiles.begin(); tile != tiles.end(); ++tile) {
+        const int x0 = tile % tilesX * tileSize, y0 = tile / tilesX * tileSize;
+        work(x0, y0, std::min(x0 + tileSize, camera.width), std::min(y0 + tileSize, camera.height));
+      }
+    });
+  };
+  // The surface at each pixel centre, to find edges between pixels.
+  const bool adaptive = options.edgeSamplesPerPixel > options.samplesPerPixel;
+  std::vector<std::uint32_t> centre(adaptive ? std::size_t(camera.width) * camera.height : 0);
+  if (adaptive)
+    forEachTile([&](int x0, int y0, int x1, int y1) {
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) centre[std::size_t(y) * camera.width + x] = pixels.surfaceAt(x + 0.5, y + 0.5);
+    });
+  const auto nearEdge = [&](int x, int y) {
+    const std::uint32_t own = centre[std::size_t(y) * camera.width + x];
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if (nx >= 0 && ny >= 0 && nx < camera.width && ny < camera.height &&
+            centre[std::size_t(ny) * camera.width + nx] != own)
+          return true;
+      }
+    return false;
+  };
+  const ShadingSettings settings{options.mode, options.lightSamples};
+  // An edge pixel's shadow rays: the same total, spread over its samples.
+  const ShadingSettings edgeSettings{
+      options.mode, std::max(1, options.lightSamples * options.samplesPerPixel / std::max(1, options.edgeSamplesPerPixel))};
+  Progress progress("rendering", std::size_t(camera.width) * camera.height, "pixels", options.quiet, options.observer);
+  forEachTile([&](int x0, int y0, int x1, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) {
+        // An edge seen from the centres is known before shading; one that only
+        // the pixel's own samples find takes it again.
+        bool severalSurfaces = false;
+        const bool edge = adaptive && nearEdge(x, y);
+        glm::dvec3 value = edge ? pixels.radiance(x, y, options.edgeSamplesPerPixel, edgeSettings, true, severalSurfaces)
+                                : pixels.radiance(x, y, options.samplesPerPixel, settings, false, severalSurfaces);
+        if (adaptive && !edge && severalSurfaces)
+          value = pixels.radiance(x, y, options.edgeSamplesPerPixel, edgeSettings, true, severalSurfaces);
+        image.at(x, y) = glm::vec3(value);
+      }
+    progress.advance(std::size_t(x1 - x0) * (y1 - y0));
+  });
+  progress.finish();
+  return image;
+}
+
+} // namespace vlf

@@ -1,0 +1,37 @@
+#pragma once
+// The CPU renderer: primary rays through a pinhole camera, stratified
+// supersampling (more of it on geometric edges), shading by a SurfaceShader (FieldShading for the static
+// scene). Background black. The image depends on nothing but its inputs: not
+// on the thread count, nor on the order in which tiles are done.
+#include "render/camera.h"
+#include "geometry/embree_scene.h"
+#include "render/field_shading.h"
+#include "io/image.h"
+#include "util/progress.h"
+#include "geometry/scene.h"
+
+namespace vlf {
+
+struct RenderOptions {
+  int samplesPerPixel = 4; // primary rays per pixel, stratified over it; any count >= 1
+  // Pixels on a geometric edge (their samples, or the centres of their eight
+  // neighbours, see more than one surface) take this many primary rays
+  // instead, with the shadow rays per sample cut so that the pixel's shadow
+  // rays stay the same: the aliasing of edges is most of a render's per-pixel
+  // error at a few samples, and edges are few. Below samplesPerPixel: off.
+  int edgeSamplesPerPixel = 32;
+  FieldShading::Mode mode = FieldShading::Mode::Hybrid;
+  int lightSamples = 4; // shadow rays per primary sample (Hybrid)
+  bool quiet = false;   // no progress on the terminal
+  Progress::Observer observer = {};
+  // InputError naming --spp, --edge-spp or --light-samples for a count below 1.
+  void validate() const;
+};
+
+// `scene` and `embree` are the rendered geometry (the same triangles, in the
+// same order); `shader` gives the radiance of their surfaces. InputError for an
+// invalid camera or sample count.
+Image render(const Scene& scene, const EmbreeScene& embree, const SurfaceShader& shader, const Camera& camera,
+             const RenderOptions& options);
+
+} // namespace vlf

@@ -1,0 +1,119 @@
+#include "field/light_field.h"
+
+#include "util/error.h"
+#include "geometry/obj_loader.h"
+#include "scenes_for_tests.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+using namespace vlf;
+
+namespace {
+BuildOptions quiet() {
+  BuildOptions o;
+  o.quiet = true;
+  return o;
+}
+
+FieldParameters params(std::size_t directions, int resolution, double elementSize) {
+  FieldParameters p;
+  p.directions = directions;
+  p.resolution = resolution;
+  p.elementSize = elementSize;
+  p.tolerance = 1e-6;
+  p.directSamples = 0; // the field carries the emitters' light too: its own accuracy is measured
+  return p;
+}
+
+// Mean relative error of the direct irradiance on the floor's front against
+// the analytic form factor, over floor elements under the emitter.
+double formFactorError(const FieldParameters& p) {
+  const double s = 0.5, h = 0.5;
+  const Scene scene = scenes::squareEmitterOverFloor(s, h, 1.0, 1.0);
+  const LightField field = buildLightField(scene, p, quiet());
+  auto corner = [&](double a, double b) {
+    const double X = a / h, Y = b / h, A = std::sqrt(1 + X * X), B = std::sqrt(1 + Y * Y);
+    return (X / A * std::atan(Y / A) + Y / B * std::atan(X / B)) / (2 * M_PI);
+  };
+  double sum = 0.0;
+  int count = 0;
+  for (std::uint32_t e = 0; e < field.elements.size(); ++e) {
+    if (field.elements.parent(e) >= 2) continue;
+    const glm::dvec3 c = field.elements.centroid(scene, e);
+    if (std::abs(c.x) > 0.4 || std::abs(c.z) > 0.4) continue;
+    const double F = corner(s - c.x, s - c.z) + corner(s + c.x, s - c.z) + corner(s - c.x, s + c.z) + corner(s + c.x, s + c.z);
+    sum += std::abs(field.solution.irradiance[sideIndex(e, Front)].x - M_PI * F) / (M_PI * F);
+    ++count;
+  }
+  return sum / count;
+}
+
+Scene cornellBox() { return loadObj(VLF_DATA_DIR "/scenes/cornell-box.obj", true); }
+} // namespace
+
+TEST(LightField, ResultsDoNotDependOnTheThreadCount) {
+  const Scene scene = cornellBox();
+  const FieldParameters p = FieldParameters::preset(Quality::Draft, scene);
+  LightField one, two;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = buildLightField(scene, p, quiet());
+  }
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    two = buildLightField(scene, p, quiet());
+  }
+  ASSERT_EQ(one.solution.radiance.size(), two.solution.radiance.size());
+  for (std::size_t x = 0; x < one.solution.radiance.size(); ++x) ASSERT_EQ(one.solution.radiance[x], two.solution.radiance[x]) << x;
+  EXPECT_EQ(one.solution.iterations, two.solution.iterations);
+}
+
+TEST(LightField, ErrorFallsAsDirectionsAndRaysGrow) {
+  const double coarse = formFactorError(params(108, 32, 0.1));
+  const double moreDirections = formFactorError(params(768, 32, 0.1));
+  const double moreBoth = formFactorError(params(768, 128, 0.1));
+  EXPECT_LT(moreDirections, coarse);
+  EXPECT_LT(moreBoth, moreDirections);
+  EXPECT_LT(moreBoth, 0.03);
+}
+
+TEST(LightField, RadianceDoesNotDependOnScaleOrTranslation) {
+  const Scene base = cornellBox();
+  const FieldParameters p = FieldParameters::preset(Quality::Draft, base);
+  const LightField reference = buildLightField(base, p, quiet());
+  struct Case {
+    double scale;
+    glm::dvec3 offset;
+  };
+  for (const Case& c : {Case{1e-3, glm::dvec3(0.0)}, Case{1e4, glm::dvec3(0.0)}, Case{1.0, glm::dvec3(1e5, -1e5, 1e5)}}) {
+    glm::dmat4 m(c.scale);
+    m[3] = glm::dvec4(c.offset, 1.0);
+    Scene moved;
+    moved.append(base, m);
+    FieldParameters q = p;
+    q.elementSize *= c.scale;
+    const LightField field = buildLightField(moved, q, quiet());
+    ASSERT_EQ(field.elements.size(), reference.elements.size());
+    double worst = 0.0;
+    for (std::uint32_t e = 0; e < field.elements.size(); ++e)
+      for (int ch = 0; ch < 3; ++ch) {
+        const double a = reference.radiance(e, Front)[ch], b = field.radiance(e, Front)[ch];
+        if (a > 1e-3) worst = std::max(worst, std::abs(a - b) / a);
+      }
+    EXPECT_LT(worst, 0.005) << "scale " << c.scale << " offset " << c.offset.x;
+  }
+}
+
+TEST(LightField, TheMemoryGuardRefusesAbsurdResolutionsAtOnce) {
+  const Scene scene = cornellBox();
+  FieldParameters p = FieldParameters::preset(Quality::Default, scene);
+  p.resolution = 8000;
+  try {
+    buildLightField(scene, p, quiet());
+    FAIL() << "expected the memory guard to refuse";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--resolution 8000"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("would fit"), std::string::npos) << e.what();
+  }
+}

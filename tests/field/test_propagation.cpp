@@ -1,0 +1,91 @@
+#include "field/propagation.h"
+
+#include "field/light_field.h"
+#include "scenes_for_tests.h"
+
+#include <gtest/gtest.h>
+
+using namespace vlf;
+
+namespace {
+LightField build(const Scene& scene, std::size_t directions, int resolution, double elementSize, double tolerance = 1e-6) {
+  FieldParameters p;
+  p.directions = directions;
+  p.resolution = resolution;
+  p.elementSize = elementSize;
+  p.tolerance = tolerance;
+  BuildOptions quiet;
+  quiet.quiet = true;
+  return buildLightField(scene, p, quiet);
+}
+
+// Largest relative deviation of the inner sides' radiance from `expected`.
+double furnaceError(const LightField& field, double expected) {
+  double worst = 0.0;
+  for (std::uint32_t e = 0; e < field.elements.size(); ++e) {
+    if (field.transport.crossings[e] == 0) continue;
+    for (int c = 0; c < 3; ++c)
+      worst = std::max(worst, std::abs(field.radiance(e, Front)[c] - expected) / expected);
+  }
+  return worst;
+}
+} // namespace
+
+TEST(Propagation, WhiteFurnaceAtHalfAlbedoIsTwo) {
+  const LightField field = build(scenes::furnaceBox(0.5, 1.0), 108, 48, 0.25);
+  EXPECT_TRUE(field.solution.converged);
+  EXPECT_LT(furnaceError(field, 2.0), 0.005);
+  // The outer sides emit nothing and receive nothing.
+  for (std::uint32_t e = 0; e < field.elements.size(); ++e) EXPECT_EQ(field.radiance(e, Back), glm::dvec3(0.0));
+}
+
+TEST(Propagation, WhiteFurnaceAtHighAlbedoConvergesInBoundedIterations) {
+  for (const double rho : {0.99, 0.999}) {
+    const LightField field = build(scenes::furnaceBox(rho, 1.0), 108, 48, 0.25, 1e-7);
+    EXPECT_TRUE(field.solution.converged) << rho;
+    EXPECT_LT(furnaceError(field, 1.0 / (1.0 - rho)), 0.01) << rho;
+    EXPECT_LT(field.solution.iterations, 400) << rho;
+  }
+}
+
+TEST(Propagation, LedgerBalancesAtEveryIteration) {
+  Scene scene = scenes::squareEmitterOverFloor(0.5, 0.6, 3.0, 1.5);
+  scene.materials[0].reflectance = glm::dvec3(0.6, 0.3, 0.9);
+  scene.materials[1].reflectance = glm::dvec3(0.5);
+  const LightField field = build(scene, 300, 64, 0.2, 1e-8);
+  ASSERT_GT(field.solution.ledger.size(), 3u);
+  for (const LedgerEntry& e : field.solution.ledger) EXPECT_LT(e.imbalance(), 1e-6) << "iteration " << e.iteration;
+  const LedgerEntry& last = field.solution.ledger.back();
+  // Converged: everything emitted is absorbed or escapes.
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(last.absorbed[c] + last.escaped[c], last.emitted[c], 1e-7 * last.emitted[c]);
+  // The emitted power is the emitter's pi * area * Le, up to the projected-area discretisation.
+  EXPECT_NEAR(last.emitted.x, M_PI * 1.0 * 3.0, 0.02 * M_PI * 3.0);
+}
+
+TEST(Propagation, IrradianceBelowASquareEmitterMatchesTheFormFactor) {
+  const double s = 0.5, h = 0.5, L = 1.0;
+  const Scene scene = scenes::squareEmitterOverFloor(s, h, L, 1.0);
+  const FieldParameters preset = FieldParameters::preset(Quality::Default, scene);
+  BuildOptions quiet;
+  quiet.quiet = true;
+  const LightField field = buildLightField(scene, preset, quiet);
+  // The floor element nearest the centre; the analytic value at its centroid.
+  double best = 1e30;
+  std::uint32_t centre = 0;
+  for (std::uint32_t e = 0; e < field.elements.size(); ++e) {
+    if (field.elements.parent(e) >= 2) continue;
+    const double d = glm::length(field.elements.centroid(scene, e));
+    if (d < best) { best = d; centre = e; }
+  }
+  const glm::dvec3 p = field.elements.centroid(scene, centre);
+  // Corner form factors of the four rectangles around the point below p.
+  auto corner = [&](double a, double b) {
+    const double X = a / h, Y = b / h, A = std::sqrt(1 + X * X), B = std::sqrt(1 + Y * Y);
+    return (X / A * std::atan(Y / A) + Y / B * std::atan(X / B)) / (2 * M_PI);
+  };
+  const double F = corner(s - p.x, s - p.z) + corner(s + p.x, s - p.z) + corner(s - p.x, s + p.z) + corner(s + p.x, s + p.z);
+  const double expected = M_PI * L * F;
+  EXPECT_NEAR(expected, scenes::squareEmitterIrradiance(s, h, L), 0.02 * expected); // p is near the centre
+  const double got = field.solution.irradiance[sideIndex(centre, Front)].x;
+  EXPECT_NEAR(got, expected, 0.01 * expected);
+}

@@ -1,0 +1,421 @@
+#include "io/field_file.h"
+
+#include "util/error.h"
+#include "geometry/obj_loader.h"
+#include "scenes_for_tests.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <numbers>
+#include <string>
+#include <unistd.h>
+
+using namespace vlf;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The Cornell box rather than a furnace: a furnace's radiance is the same
+// everywhere, which would hide a mix-up of elements or sides.
+const Scene& cornellBox() {
+  static const Scene scene = loadObj(VLF_DATA_DIR "/scenes/cornell-box.obj", true);
+  return scene;
+}
+
+// Small and built once: tracing dominates the test's time.
+const LightField& builtField() {
+  static const LightField field = [] {
+    FieldParameters p = FieldParameters::preset(Quality::Draft, cornellBox());
+    p.directions = 108;
+    p.resolution = 32;
+    BuildOptions quiet;
+    quiet.quiet = true;
+    return buildLightField(cornellBox(), p, quiet);
+  }();
+  return field;
+}
+
+class FieldFile : public ::testing::Test {
+protected:
+  void SetUp() override {
+    folder_ = fs::temp_directory_path() / ("vlf-field-file-" + std::to_string(getpid()) + "-" +
+                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+  fs::path file(const std::string& name) const { return folder_ / name; }
+
+  fs::path saved(const std::string& name, const FieldFileOptions& options = {}) const {
+    const fs::path path = file(name);
+    saveLightField(builtField(), cornellBox(), path, options);
+    return path;
+  }
+
+  fs::path folder_;
+};
+
+std::string readBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void writeBytes(const fs::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+}
+
+// The message of the InputError that loading `path` throws ("" if none).
+std::string loadError(const fs::path& path, const Scene& scene = cornellBox()) {
+  try {
+    loadLightField(path, scene);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// OpenVDB writes a metadata entry as [u32 length][name][u32 length][type name]
+// [u32 size][value] (MetaMap::writeMeta): returns the offset of the value of
+// entry `name` of type `type`, or npos.
+std::size_t metadataValueOffset(const std::string& bytes, const std::string& name, const std::string& type) {
+  auto lengthPrefixed = [](const std::string& text) {
+    std::string prefixed(4, '\0');
+    const auto length = std::uint32_t(text.size());
+    std::memcpy(prefixed.data(), &length, 4);
+    return prefixed + text;
+  };
+  const std::string entry = lengthPrefixed(name) + lengthPrefixed(type);
+  const std::size_t at = bytes.find(entry);
+  return at == std::string::npos ? at : at + entry.size() + 4;
+}
+
+void expectSameTransport(const TransportMatrix& a, const TransportMatrix& b) {
+  EXPECT_EQ(a.rowStart, b.rowStart);
+  EXPECT_EQ(a.column, b.column);
+  EXPECT_EQ(a.count, b.count);
+  EXPECT_EQ(a.crossings, b.crossings);
+  EXPECT_EQ(a.escapes, b.escapes);
+  EXPECT_EQ(a.fluxPerRay, b.fluxPerRay);
+}
+
+void expectSameSubfields(const LightField& a, const LightField& b) {
+  ASSERT_EQ(a.subfields.size(), b.subfields.size());
+  for (std::size_t p = 0; p < a.subfields.size(); ++p) {
+    const Subfield &x = a.subfields[p], &y = b.subfields[p];
+    EXPECT_EQ(x.grid.u, y.grid.u) << p;
+    EXPECT_EQ(x.grid.v, y.grid.v) << p;
+    EXPECT_EQ(x.grid.w, y.grid.w) << p;
+    EXPECT_EQ(x.grid.centre, y.grid.centre) << p;
+    EXPECT_EQ(x.grid.radius, y.grid.radius) << p;
+    EXPECT_EQ(x.grid.resolution, y.grid.resolution) << p;
+    ASSERT_EQ(x.rayStart, y.rayStart) << p;
+    ASSERT_EQ(x.crossings, y.crossings) << p;
+    EXPECT_EQ(x.tracedRays, y.tracedRays) << p;
+    EXPECT_EQ(x.skippedCells, y.skippedCells) << p;
+  }
+}
+
+void expectSameLedger(const std::vector<LedgerEntry>& a, const std::vector<LedgerEntry>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].iteration, b[i].iteration);
+    EXPECT_EQ(a[i].emitted, b[i].emitted);
+    EXPECT_EQ(a[i].absorbed, b[i].absorbed);
+    EXPECT_EQ(a[i].escaped, b[i].escaped);
+    EXPECT_EQ(a[i].unshot, b[i].unshot);
+    EXPECT_EQ(a[i].residual, b[i].residual);
+  }
+}
+
+void expectSameParameters(const FieldParameters& a, const FieldParameters& b) {
+  EXPECT_EQ(a.directions, b.directions);
+  EXPECT_EQ(a.resolution, b.resolution);
+  EXPECT_EQ(a.elementSize, b.elementSize);
+  EXPECT_EQ(a.tolerance, b.tolerance);
+  EXPECT_EQ(a.maxIterations, b.maxIterations);
+}
+
+// Stored as the float nearest each double. Checked without a double -> float
+// -> double round trip, which GCC 12.2 at -O2 drops for vectorised pairs.
+::testing::AssertionResult isNearestFloat(const glm::dvec3& loaded, const glm::dvec3& original) {
+  for (int c = 0; c < 3; ++c)
+    if (float(loaded[c]) != float(original[c]) ||
+        std::abs(loaded[c] - original[c]) > std::ldexp(std::abs(original[c]), -24))
+      return ::testing::AssertionFailure() << "channel " << c << ": " << loaded[c] << " for " << original[c];
+  return ::testing::AssertionSuccess();
+}
+
+// Within half a half-precision step: 11 significant bits, or 2^-25 absolute
+// among the subnormals.
+::testing::AssertionResult isNearestHalf(const glm::dvec3& loaded, const glm::dvec3& original) {
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(loaded[c] - original[c]) > std::max(std::ldexp(std::abs(original[c]), -11), std::ldexp(1.0, -25)))
+      return ::testing::AssertionFailure() << "channel " << c << ": " << loaded[c] << " for " << original[c];
+  return ::testing::AssertionSuccess();
+}
+
+} // namespace
+
+TEST_F(FieldFile, RoundTripRestoresTheFieldWithoutRebuildingIt) {
+  const LightField& field = builtField();
+  const LightField loaded = loadLightField(saved("field.vdb"), cornellBox());
+
+  expectSameParameters(loaded.parameters, field.parameters);
+  EXPECT_EQ(loaded.sceneHash, field.sceneHash);
+  EXPECT_EQ(loaded.directions.size(), field.directions.size());
+  EXPECT_EQ(loaded.elements.size(), field.elements.size());
+  expectSameSubfields(loaded, field);
+  expectSameTransport(loaded.transport, field.transport);
+  expectSameLedger(loaded.solution.ledger, field.solution.ledger);
+  EXPECT_EQ(loaded.solution.iterations, field.solution.iterations);
+  EXPECT_EQ(loaded.solution.converged, field.solution.converged);
+  EXPECT_EQ(loaded.stats.toJson(), field.stats.toJson());
+
+  ASSERT_EQ(loaded.solution.radiance.size(), field.solution.radiance.size());
+  for (std::size_t x = 0; x < field.solution.radiance.size(); ++x) {
+    ASSERT_TRUE(isNearestFloat(loaded.solution.radiance[x], field.solution.radiance[x])) << x;
+    ASSERT_TRUE(isNearestFloat(loaded.solution.irradiance[x], field.solution.irradiance[x])) << x;
+    ASSERT_TRUE(isNearestFloat(loaded.solution.directIrradiance[x], field.solution.directIrradiance[x])) << x;
+  }
+}
+
+TEST_F(FieldFile, HalfFloatsKeepTheSolutionToHalfPrecisionInASmallerFile) {
+  const LightField& field = builtField();
+  FieldFileOptions half;
+  half.halfFloat = true;
+  const fs::path halfPath = saved("half.vdb", half);
+  const LightField loaded = loadLightField(halfPath, cornellBox());
+  expectSameSubfields(loaded, field);
+  ASSERT_EQ(loaded.solution.radiance.size(), field.solution.radiance.size());
+  for (std::size_t x = 0; x < field.solution.radiance.size(); ++x) {
+    ASSERT_TRUE(isNearestHalf(loaded.solution.radiance[x], field.solution.radiance[x])) << x;
+    ASSERT_TRUE(isNearestHalf(loaded.solution.irradiance[x], field.solution.irradiance[x])) << x;
+    ASSERT_TRUE(isNearestHalf(loaded.solution.directIrradiance[x], field.solution.directIrradiance[x])) << x;
+  }
+  EXPECT_TRUE(readFieldFileInfo(halfPath).halfFloat);
+  EXPECT_FALSE(readFieldFileInfo(saved("float.vdb")).halfFloat);
+  // Compared uncompressed: Blosc leaves buffers this small (a few values per
+  // leaf) as they are, so compressed sizes say little.
+  FieldFileOptions rawHalf, rawFloat;
+  rawHalf.halfFloat = true;
+  rawHalf.compress = rawFloat.compress = false;
+  const std::uintmax_t halfSize = fs::file_size(saved("raw-half.vdb", rawHalf));
+  const std::uintmax_t floatSize = fs::file_size(saved("raw-float.vdb", rawFloat));
+  // Three grids, two sides per element, three channels, two bytes saved each
+  // (less the few bytes by which OpenVDB's type names mark half grids).
+  EXPECT_NEAR(double(floatSize) - double(halfSize), double(3 * 2 * field.elements.size() * 3 * 2), 64.0);
+}
+
+TEST_F(FieldFile, UncompressedFilesAreLargerAndLoadTheSame) {
+  FieldFileOptions raw;
+  raw.compress = false;
+  const fs::path rawPath = saved("raw.vdb", raw), packed = saved("packed.vdb");
+  EXPECT_GT(fs::file_size(rawPath), fs::file_size(packed));
+  const LightField loaded = loadLightField(rawPath, cornellBox());
+  expectSameSubfields(loaded, builtField());
+  EXPECT_EQ(loaded.solution.radiance, loadLightField(packed, cornellBox()).solution.radiance);
+  EXPECT_NE(readFieldFileInfo(rawPath).compression, readFieldFileInfo(packed).compression);
+}
+
+TEST_F(FieldFile, InfoDescribesEveryGridWithoutReadingVoxels) {
+  const LightField& field = builtField();
+  const FieldFileInfo info = readFieldFileInfo(saved("field.vdb"));
+  EXPECT_EQ(info.formatVersion, 1);
+  EXPECT_EQ(info.sceneHash, cornellBox().hash());
+  expectSameParameters(info.parameters, field.parameters);
+  EXPECT_EQ(info.elements, field.elements.size());
+  EXPECT_EQ(info.iterations, field.solution.iterations);
+  EXPECT_EQ(info.converged, field.solution.converged);
+  EXPECT_EQ(info.stats.toJson(), field.stats.toJson());
+  expectSameLedger(info.ledger, field.solution.ledger);
+  EXPECT_FALSE(info.compression.empty());
+
+  const std::size_t pairs = field.directions.pairCount();
+  EXPECT_EQ(info.grids, pairs + 3);
+  ASSERT_EQ(info.pairs.size(), pairs);
+  for (std::size_t p = 0; p < pairs; ++p) {
+    const PairGridInfo& pair = info.pairs[p];
+    const SubfieldGrid& grid = field.subfields[p].grid;
+    char name[32];
+    std::snprintf(name, sizeof name, "pair_%05zu", p);
+    EXPECT_EQ(pair.name, name);
+    EXPECT_EQ(pair.pair, p);
+    EXPECT_EQ(pair.direction, field.directions.pairDirection(p));
+    EXPECT_EQ(pair.antipode, field.directions.antipode(pair.direction));
+    EXPECT_EQ(pair.grid.w, grid.w);
+    EXPECT_LT(glm::length(pair.grid.w - field.directions.direction(pair.direction)), 1e-15);
+    EXPECT_EQ(pair.grid.u, grid.u);
+    EXPECT_EQ(pair.grid.v, grid.v);
+    EXPECT_EQ(pair.grid.centre, grid.centre);
+    EXPECT_EQ(pair.grid.radius, grid.radius);
+    EXPECT_EQ(pair.grid.resolution, 32);
+    EXPECT_EQ(pair.spacing, grid.spacing());
+    EXPECT_DOUBLE_EQ(pair.solidAngle, 4.0 * std::numbers::pi / double(field.directions.size()));
+    EXPECT_EQ(pair.crossings, field.subfields[p].crossings.size());
+    EXPECT_EQ(pair.tracedRays, field.subfields[p].tracedRays);
+
+    // Voxel (i, j, 0) sits on ray (i, j)'s entry point; k steps one spacing along w.
+    for (const auto& [i, j, k] :
+         {std::array{0, 0, 0}, std::array{31, 0, 0}, std::array{5, 17, 0}, std::array{9, 30, 3}}) {
+      const glm::dvec3 world(pair.indexToWorld * glm::dvec4(i, j, k, 1.0));
+      const glm::dvec3 expected = grid.rayOrigin(i, j) + double(k) * grid.spacing() * grid.w;
+      EXPECT_LT(glm::length(world - expected), 1e-12) << p << " (" << i << ", " << j << ", " << k << ")";
+    }
+  }
+}
+
+TEST_F(FieldFile, NeitherSavingNorLoadingDependsOnTheThreadCount) {
+  auto withThreads = [](int threads, auto&& work) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    return work();
+  };
+  withThreads(1, [&] { return saved("one.vdb"); });
+  withThreads(2, [&] { return saved("two.vdb"); });
+  const LightField a = withThreads(2, [&] { return loadLightField(file("one.vdb"), cornellBox()); });
+  const LightField b = withThreads(1, [&] { return loadLightField(file("two.vdb"), cornellBox()); });
+  expectSameSubfields(a, b);
+  expectSameTransport(a.transport, b.transport);
+  EXPECT_EQ(a.solution.radiance, b.solution.radiance);
+}
+
+TEST_F(FieldFile, VdbPrintReadsTheFile) {
+  if (!fs::exists("/usr/bin/vdb_print")) GTEST_SKIP() << "vdb_print is not installed (Debian: libopenvdb-tools)";
+  const fs::path path = saved("field.vdb");
+  const fs::path listing = file("listing.txt");
+  const std::string command = "/usr/bin/vdb_print -l '" + path.string() + "' > '" + listing.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  const std::string output = readBytes(listing);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+  EXPECT_TRUE(contains(output, "pair_00000")) << output;
+  EXPECT_TRUE(contains(output, "radiance")) << output;
+  EXPECT_TRUE(contains(output, "vlf_format_version")) << output;
+}
+
+TEST_F(FieldFile, SavingLeavesOnlyTheFieldAndFailsCleanlyInAMissingFolder) {
+  saved("field.vdb");
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(folder_)) names.push_back(entry.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"field.vdb"});
+
+  const fs::path missing = file("no-such-folder") / "field.vdb";
+  try {
+    saveLightField(builtField(), cornellBox(), missing);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), missing.string())) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(missing.parent_path()));
+}
+
+TEST_F(FieldFile, RefusesAMissingFile) {
+  const fs::path path = file("missing.vdb");
+  const std::string error = loadError(path);
+  EXPECT_TRUE(contains(error, path.string()) && contains(error, "no such file")) << error;
+  try {
+    readFieldFileInfo(path);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "no such file")) << e.what();
+  }
+}
+
+TEST_F(FieldFile, RefusesATextFileNamedVdb) {
+  const fs::path path = file("notes.vdb");
+  writeBytes(path, "these are notes, not a light field\n");
+  const std::string error = loadError(path);
+  EXPECT_TRUE(contains(error, path.string()) && contains(error, "not a VDB file")) << error;
+}
+
+TEST_F(FieldFile, RefusesATruncatedFile) {
+  const std::string bytes = readBytes(saved("field.vdb"));
+  const fs::path path = file("truncated.vdb");
+  writeBytes(path, bytes.substr(0, bytes.size() / 2));
+  const std::string error = loadError(path);
+  EXPECT_TRUE(contains(error, path.string()) && !contains(error, "no such file")) << error;
+}
+
+// The whole file is checksummed, so damage anywhere is refused before OpenVDB
+// decodes it (OpenVDB 10 itself can overrun a buffer on a damaged size).
+TEST_F(FieldFile, RefusesAFlippedByteAnywhere) {
+  const std::string bytes = readBytes(saved("field.vdb"));
+  const fs::path path = file("damaged.vdb");
+  const int trials = 200;
+  for (int trial = 0; trial < trials; ++trial) {
+    std::string damaged = bytes;
+    const std::size_t at = bytes.size() * std::size_t(trial) / trials + std::size_t(trial) % 7;
+    damaged[at] = char(damaged[at] ^ (1 << (trial % 8)));
+    writeBytes(path, damaged);
+    const std::string error = loadError(path);
+    EXPECT_TRUE(contains(error, path.string())) << "byte " << at << ": " << error;
+  }
+  std::string damaged = bytes;
+  for (std::size_t at = bytes.size() / 2; at < bytes.size() / 2 + 16; ++at) damaged[at] = char(~damaged[at]);
+  writeBytes(path, damaged);
+  EXPECT_TRUE(contains(loadError(path), "damaged: its bytes do not match its checksum")) << loadError(path);
+  try {
+    readFieldFileInfo(path);
+    FAIL() << "expected readFieldFileInfo to refuse the damaged file too";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "checksum")) << e.what();
+  }
+}
+
+TEST_F(FieldFile, RefusesAFieldOfAnotherScene) {
+  const fs::path path = saved("field.vdb");
+  const Scene other = scenes::furnaceBox(0.5, 1.0);
+  const std::string error = loadError(path, other);
+  EXPECT_TRUE(contains(error, path.string()) && contains(error, "another scene")) << error;
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(other.hash()));
+  EXPECT_TRUE(contains(error, hash)) << error;
+}
+
+TEST_F(FieldFile, RefusesAnotherFormatVersion) {
+  std::string bytes = readBytes(saved("field.vdb"));
+  const std::size_t at = metadataValueOffset(bytes, "vlf_format_version", "int32");
+  ASSERT_NE(at, std::string::npos);
+  const std::int32_t future = 7;
+  std::memcpy(bytes.data() + at, &future, 4);
+  const fs::path path = file("future.vdb");
+  writeBytes(path, bytes);
+  const std::string error = loadError(path);
+  EXPECT_TRUE(contains(error, path.string()) &&
+              contains(error, "written by format version 7, this vlf reads version 1"))
+      << error;
+}
+
+TEST_F(FieldFile, RefusesAVdbFileThatIsNotAField) {
+  // Renaming the version entry leaves a valid VDB file without vlf's marker.
+  std::string bytes = readBytes(saved("field.vdb"));
+  const std::size_t at = bytes.find("vlf_format_version");
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at, 18, "xyz_format_version");
+  const fs::path path = file("foreign.vdb");
+  writeBytes(path, bytes);
+  const std::string error = loadError(path);
+  EXPECT_TRUE(contains(error, path.string()) && contains(error, "not a vlf light field")) << error;
+}
+
+TEST_F(FieldFile, RefusesChangedParameters) {
+  // A plausible edit is damage too: the tolerance is checked against nothing else.
+  std::string bytes = readBytes(saved("field.vdb"));
+  const std::size_t at = metadataValueOffset(bytes, "vlf_tolerance", "double");
+  ASSERT_NE(at, std::string::npos);
+  const double tolerance = builtField().parameters.tolerance * 2;
+  std::memcpy(bytes.data() + at, &tolerance, 8);
+  const fs::path path = file("edited.vdb");
+  writeBytes(path, bytes);
+  const std::string error = loadError(path);
+  EXPECT_TRUE(contains(error, path.string()) && contains(error, "do not match its checksum")) << error;
+}

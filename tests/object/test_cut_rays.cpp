@@ -1,0 +1,129 @@
+#include "object/cut_rays.h"
+
+#include "geometry/obj_loader.h"
+#include "geometry/shapes.h"
+#include "scenes_for_tests.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+using namespace vlf;
+
+namespace {
+
+FieldParameters smallField(const Scene& scene) {
+  FieldParameters p = FieldParameters::preset(Quality::Draft, scene);
+  p.directions = 192;
+  p.resolution = 48;
+  return p;
+}
+
+ObjectTransform at(const glm::dvec3& position, double scale) {
+  ObjectTransform t;
+  t.translation = position;
+  t.scale = scale;
+  return t;
+}
+
+// The change of the coupling between two sides (both halves of Delta G are
+// stored, a column possibly more than once).
+long long cutCount(const CutTransport& cut, std::uint32_t x, std::uint32_t y) {
+  long long sum = 0;
+  for (std::uint64_t k = cut.rowStart[x]; k < cut.rowStart[x + 1]; ++k)
+    if (cut.column[k] == y) sum += cut.count[k];
+  return sum;
+}
+
+struct CornellCase {
+  Scene scene = loadObj(std::string(VLF_DATA_DIR) + "/scenes/cornell-box.obj", false, nullptr);
+  LightField field = buildLightField(scene, smallField(scene), {true});
+};
+
+CornellCase& cornell() {
+  static CornellCase c;
+  return c;
+}
+
+// Every side's couplings plus escapes equal its crossings after the cut, and
+// the change is symmetric: the ledger's identity with the object in place.
+void expectConsistent(const LightField& field, const CutTransport& cut, std::size_t cells) {
+  const TransportMatrix& G = field.transport;
+  ASSERT_EQ(cut.rowStart.size(), cut.sides() + 1);
+  ASSERT_EQ(cut.objectSides, 2 * cells);
+  for (std::uint32_t x = 0; x < cut.sides(); ++x) {
+    long long row = 0;
+    if (x < G.sides())
+      for (std::uint64_t k = G.rowStart[x]; k < G.rowStart[x + 1]; ++k) row += G.count[k];
+    for (std::uint64_t k = cut.rowStart[x]; k < cut.rowStart[x + 1]; ++k) {
+      row += cut.count[k];
+      ASSERT_EQ(cutCount(cut, cut.column[k], x), cutCount(cut, x, cut.column[k]))
+          << "asymmetric at " << x << ", " << cut.column[k];
+    }
+    const long long escapes = (x < G.sides() ? G.escapes[x] : 0) + cut.escapeChange[x];
+    const long long crossings = x < G.sides() ? G.crossings[x / 2] : cut.objectCrossings[(x - G.sides()) / 2];
+    ASSERT_GE(escapes, 0) << "side " << x;
+    ASSERT_EQ(row + escapes, crossings) << "side " << x;
+  }
+}
+
+} // namespace
+
+TEST(CutRays, SphereInTheCornellBoxKeepsEveryRowBalanced) {
+  CornellCase& c = cornell();
+  const DynamicObject sphere(*builtinShape("sphere"), "sphere", at({370, 80, 110}, 80));
+  const CutTransport cut = cutTransport(c.scene, c.field, sphere);
+  EXPECT_GT(cut.cutRays, 1000u);
+  // A closed object is crossed an even number of times by every ray: twice
+  // by each ray through a sphere.
+  EXPECT_EQ(cut.objectHits, 2 * cut.cutRays);
+  expectConsistent(c.field, cut, sphere.cells().size());
+}
+
+TEST(CutRays, CubeRestingOnTheFloorAndHalfInAWallStayConsistent) {
+  CornellCase& c = cornell();
+  // Resting on the floor (y = 0) and poking through the right wall (x = 0).
+  for (const glm::dvec3& position : {glm::dvec3(200, 50, 200), glm::dvec3(10, 100, 300)}) {
+    const DynamicObject cube(*builtinShape("cube"), "cube", at(position, 100));
+    const CutTransport cut = cutTransport(c.scene, c.field, cube);
+    EXPECT_EQ(cut.objectHits % 2, 0u);
+    expectConsistent(c.field, cut, cube.cells().size());
+  }
+}
+
+TEST(CutRays, ObjectCrossingsFollowItsProjectedArea) {
+  // Over the whole sphere of directions, the rays crossing a convex body are
+  // its mean projected area (a quarter of its surface) over the cell area,
+  // per direction pair.
+  CornellCase& c = cornell();
+  const DynamicObject sphere(*builtinShape("sphere"), "sphere", at({211.3, 147.9, 333.7}, 60)); // off the centre, so the grids do not all sample it alike
+  const CutTransport cut = cutTransport(c.scene, c.field, sphere);
+  double area = 0.0;
+  for (std::size_t t = 0; t < sphere.mesh().triangleCount(); ++t) area += sphere.mesh().area(t);
+  const SubfieldGrid& grid = c.field.subfields[0].grid;
+  const double expected = double(c.field.subfields.size()) * area / 4.0 / grid.cellArea();
+  EXPECT_NEAR(double(cut.cutRays) / expected, 1.0, 0.03);
+}
+
+TEST(CutRays, NothingChangesForAnObjectOutsideEveryRay) {
+  CornellCase& c = cornell();
+  const DynamicObject far(*builtinShape("cube"), "cube", at({1e6, 1e6, 1e6}, 10));
+  const CutTransport cut = cutTransport(c.scene, c.field, far);
+  EXPECT_EQ(cut.cutRays, 0u);
+  EXPECT_TRUE(cut.column.empty());
+  for (std::int32_t e : cut.escapeChange) EXPECT_EQ(e, 0);
+}
+
+TEST(CutRays, IndependentOfThreadCount) {
+  CornellCase& c = cornell();
+  const DynamicObject sphere(*builtinShape("sphere"), "sphere", at({370, 80, 110}, 80));
+  CutTransport one, many;
+  {
+    tbb::global_control single(tbb::global_control::max_allowed_parallelism, 1);
+    one = cutTransport(c.scene, c.field, sphere);
+  }
+  many = cutTransport(c.scene, c.field, sphere);
+  EXPECT_EQ(one.column, many.column);
+  EXPECT_EQ(one.count, many.count);
+  EXPECT_EQ(one.escapeChange, many.escapeChange);
+  EXPECT_EQ(one.objectCrossings, many.objectCrossings);
+}

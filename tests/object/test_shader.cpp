@@ -1,0 +1,136 @@
+#include "object/shader.h"
+
+#include "geometry/obj_loader.h"
+#include "render/renderer.h"
+#include "geometry/shapes.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+using namespace vlf;
+
+namespace {
+
+// The Cornell box at draft quality with a grey sphere on the floor, front right,
+// everything an image of it needs.
+struct CornellWithSphere {
+  Scene scene = loadObj(VLF_DATA_DIR "/scenes/cornell-box.obj", true);
+  LightField field;
+  std::unique_ptr<EmbreeScene> embree;
+  std::unique_ptr<FieldShading> fieldShading;
+  std::unique_ptr<ObjectShading> objectShading;
+  std::unique_ptr<DynamicObject> sphere;
+  ObjectLighting lighting;
+  std::unique_ptr<ObjectInfluence> influence;
+  ElementChanges changes;
+  Scene combined;
+  std::unique_ptr<EmbreeScene> combinedEmbree;
+  std::unique_ptr<ObjectShader> shader;
+
+  CornellWithSphere() {
+    BuildOptions quiet;
+    quiet.quiet = true;
+    field = buildLightField(scene, FieldParameters::preset(Quality::Draft, scene), quiet);
+    embree = std::make_unique<EmbreeScene>(scene);
+    fieldShading = std::make_unique<FieldShading>(scene, field);
+    objectShading = std::make_unique<ObjectShading>(scene, field, *embree);
+    ObjectTransform t;
+    t.scale = 80.0;
+    t.translation = {420, 100, 150};
+    sphere = std::make_unique<DynamicObject>(makeSphere(3), "sphere", t, glm::dvec3(0.5));
+    lighting = objectShading->shade(*sphere, {});
+    influence = std::make_unique<ObjectInfluence>(*objectShading, *sphere, lighting, ObjectShadowSettings{});
+    changes = influence->elementChanges();
+    combined = placeObject(scene, *sphere);
+    combinedEmbree = std::make_unique<EmbreeScene>(combined);
+    shader = std::make_unique<ObjectShader>(scene, *fieldShading, field, *sphere, lighting, *influence, changes);
+  }
+
+  SurfacePoint hit(const glm::dvec3& origin, const glm::dvec3& direction) const {
+    const auto h = combinedEmbree->intersect(origin, glm::normalize(direction), 0.0, std::numeric_limits<double>::infinity());
+    EXPECT_TRUE(h.has_value());
+    const glm::dvec3 p = (1 - h->u - h->v) * combined.vertex(h->triangle, 0) + h->u * combined.vertex(h->triangle, 1) +
+                         h->v * combined.vertex(h->triangle, 2);
+    return {h->triangle, h->u, h->v, p};
+  }
+};
+
+const CornellWithSphere& cornell() {
+  static const CornellWithSphere c;
+  return c;
+}
+
+Camera camera(int size) {
+  Camera c;
+  c.eye = {278, 273, -800};
+  c.at = {278, 273, 0};
+  c.fovDegrees = 39.3077;
+  c.width = c.height = size;
+  return c;
+}
+
+} // namespace
+
+TEST(ObjectShader, TheObjectShowsItsOwnRadiance) {
+  const CornellWithSphere& c = cornell();
+  const glm::dvec3 eye(420, 100, -400);
+  const SurfacePoint p = c.hit(eye, glm::dvec3(420, 100, 150) - eye);
+  ASSERT_GE(p.triangle, c.scene.triangleCount());
+  SampleRandom random(1, 2);
+  const glm::dvec3 L = c.shader->radiance(*c.combinedEmbree, p, glm::dvec3(0, 0, -1), {}, random);
+  const std::uint32_t t = p.triangle - std::uint32_t(c.scene.triangleCount());
+  EXPECT_EQ(L, c.lighting.radianceAt(*c.sphere, t, p.u, p.v, Front));
+  EXPECT_GT(L.x, 0.0);
+}
+
+TEST(ObjectShader, TheFloorUnderTheSphereIsDarkerThanWithoutIt) {
+  const CornellWithSphere& c = cornell();
+  // Straight below the sphere, and far from it.
+  for (const auto& [x, z, darker] : {std::tuple{420.0, 150.0, true}, std::tuple{60.0, 520.0, false}}) {
+    const SurfacePoint p = c.hit({x, 10, z}, {0, -1, 0});
+    ASSERT_LT(p.triangle, c.scene.triangleCount());
+    ShadingSettings settings;
+    settings.lightSamples = 64;
+    SampleRandom a(3, 4), b(3, 4);
+    const glm::dvec3 with = c.shader->radiance(*c.combinedEmbree, p, {0, 1, 0}, settings, a);
+    const glm::dvec3 without = c.fieldShading->radiance(*c.embree, p, {0, 1, 0}, settings, b);
+    if (darker) {
+      EXPECT_LT(with.y, 0.5 * without.y);
+    } else {
+      EXPECT_NEAR(with.y, without.y, 0.05 * without.y);
+    }
+  }
+}
+
+TEST(ObjectShader, ElementModesAddTheElementsRadianceChange) {
+  const CornellWithSphere& c = cornell();
+  const SurfacePoint p = c.hit({420, 10, 150}, {0, -1, 0});
+  ShadingSettings settings;
+  settings.mode = FieldMode::Elements;
+  SampleRandom a(5, 6), b(5, 6);
+  const std::uint32_t x = sideIndex(c.field.elements.elementAt(p.triangle, p.u, p.v), Front);
+  EXPECT_EQ(c.shader->radiance(*c.combinedEmbree, p, {0, 1, 0}, settings, a),
+            c.fieldShading->radiance(*c.embree, p, {0, 1, 0}, settings, b) + c.changes.radiance[x]);
+  EXPECT_LT(c.changes.radiance[x].y, 0.0);
+}
+
+TEST(ObjectShader, ImagesDoNotDependOnTheThreadCount) {
+  const CornellWithSphere& c = cornell();
+  RenderOptions options;
+  options.samplesPerPixel = 2;
+  options.quiet = true;
+  Image one, two;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = render(c.combined, *c.combinedEmbree, *c.shader, camera(24), options);
+  }
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    two = render(c.combined, *c.combinedEmbree, *c.shader, camera(24), options);
+  }
+  EXPECT_EQ(one.pixels, two.pixels);
+}

@@ -1,0 +1,163 @@
+#include "render/field_shading.h"
+
+#include "util/error.h"
+#include "geometry/obj_loader.h"
+#include "scenes_for_tests.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+
+using namespace vlf;
+
+namespace {
+
+BuildOptions quiet() {
+  BuildOptions o;
+  o.quiet = true;
+  return o;
+}
+
+FieldParameters params(std::size_t directions, int resolution, double elementSize) {
+  FieldParameters p;
+  p.directions = directions;
+  p.resolution = resolution;
+  p.elementSize = elementSize;
+  p.tolerance = 1e-5;
+  return p;
+}
+
+// The surface point where a ray from `origin` along `direction` lands.
+SurfacePoint pointHit(const Scene& scene, const EmbreeScene& embree, const glm::dvec3& origin, const glm::dvec3& direction) {
+  const auto hit = embree.intersect(origin, glm::normalize(direction), 0.0, 1e30);
+  EXPECT_TRUE(hit.has_value());
+  if (!hit) return {};
+  const glm::dvec3 p = (1.0 - hit->u - hit->v) * scene.vertex(hit->triangle, 0) + hit->u * scene.vertex(hit->triangle, 1) +
+                       hit->v * scene.vertex(hit->triangle, 2);
+  return {hit->triangle, hit->u, hit->v, p};
+}
+
+glm::dvec3 linear(const glm::dvec3& x, double offset) { return glm::dvec3(offset + 0.3 * x.x - 0.2 * x.z, 2.0 + x.x, 1.0 + x.z); }
+
+} // namespace
+
+TEST(FieldShading, ElementsModeReproducesALinearRadianceAcrossTheDiagonal) {
+  // Floor [-1, 1]^2 (two triangles sharing a diagonal) under a small emitter.
+  const Scene scene = scenes::squareEmitterOverFloor(0.2, 0.5, 1.0, 1.0);
+  LightField field = buildLightField(scene, params(108, 32, 0.25), quiet());
+  // Give every element side a radiance and an indirect irradiance linear in its centroid.
+  for (std::uint32_t e = 0; e < field.elements.size(); ++e) {
+    const glm::dvec3 c = field.elements.centroid(scene, e);
+    field.solution.radiance[sideIndex(e, Front)] = linear(c, 1.0);
+    field.solution.radiance[sideIndex(e, Back)] = linear(c, 5.0);
+    for (Side side : {Front, Back}) {
+      field.solution.directIrradiance[sideIndex(e, side)] = glm::dvec3(0.25);
+      field.solution.irradiance[sideIndex(e, side)] = glm::dvec3(0.25) + linear(c, side == Front ? 3.0 : 4.0);
+    }
+  }
+  const FieldShading shading(scene, field);
+  const EmbreeScene embree(scene);
+  // The area-weighted mean of a linear function over the elements around a
+  // vertex is its value at the vertex when they surround it symmetrically: at
+  // every vertex off the floor's border, including those on the diagonal.
+  // Barycentric interpolation then reproduces the function wherever no
+  // corner lies on the border (lattice spacing 2/9 here).
+  int checked = 0;
+  for (double x = -0.5; x <= 0.5; x += 0.05)
+    for (double z = -0.5; z <= 0.5; z += 0.05) {
+      const SurfacePoint p = pointHit(scene, embree, {x, 0.1, z}, {0, -1, 0});
+      ASSERT_LT(p.triangle, 2u);
+      const glm::dvec3 at(x, 0, z);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(shading.smoothRadiance(p, Front)[c], linear(at, 1.0)[c], 1e-5) << x << " " << z;
+        EXPECT_NEAR(shading.smoothRadiance(p, Back)[c], linear(at, 5.0)[c], 1e-5) << x << " " << z;
+        EXPECT_NEAR(shading.smoothIndirectIrradiance(p, Front)[c], linear(at, 3.0)[c], 1e-5) << x << " " << z;
+        EXPECT_NEAR(shading.smoothIndirectIrradiance(p, Back)[c], linear(at, 4.0)[c], 1e-5) << x << " " << z;
+      }
+      ++checked;
+    }
+  EXPECT_GT(checked, 400);
+}
+
+TEST(FieldShading, ElementsModeIsContinuousAcrossTheCornellFloorDiagonal) {
+  const Scene scene = loadObj(VLF_DATA_DIR "/scenes/cornell-box.obj", true);
+  const LightField field = buildLightField(scene, params(108, 32, scene.bounds().radius() / 8.0), quiet());
+  const FieldShading shading(scene, field);
+  const EmbreeScene embree(scene);
+  // The floor is the quad v1 v2 v3 v4 split along v1-v3. A line across that
+  // diagonal, clear of the blocks, sampled every 2 mm over 120 mm (elements
+  // are about 60 mm).
+  const glm::dvec3 v1(552.8, 0, 0), v3(0, 0, 559.2);
+  const glm::dvec3 onDiagonal = v1 + 0.85 * (v3 - v1);
+  const glm::dvec3 across = glm::normalize(glm::cross(v3 - v1, glm::dvec3(0, 1, 0)));
+  std::vector<double> smooth, raw;
+  std::vector<std::uint32_t> triangle;
+  const int samples = 61;
+  for (int k = 0; k < samples; ++k) {
+    const glm::dvec3 x = onDiagonal + (2.0 * k - 60.0 + 1.0) * across; // never exactly on the diagonal
+    const SurfacePoint p = pointHit(scene, embree, x + glm::dvec3(0, 1, 0), {0, -1, 0});
+    smooth.push_back(shading.smoothRadiance(p, Front).x);
+    raw.push_back(field.radiance(field.elements.elementAt(p.triangle, p.u, p.v), Front).x);
+    triangle.push_back(p.triangle);
+  }
+  ASSERT_EQ(triangle.front(), triangle.back() ^ 1u) << "the line must cross from one floor triangle to the other";
+  double jumpAtDiagonal = 0.0, largestElsewhere = 0.0, largestRawStep = 0.0;
+  for (int k = 0; k + 1 < samples; ++k) {
+    const double step = std::abs(smooth[k + 1] - smooth[k]);
+    if (triangle[k] != triangle[k + 1]) jumpAtDiagonal = step;
+    else largestElsewhere = std::max(largestElsewhere, step);
+    largestRawStep = std::max(largestRawStep, std::abs(raw[k + 1] - raw[k]));
+  }
+  // Continuous: the step over the diagonal is a step of the gradient, as
+  // elsewhere (it is a kink at most), not a seam.
+  EXPECT_LE(jumpAtDiagonal, 2.0 * largestElsewhere);
+  // A seam would be of the size of the raw element values' steps at element edges.
+  EXPECT_GT(largestRawStep, 10.0 * largestElsewhere);
+}
+
+TEST(FieldShading, HybridDirectLightIsExactUnderASquareEmitter) {
+  // A grey floor lit by a black-backed emitter: all the floor receives is direct.
+  Scene scene = scenes::squareEmitterOverFloor(0.5, 0.5, 2.0, 1.0);
+  const double rho = 0.5;
+  scene.materials[0].reflectance = glm::dvec3(rho);
+  const LightField field = buildLightField(scene, params(108, 32, 0.25), quiet());
+  const FieldShading shading(scene, field);
+  const EmbreeScene embree(scene);
+  const SurfacePoint centre = pointHit(scene, embree, {0, 0.1, 0}, {0, -1, 0});
+  const glm::dvec3 toEye = glm::normalize(glm::dvec3(0.3, 1, 0.2));
+  SampleRandom random(1, 2);
+  const glm::dvec3 L = shading.radiance(embree, centre, toEye, {FieldMode::Hybrid, 256 * 256}, random);
+  const double expected = rho / M_PI * scenes::squareEmitterIrradiance(0.5, 0.5, 2.0);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(L[c], expected, 0.005 * expected);
+  // The emitter shows Le from the front only, and its (black) back nothing.
+  const SurfacePoint light = pointHit(scene, embree, {0.1, 0.1, 0.1}, {0, 1, 0});
+  EXPECT_EQ(shading.radiance(embree, light, {0, -1, 0}, {}, random), glm::dvec3(2.0));
+  const SurfacePoint lightBack = pointHit(scene, embree, {0.1, 0.9, 0.1}, {0, -1, 0});
+  EXPECT_EQ(shading.radiance(embree, lightBack, {0, 1, 0}, {}, random), glm::dvec3(0.0));
+}
+
+TEST(FieldShading, LookupReadsTheRadianceOfTheSideFacingTheEye) {
+  // Element sides of different radiance: the lookup must return the front's
+  // from above and the back's from below, at any view angle.
+  Scene scene = scenes::squareEmitterOverFloor(0.2, 0.5, 1.0, 1.0);
+  LightField field = buildLightField(scene, params(108, 32, 0.25), quiet());
+  for (std::uint32_t e = 0; e < field.elements.size(); ++e) {
+    field.solution.radiance[sideIndex(e, Front)] = glm::dvec3(3.0);
+    field.solution.radiance[sideIndex(e, Back)] = glm::dvec3(7.0);
+  }
+  const FieldShading shading(scene, field);
+  const EmbreeScene embree(scene);
+  const SurfacePoint p = pointHit(scene, embree, {0.6, 0.1, -0.3}, {0, -1, 0});
+  for (const glm::dvec3& view : {glm::dvec3(0, 1, 0), glm::dvec3(0.7, 0.5, 0.1), glm::dvec3(-0.2, 0.3, -0.9)}) {
+    EXPECT_NEAR(shading.lookupRadiance(p, glm::normalize(view)).y, 3.0, 1e-12);
+    EXPECT_NEAR(shading.lookupRadiance(p, -glm::normalize(view)).y, 7.0, 1e-12);
+  }
+}
+
+TEST(FieldShading, RefusesAFieldOfAnotherScene) {
+  const Scene scene = scenes::squareEmitterOverFloor(0.2, 0.5, 1.0, 1.0);
+  const LightField field = buildLightField(scene, params(108, 32, 0.25), quiet());
+  const Scene other = scenes::squareEmitterOverFloor(0.3, 0.5, 1.0, 1.0);
+  EXPECT_THROW(FieldShading(other, field), InputError);
+}

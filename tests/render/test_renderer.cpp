@@ -1,0 +1,276 @@
+#include "render/renderer.h"
+
+#include "util/error.h"
+#include "geometry/obj_loader.h"
+#include "scenes_for_tests.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <memory>
+
+using namespace vlf;
+
+namespace {
+
+// A scene with its field, shading and accelerator (which refer to one
+// another, so it stays where it is built). Elements of `elementFraction` of
+// the scene's radius.
+struct Rendered {
+  Scene scene;
+  LightField field;
+  std::unique_ptr<FieldShading> shading;
+  std::unique_ptr<EmbreeScene> embree;
+
+  Rendered(Scene s, std::size_t directions, int resolution, double elementFraction) : scene(std::move(s)) {
+    FieldParameters p;
+    p.directions = directions;
+    p.resolution = resolution;
+    p.elementSize = elementFraction * scene.bounds().radius();
+    p.tolerance = 1e-5;
+    BuildOptions quiet;
+    quiet.quiet = true;
+    field = buildLightField(scene, p, quiet);
+    shading = std::make_unique<FieldShading>(scene, field);
+    embree = std::make_unique<EmbreeScene>(scene);
+  }
+  Rendered(const Rendered&) = delete;
+  Rendered& operator=(const Rendered&) = delete;
+
+  Image image(const Camera& camera, RenderOptions options) const {
+    options.quiet = true;
+    return render(scene, *embree, *shading, camera, options);
+  }
+};
+
+RenderOptions withMode(FieldMode mode, int spp, int lightSamples = 4) {
+  RenderOptions o;
+  o.mode = mode;
+  o.samplesPerPixel = spp;
+  o.lightSamples = lightSamples;
+  return o;
+}
+
+const Rendered& cornell() {
+  static const Rendered r(loadObj(VLF_DATA_DIR "/scenes/cornell-box.obj", true), 108, 32, 1.0 / 8.0);
+  return r;
+}
+
+double mean(const Image& image) {
+  double sum = 0.0;
+  for (const glm::vec3& p : image.pixels) sum += (p.x + p.y + p.z) / 3.0;
+  return sum / double(image.pixels.size());
+}
+
+// Mean of |a - b| over pixels and channels, relative to the mean of b.
+double meanDifference(const Image& a, const Image& b) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i)
+    for (int c = 0; c < 3; ++c) sum += std::abs(a.pixels[i][c] - b.pixels[i][c]) / 3.0;
+  return sum / double(a.pixels.size()) / mean(b);
+}
+
+// Intensity-weighted centroid of the image, in image coordinates.
+glm::dvec2 centroid(const Image& image) {
+  glm::dvec2 sum(0.0);
+  double total = 0.0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const double w = image.at(x, y).x;
+      sum += w * glm::dvec2(x + 0.5, y + 0.5);
+      total += w;
+    }
+  return sum / total;
+}
+
+} // namespace
+
+TEST(Renderer, FurnaceRendersTwoEverywhereInEveryMode) {
+  const Rendered furnace(scenes::furnaceBox(0.5, 1.0), 108, 32, 0.25);
+  auto expectTwo = [&](const Camera& camera, const RenderOptions& options) {
+    const Image image = furnace.image(camera, options);
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x)
+        for (int c = 0; c < 3; ++c)
+          ASSERT_NEAR(image.at(x, y)[c], 2.0, 0.01) << "mode " << int(options.mode) << " pixel " << x << "," << y;
+  };
+  Camera camera;
+  camera.width = camera.height = 16;
+  // A wide view, edges and corners included.
+  camera.eye = {0.5, 0.5, 0.6};
+  camera.at = {0.3, 0.4, 0.0};
+  camera.fovDegrees = 90;
+  expectTwo(camera, withMode(FieldMode::Elements, 1));
+  expectTwo(camera, withMode(FieldMode::Lookup, 3));
+  // Hybrid samples the twelve emitting triangles by area; next to an edge the
+  // adjacent face's 1/r^2 makes that noisy, so here a view of the middle of a
+  // face (at least 0.2 from its edges) and many shadow rays.
+  camera.eye = {0.5, 0.5, 0.5};
+  camera.at = {0.5, 0.5, 0.0};
+  camera.fovDegrees = 60;
+  expectTwo(camera, withMode(FieldMode::Hybrid, 4, 4096));
+}
+
+TEST(Renderer, RowZeroIsTheTopOfTheView) {
+  // An emitter wall across the upper part of the view only; nothing below.
+  Scene scene;
+  scene.materials.push_back({"light", glm::dvec3(0.0), glm::dvec3(1.0)});
+  scenes::addQuad(scene, {-3, 0.4, -2}, {3, 0.4, -2}, {3, 3, -2}, {-3, 3, -2}, 0); // faces +z
+  const Rendered wall(std::move(scene), 108, 32, 0.2);
+  Camera camera;
+  camera.eye = {0, 0, 0};
+  camera.at = {0, 0, -1};
+  camera.fovDegrees = 60;
+  camera.width = 24;
+  camera.height = 20;
+  const Image image = wall.image(camera, withMode(FieldMode::Hybrid, 1));
+  for (int x = 0; x < image.width; ++x) {
+    EXPECT_FLOAT_EQ(image.at(x, 0).x, 1.0f) << x;
+    EXPECT_FLOAT_EQ(image.at(x, image.height - 1).x, 0.0f) << x; // the black background
+  }
+  // The edge, at height 0.4 where the half height of the view is 2 tan 30 =
+  // 1.155, lies 34.6% of the half image above the centre.
+  const int edgeRow = int((1.0 - 0.4 / (2.0 * std::tan(M_PI / 6))) * image.height / 2.0);
+  EXPECT_GT(image.at(0, edgeRow - 1).x, 0.5f);
+  EXPECT_LT(image.at(0, edgeRow + 1).x, 0.5f);
+}
+
+TEST(Renderer, ASmallEmitterLandsWhereTheCameraProjectsIt) {
+  // A small square emitter facing +z, seen from cameras in front of it.
+  const glm::dvec3 centre(0.3, -0.2, 0.0);
+  const double half = 0.06;
+  const glm::dvec3 corners[4] = {centre + glm::dvec3(-half, -half, 0), centre + glm::dvec3(half, -half, 0),
+                                 centre + glm::dvec3(half, half, 0), centre + glm::dvec3(-half, half, 0)};
+  Scene scene;
+  scene.materials.push_back({"light", glm::dvec3(0.0), glm::dvec3(1.0)});
+  scenes::addQuad(scene, corners[0], corners[1], corners[2], corners[3], 0);
+  const Rendered light(std::move(scene), 108, 32, 0.5);
+  Camera camera;
+  camera.width = 96;
+  camera.height = 64;
+  camera.fovDegrees = 30;
+  std::optional<glm::dvec2> previous;
+  for (const auto& [eye, at] : {std::pair{glm::dvec3(0, 0, 3), glm::dvec3(0, 0, 0)},
+                                std::pair{glm::dvec3(0.6, 0.3, 2.5), glm::dvec3(0.1, 0, 0)},
+                                std::pair{glm::dvec3(-0.4, -0.5, 2.0), glm::dvec3(0.3, 0, -0.2)}}) {
+    camera.eye = eye;
+    camera.at = at;
+    // Where the camera says the square goes: the area centroid of its projected corners.
+    glm::dvec2 q[4];
+    for (int k = 0; k < 4; ++k) {
+      const auto p = camera.project(corners[k]);
+      ASSERT_TRUE(p.has_value());
+      q[k] = *p;
+    }
+    glm::dvec2 moment(0.0);
+    double area = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const double cross = q[k].x * q[(k + 1) % 4].y - q[(k + 1) % 4].x * q[k].y;
+      area += cross / 2.0;
+      moment += cross * (q[k] + q[(k + 1) % 4]) / 6.0;
+    }
+    const glm::dvec2 expected = moment / area;
+    const Image image = light.image(camera, withMode(FieldMode::Elements, 64));
+    const glm::dvec2 found = centroid(image);
+    EXPECT_NEAR(found.x, expected.x, 0.05) << eye.x;
+    EXPECT_NEAR(found.y, expected.y, 0.05) << eye.x;
+    // Each pixel's value is the fraction of it the square covers.
+    double covered = 0.0;
+    for (const glm::vec3& p : image.pixels) covered += p.x;
+    EXPECT_NEAR(covered, std::abs(area), 0.01 * std::abs(area)) << eye.x;
+    if (previous) {
+      EXPECT_GT(glm::length(found - *previous), 2.0) << "the image must move with the camera";
+    }
+    previous = found;
+  }
+}
+
+TEST(Renderer, EdgePixelsTakeMoreSamplesAndOnlyThey) {
+  // A small emitter against the black background: each pixel's exact value
+  // is the fraction of it the square covers. One sample per pixel aliases the
+  // outline; edge samples must take the error down there and leave every
+  // other pixel as it was.
+  Scene scene;
+  scene.materials.push_back({"light", glm::dvec3(0.0), glm::dvec3(1.0)});
+  scenes::addQuad(scene, {-0.2, -0.15, 0}, {0.25, -0.2, 0}, {0.2, 0.25, 0}, {-0.25, 0.2, 0}, 0);
+  const Rendered light(std::move(scene), 108, 32, 0.5);
+  Camera camera;
+  camera.eye = {0.05, 0.02, 2.0};
+  camera.at = {0.0, 0.0, 0.0};
+  camera.width = 64;
+  camera.height = 48;
+  camera.fovDegrees = 20;
+  RenderOptions truthOptions = withMode(FieldMode::Elements, 1024);
+  truthOptions.edgeSamplesPerPixel = 1;
+  RenderOptions aliased = withMode(FieldMode::Elements, 1), adaptive = aliased;
+  aliased.edgeSamplesPerPixel = 1;
+  adaptive.edgeSamplesPerPixel = 64;
+  const Image truth = light.image(camera, truthOptions), one = light.image(camera, aliased),
+              edges = light.image(camera, adaptive);
+  double errorOne = 0.0, errorEdges = 0.0;
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < truth.pixels.size(); ++i) {
+    errorOne += std::abs(one.pixels[i].x - truth.pixels[i].x);
+    errorEdges += std::abs(edges.pixels[i].x - truth.pixels[i].x);
+    if (one.pixels[i] != edges.pixels[i]) ++changed;
+  }
+  EXPECT_GT(errorOne, 10.0); // the outline is some 100 pixels long
+  EXPECT_LT(errorEdges, errorOne / 4.0);
+  EXPECT_GT(changed, 0u);
+  EXPECT_LT(changed, truth.pixels.size() / 5) << "only pixels at the outline change";
+}
+
+TEST(Renderer, ImagesDoNotDependOnTheThreadCount) {
+  const Camera camera = cornellBoxCamera(40, 40);
+  Image one, two;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = cornell().image(camera, withMode(FieldMode::Hybrid, 3));
+  }
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    two = cornell().image(camera, withMode(FieldMode::Hybrid, 3));
+  }
+  ASSERT_EQ(one.pixels.size(), two.pixels.size());
+  for (std::size_t i = 0; i < one.pixels.size(); ++i) ASSERT_EQ(one.pixels[i], two.pixels[i]) << i;
+}
+
+TEST(Renderer, HybridDirectLightConverges) {
+  const Camera camera = cornellBoxCamera(64, 64);
+  const Image coarse = cornell().image(camera, withMode(FieldMode::Hybrid, 4, 16));
+  const Image fine = cornell().image(camera, withMode(FieldMode::Hybrid, 4, 64));
+  EXPECT_LT(meanDifference(coarse, fine), 0.02);
+}
+
+TEST(Renderer, ModesAgreeOnTheCornellBoxOnAverage) {
+  // Below the light: the lookup blurs the light into the ceiling around it,
+  // which would dominate the means.
+  const Camera camera = cornellBoxCamera(48, 48);
+  auto lowerMean = [&](FieldMode mode) {
+    const Image image = cornell().image(camera, withMode(mode, 4, 16));
+    double sum = 0.0;
+    for (int y = image.height / 4; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) sum += image.at(x, y).x + image.at(x, y).y + image.at(x, y).z;
+    return sum;
+  };
+  const double hybrid = lowerMean(FieldMode::Hybrid);
+  EXPECT_NEAR(lowerMean(FieldMode::Elements), hybrid, 0.1 * hybrid);
+  EXPECT_NEAR(lowerMean(FieldMode::Lookup), hybrid, 0.1 * hybrid);
+}
+
+TEST(Renderer, ReportsProgressToTheEnd) {
+  double last = 0.0;
+  RenderOptions options = withMode(FieldMode::Elements, 1);
+  options.observer = [&](double fraction) { last = fraction; };
+  cornell().image(cornellBoxCamera(20, 20), options);
+  EXPECT_EQ(last, 1.0);
+}
+
+TEST(Renderer, RefusesBadSampleCountsAndCameras) {
+  Camera camera = cornellBoxCamera(8, 8);
+  EXPECT_THROW(cornell().image(camera, withMode(FieldMode::Hybrid, 0)), InputError);
+  EXPECT_THROW(cornell().image(camera, withMode(FieldMode::Hybrid, 1, 0)), InputError);
+  camera.at = camera.eye;
+  EXPECT_THROW(cornell().image(camera, withMode(FieldMode::Hybrid, 1)), InputError);
+}
