@@ -1,5 +1,6 @@
 // vtkLightFieldDynamicObject on the draft Cornell box: its outputs, the
-// shadow it casts, and that moving it re-executes it alone.
+// shadow it casts, that moving it re-executes it alone, and the field mode's
+// coupled ledger.
 #include "vtkLightFieldBuilder.h"
 #include "vtkLightFieldDataObject.h"
 #include "vtkLightFieldDynamicObject.h"
@@ -135,7 +136,7 @@ void expectNonNegative(vtkDataArray* array)
 
 TEST_F(DynamicObject, OutputsHaveTheirArraysAndNoNegativeRadiance)
 {
-  for (int mode = 0; mode <= vtkLightFieldDynamicObject::SHADING_FULL; ++mode)
+  for (int mode = 0; mode <= vtkLightFieldDynamicObject::SHADING_FIELD; ++mode)
   {
     filter->SetShadingMode(mode);
     filter->SetShadowMode(vtkLightFieldDynamicObject::SHADOWS_FULL);
@@ -178,6 +179,9 @@ TEST_F(DynamicObject, OutputsHaveTheirArraysAndNoNegativeRadiance)
     }
     EXPECT_GT(energy->GetValueByName(0, "intercepted").ToDouble(), 0.0);
     EXPECT_LT(energy->GetValueByName(0, "static_received_change").ToDouble(), 0.0);
+    // The coupled ledger comes with a field mode only.
+    EXPECT_EQ(energy->GetColumnByName("absorbed_by_object") != nullptr,
+      mode == vtkLightFieldDynamicObject::SHADING_FIELD);
     std::cout << filter->GetShadingModeAsString() << ": update " << filter->GetLastUpdateTime() << " ms (shading "
               << filter->GetLastShadingTime() << ", shadows " << filter->GetLastShadowTime() << "), "
               << filter->GetLastEvaluatedSides() << " sides evaluated, " << filter->GetLastSkippedSides()
@@ -222,21 +226,37 @@ TEST_F(DynamicObject, MovingTheObjectReExecutesItAlone)
   filter->GetObjectMesh()->GetBounds(bounds);
   EXPECT_NEAR(0.5 * (bounds[0] + bounds[1]), 300.0, 1.0);
 
-  // Advanced shading (the fixture's) does not see the scene's response: a
-  // shadow mode alone keeps the object's lighting.
+  // A mode is part of the placement: changing one places the object again.
   filter->SetShadowMode(vtkLightFieldDynamicObject::SHADOWS_HARD);
   filter->Update();
   EXPECT_EQ(filterRuns.Count, 3);
-  EXPECT_EQ(filter->GetLastShadingTime(), 0.0);
-  // Full shading sees the object's shadow on the scene: there a shadow mode
-  // redoes the lighting.
-  filter->SetShadingMode(vtkLightFieldDynamicObject::SHADING_FULL);
+  EXPECT_GT(filter->GetLastShadingTime(), 0.0);
+  EXPECT_EQ(filter->GetLastIterations(), -1);
+  // What neither moves the object nor changes a mode redraws, but keeps the
+  // placement.
+  filter->SetSubdivisions(3);
   filter->Update();
-  filter->SetShadowMode(vtkLightFieldDynamicObject::SHADOWS_SOFT);
+  EXPECT_EQ(filterRuns.Count, 4);
+  EXPECT_EQ(filter->GetLastShadingTime(), 0.0);
+  EXPECT_GT(filter->GetLastShadowTime(), 0.0);
+  // The same in the field modes, whose update reports its split.
+  filter->SetShadingMode(vtkLightFieldDynamicObject::SHADING_FIELD);
+  filter->SetShadowMode(vtkLightFieldDynamicObject::SHADOWS_FIELD);
   filter->Update();
   EXPECT_EQ(filterRuns.Count, 5);
   EXPECT_GT(filter->GetLastShadingTime(), 0.0);
+  EXPECT_GT(filter->GetLastSolveTime(), 0.0);
+  EXPECT_GT(filter->GetLastIterations(), 0);
+  const int iterations = filter->GetLastIterations();
+  filter->SetSubdivisions(2);
+  filter->Update();
+  EXPECT_EQ(filterRuns.Count, 6);
+  EXPECT_EQ(filter->GetLastShadingTime(), 0.0);
+  EXPECT_EQ(filter->GetLastSolveTime(), 0.0);
+  EXPECT_EQ(filter->GetLastIterations(), iterations);
+  EXPECT_NE(filter->GetEnergy()->GetColumnByName("imbalance"), nullptr);
   filter->SetShadingMode(vtkLightFieldDynamicObject::SHADING_ADVANCED);
+  filter->SetShadowMode(vtkLightFieldDynamicObject::SHADOWS_SOFT);
 
   // Through a transform: its changes reach the filter through GetMTime.
   vtkNew<vtkTransform> transform;
@@ -244,13 +264,14 @@ TEST_F(DynamicObject, MovingTheObjectReExecutesItAlone)
   transform->Scale(40.0, 40.0, 40.0);
   filter->SetTransform(transform);
   filter->Update();
-  EXPECT_EQ(filterRuns.Count, 6);
+  EXPECT_EQ(filterRuns.Count, 7);
   transform->Identity();
   transform->Translate(250.0, 80.0, 150.0);
   transform->RotateZ(30.0);
   transform->Scale(40.0, 40.0, 40.0);
   filter->Update();
-  EXPECT_EQ(filterRuns.Count, 7);
+  EXPECT_EQ(filterRuns.Count, 8);
+  EXPECT_GT(filter->GetLastShadingTime(), 0.0);
   filter->GetObjectMesh()->GetBounds(bounds);
   EXPECT_NEAR(0.5 * (bounds[0] + bounds[1]), 250.0, 1.0);
   EXPECT_NEAR(bounds[3] - bounds[2], 80.0, 4.0);
@@ -293,23 +314,92 @@ TEST_F(DynamicObject, ATransformPlacesAsScaleRotationAndTranslation)
   }
 }
 
-TEST_F(DynamicObject, AnEmittingOrMissingObjectIsAnError)
+// Only the field's own transport carries the object's light: an emitting
+// object is placed in the field modes and an error in the others.
+TEST_F(DynamicObject, AnEmittingObjectNeedsTheFieldModesAndAMissingOneIsAnError)
 {
   vtkNew<vtkLightFieldDynamicObject> alone;
   alone->SetInputConnection(0, builder->GetOutputPort(1));
   vtkSmartPointer<vtkPolyData> lamp = vlf::polyDataFromScene(vlf::makeCube());
+  alone->SetObjectData(lamp);
+  alone->SetScale(30.0);
+  alone->SetTranslation(278.0, 200.0, 279.0);
+  alone->Update();
+  const double dark = alone->GetEnergy()->GetValueByName(0, "emitted").ToDouble();
   vtkDataArray* emission = lamp->GetCellData()->GetArray("emission");
   ASSERT_NE(emission, nullptr);
   for (vtkIdType i = 0; i < emission->GetNumberOfTuples(); ++i)
   {
     emission->SetTuple3(i, 1.0, 1.0, 1.0);
   }
-  alone->SetObjectData(lamp);
-  alone->SetScale(30.0);
-  alone->SetTranslation(278.0, 200.0, 279.0);
+  lamp->Modified();
+  alone->Update();
+  ASSERT_GT(alone->GetObjectMesh()->GetNumberOfCells(), 0);
+  vtkTable* energy = alone->GetEnergy();
+  const double lit = energy->GetValueByName(0, "emitted").ToDouble();
+  EXPECT_GT(lit, dark);
+  EXPECT_LT(energy->GetValueByName(0, "imbalance").ToDouble(), 1e-6);
+
+  alone->SetShadingMode(vtkLightFieldDynamicObject::SHADING_FULL);
   alone->GlobalWarningDisplayOff();
   vtkObject::GlobalWarningDisplayOff();
   alone->Update();
-  vtkObject::GlobalWarningDisplayOn();
   EXPECT_EQ(alone->GetObjectMesh()->GetNumberOfCells(), 0);
+  vtkNew<vtkLightFieldDynamicObject> noObject;
+  noObject->SetInputConnection(0, builder->GetOutputPort(1));
+  noObject->Update();
+  EXPECT_EQ(noObject->GetObjectMesh()->GetNumberOfCells(), 0);
+  vtkObject::GlobalWarningDisplayOn();
+}
+
+TEST_F(DynamicObject, ByDefaultTheObjectIsInTheFieldAndItsLedgerCloses)
+{
+  // The core's defaults: the object takes part in the field's transport.
+  vtkNew<vtkLightFieldDynamicObject> inField;
+  EXPECT_EQ(inField->GetShadingMode(), vtkLightFieldDynamicObject::SHADING_FIELD);
+  EXPECT_EQ(inField->GetShadowMode(), vtkLightFieldDynamicObject::SHADOWS_FIELD);
+  EXPECT_STREQ(inField->GetShadingModeAsString(), "field");
+  EXPECT_STREQ(inField->GetShadowModeAsString(), "field");
+  inField->SetInputConnection(0, builder->GetOutputPort(1));
+  inField->SetObjectData(object);
+  inField->SetScale(50.0);
+  inField->SetTranslation(370.0, 100.0, 200.0);
+  inField->Update();
+
+  vtkTable* energy = inField->GetEnergy();
+  ASSERT_EQ(energy->GetNumberOfRows(), 1);
+  for (const char* name : { "emitted", "absorbed_by_scene", "absorbed_by_object", "escaped", "unshot", "imbalance",
+         "cut_rays", "iterations", "intercepted", "update_ms" })
+  {
+    ASSERT_NE(energy->GetColumnByName(name), nullptr) << name;
+  }
+  auto value = [energy](const char* name) { return energy->GetValueByName(0, name).ToDouble(); };
+  // Every bit of the emitted power is accounted for, by the table's own
+  // columns and by the ledger's measure.
+  const double emitted = value("emitted");
+  ASSERT_GT(emitted, 0.0);
+  const double accounted =
+    value("absorbed_by_scene") + value("absorbed_by_object") + value("escaped") + value("unshot");
+  std::cout << "coupled ledger: emitted " << emitted << ", absorbed by scene " << value("absorbed_by_scene")
+            << ", by object " << value("absorbed_by_object") << ", escaped " << value("escaped") << ", unshot "
+            << value("unshot") << "; " << value("cut_rays") << " cut rays, " << value("iterations")
+            << " iterations\n";
+  EXPECT_LT(std::abs(emitted - accounted) / emitted, 1e-6);
+  EXPECT_GE(value("imbalance"), 0.0);
+  EXPECT_LT(value("imbalance"), 1e-6);
+  // The grey ball takes some of it.
+  EXPECT_GT(value("absorbed_by_object"), 0.0);
+  EXPECT_LT(value("absorbed_by_object"), emitted);
+  EXPECT_GT(value("cut_rays"), 0.0);
+  EXPECT_GE(value("iterations"), 1.0);
+  EXPECT_EQ(inField->GetLastIterations(), static_cast<int>(value("iterations")));
+
+  // Its shadow reaches the element mesh: the floor under it is darker than
+  // without shadows, far from it the same.
+  const double shadowed = floorRadiance(inField->GetElementMesh(), 390.0, 182.0, 45.0);
+  const double farAway = floorRadiance(inField->GetElementMesh(), 100.0, 450.0, 45.0);
+  inField->SetShadowMode(vtkLightFieldDynamicObject::SHADOWS_NONE);
+  inField->Update();
+  EXPECT_LT(shadowed, 0.7 * floorRadiance(inField->GetElementMesh(), 390.0, 182.0, 45.0));
+  EXPECT_NEAR(farAway, floorRadiance(inField->GetElementMesh(), 100.0, 450.0, 45.0), 0.05 * farAway);
 }

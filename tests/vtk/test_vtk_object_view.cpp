@@ -3,6 +3,7 @@
 // --object --animate`. Renders off screen (X server needed).
 #include "vtkLightFieldBuilder.h"
 #include "vtkLightFieldDynamicObject.h"
+#include "vtkLightFieldEnergyChart.h"
 #include "vtkLightFieldObjectView.h"
 #include "vtkLightFieldViewer.h"
 #include "vtkVLFSceneConversion.h"
@@ -227,9 +228,37 @@ TEST_F(ObjectView, SAndDCycleTheModesAndTheStatusSaysSo)
   EXPECT_EQ(filter->GetShadowMode(), vtkLightFieldDynamicObject::SHADOWS_FULL);
   EXPECT_NE(std::string(view->GetStatusText()).find("shadows full"), std::string::npos);
   EXPECT_NE(std::string(view->GetStatusText()).find(" ms"), std::string::npos);
-  // Each press is one step, though the key reaches the interactor twice.
+  // Each press is one step, though the key reaches the interactor twice;
+  // the field modes come last.
+  press('s', "s");
+  EXPECT_EQ(filter->GetShadingMode(), vtkLightFieldDynamicObject::SHADING_FIELD);
+  EXPECT_NE(std::string(view->GetStatusText()).find("shading field"), std::string::npos);
+  press('d', "d");
+  EXPECT_EQ(filter->GetShadowMode(), vtkLightFieldDynamicObject::SHADOWS_FIELD);
+  EXPECT_NE(std::string(view->GetStatusText()).find("shadows field"), std::string::npos);
+  EXPECT_NE(std::string(view->GetStatusText()).find("iterations"), std::string::npos) << view->GetStatusText();
   press('s', "s");
   EXPECT_EQ(filter->GetShadingMode(), vtkLightFieldDynamicObject::SHADING_SIMPLE);
+  press('d', "d");
+  EXPECT_EQ(filter->GetShadowMode(), vtkLightFieldDynamicObject::SHADOWS_NONE);
+}
+
+TEST_F(ObjectView, TheEnergyChartDrawsTheCoupledLedgerInAFieldMode)
+{
+  viewer->ShowEnergy();
+  vtkLightFieldEnergyChart* chart = viewer->GetEnergyChart();
+  const vtkIdType propagation = chart->GetNumberOfPlots();
+  EXPECT_GT(propagation, 3);
+  EXPECT_FALSE(chart->GetShowsObjectLedger());
+  filter->SetShadowMode(vtkLightFieldDynamicObject::SHADOWS_FIELD);
+  view->Render();
+  EXPECT_TRUE(chart->GetShowsObjectLedger());
+  EXPECT_EQ(chart->GetNumberOfPlots(), propagation + 4);
+  // Back to a mode without it: the levels go.
+  filter->SetShadowMode(vtkLightFieldDynamicObject::SHADOWS_SOFT);
+  view->Render();
+  EXPECT_FALSE(chart->GetShowsObjectLedger());
+  EXPECT_EQ(chart->GetNumberOfPlots(), propagation);
 }
 
 namespace

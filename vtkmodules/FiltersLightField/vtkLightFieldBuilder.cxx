@@ -7,7 +7,7 @@
 #include "vtkPolyData.h"
 #include "vtkVLFSceneConversion.h"
 
-#include "light_field.h"
+#include "field/light_field.h"
 
 #include <memory>
 

@@ -4,8 +4,8 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 
-#include "light_field.h"
-#include "scene.h"
+#include "field/light_field.h"
+#include "geometry/scene.h"
 
 vtkStandardNewMacro(vtkLightFieldDataObject);
 

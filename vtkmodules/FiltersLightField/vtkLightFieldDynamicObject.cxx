@@ -19,12 +19,14 @@
 #include "vtkTable.h"
 #include "vtkVLFSceneConversion.h"
 
-#include "dynamic_object.h"
-#include "embree_scene.h"
-#include "light_field.h"
-#include "object_energy.h"
-#include "object_shading.h"
-#include "object_shadows.h"
+#include "object/dynamic_object.h"
+#include "geometry/embree_scene.h"
+#include "field/light_field.h"
+#include "object/energy.h"
+#include "object/field_update.h"
+#include "object/placement.h"
+#include "object/shading.h"
+#include "object/shadows.h"
 
 #include <algorithm>
 #include <chrono>
@@ -36,11 +38,13 @@ vtkStandardNewMacro(vtkLightFieldDynamicObject);
 
 static_assert(static_cast<int>(vlf::ObjectShadingMode::Simple) == vtkLightFieldDynamicObject::SHADING_SIMPLE &&
   static_cast<int>(vlf::ObjectShadingMode::Advanced) == vtkLightFieldDynamicObject::SHADING_ADVANCED &&
-  static_cast<int>(vlf::ObjectShadingMode::Full) == vtkLightFieldDynamicObject::SHADING_FULL);
+  static_cast<int>(vlf::ObjectShadingMode::Full) == vtkLightFieldDynamicObject::SHADING_FULL &&
+  static_cast<int>(vlf::ObjectShadingMode::Field) == vtkLightFieldDynamicObject::SHADING_FIELD);
 static_assert(static_cast<int>(vlf::ObjectShadowMode::None) == vtkLightFieldDynamicObject::SHADOWS_NONE &&
   static_cast<int>(vlf::ObjectShadowMode::Hard) == vtkLightFieldDynamicObject::SHADOWS_HARD &&
   static_cast<int>(vlf::ObjectShadowMode::Soft) == vtkLightFieldDynamicObject::SHADOWS_SOFT &&
-  static_cast<int>(vlf::ObjectShadowMode::Full) == vtkLightFieldDynamicObject::SHADOWS_FULL);
+  static_cast<int>(vlf::ObjectShadowMode::Full) == vtkLightFieldDynamicObject::SHADOWS_FULL &&
+  static_cast<int>(vlf::ObjectShadowMode::Field) == vtkLightFieldDynamicObject::SHADOWS_FIELD);
 
 namespace
 {
@@ -112,6 +116,85 @@ bool sameTransform(const vlf::ObjectTransform& a, const vlf::ObjectTransform& b)
 {
   return a.scale == b.scale && a.rotationDegrees == b.rotationDegrees && a.translation == b.translation;
 }
+
+// Where the filter's properties put the object: its Transform decomposed,
+// or Scale, Rotation and Translation.
+vlf::ObjectTransform transformOf(vtkLightFieldDynamicObject* self)
+{
+  vlf::ObjectTransform transform;
+  if (vtkLinearTransform* t = self->GetTransform())
+  {
+    transform = decompose(t->GetMatrix());
+  }
+  else
+  {
+    const double* r = self->GetRotation();
+    const double* p = self->GetTranslation();
+    transform.scale = self->GetScale();
+    transform.rotationDegrees = { r[0], r[1], r[2] };
+    transform.translation = { p[0], p[1], p[2] };
+  }
+  transform.validate();
+  return transform;
+}
+
+// Irradiance and radiance on the front of the object at (u, v) of triangle t,
+// interpolated between its shading samples.
+void objectLightAt(const vlf::DynamicObject& object, const vlf::ObjectLighting& lighting, std::uint32_t t, double u,
+  double v, glm::dvec3& e, glm::dvec3& l)
+{
+  const vlf::DynamicObject::Interpolation in = object.interpolation(t, u, v);
+  e = l = glm::dvec3(0.0);
+  for (int k = 0; k < 3; ++k)
+  {
+    e += in.weight[k] * lighting.irradiance[2 * in.sample[k]];
+    l += in.weight[k] * lighting.radiance[2 * in.sample[k]];
+  }
+}
+
+// The area-weighted mean of the cell array `cellValues` around each point.
+vtkSmartPointer<vtkDoubleArray> pointMean(
+  vtkPolyData* mesh, vtkDataArray* cellValues, const std::vector<double>& cellArea, const char* name)
+{
+  const vtkIdType pointCount = mesh->GetNumberOfPoints();
+  std::vector<glm::dvec3> sum(static_cast<std::size_t>(pointCount), glm::dvec3(0.0));
+  std::vector<double> weight(static_cast<std::size_t>(pointCount), 0.0);
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  vtkIdType e = 0;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, pts); ++e)
+  {
+    const double area = cellArea[static_cast<std::size_t>(e)];
+    const glm::dvec3 value = getTuple(cellValues, e);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      sum[static_cast<std::size_t>(pts[k])] += area * value;
+      weight[static_cast<std::size_t>(pts[k])] += area;
+    }
+  }
+  auto mean = tripleArray(name, pointCount);
+  for (vtkIdType p = 0; p < pointCount; ++p)
+  {
+    const auto i = static_cast<std::size_t>(p);
+    setTuple(mean, p, weight[i] > 0.0 ? sum[i] / weight[i] : glm::dvec3(0.0));
+  }
+  return mean;
+}
+
+vtkSmartPointer<vtkDoubleArray> oneValue(const char* name, double value)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfTuples(1);
+  array->SetValue(0, value);
+  return array;
+}
+
+double channelSum(const glm::dvec3& v)
+{
+  return v.x + v.y + v.z;
+}
 } // namespace
 
 // What is kept between executions.
@@ -122,6 +205,7 @@ struct vtkLightFieldDynamicObject::Cache
   std::shared_ptr<const vlf::Scene> scene;
   std::unique_ptr<vlf::EmbreeScene> embree;
   std::unique_ptr<vlf::ObjectShading> shading;
+  std::unique_ptr<vlf::FieldCoupling> coupling; // reads *shading: declared after it, reset before it
   vtkSmartPointer<vtkPolyData> elementMesh;
   std::vector<double> elementArea; // per cell of elementMesh
 
@@ -132,11 +216,16 @@ struct vtkLightFieldDynamicObject::Cache
   double spacing = 0.0;
   std::unique_ptr<vlf::DynamicObject> object;
 
-  // The object's lighting, while placement and shading are the same.
-  bool lit = false;
-  vlf::ObjectTransform litAt;
-  int litMode = -1, litShadowMode = -1;
-  vlf::ObjectLighting lighting;
+  // Where this execution puts it.
+  vlf::ObjectTransform transform;
+
+  // Its light and its changes to the scene, while the object, its place and
+  // the modes are the same.
+  bool placed = false;
+  vlf::ObjectTransform placedAt;
+  int placedShading = -1, placedShadows = -1;
+  vlf::ObjectPlacement placement;
+  bool placedNow = false; // by this execution
 };
 
 vtkLightFieldDynamicObject::vtkLightFieldDynamicObject()
@@ -195,8 +284,10 @@ const char* vtkLightFieldDynamicObject::GetShadingModeAsString() const
       return "simple";
     case SHADING_ADVANCED:
       return "advanced";
-    default:
+    case SHADING_FULL:
       return "full";
+    default:
+      return "field";
   }
 }
 
@@ -210,8 +301,10 @@ const char* vtkLightFieldDynamicObject::GetShadowModeAsString() const
       return "hard";
     case SHADOWS_SOFT:
       return "soft";
-    default:
+    case SHADOWS_FULL:
       return "full";
+    default:
+      return "field";
   }
 }
 
@@ -254,10 +347,16 @@ int vtkLightFieldDynamicObject::RequestData(
   vtkPolyData* objectOut = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* meshOut = vtkPolyData::GetData(outputVector, 1);
   vtkTable* energyOut = vtkTable::GetData(outputVector, 2);
-  objectOut->Initialize();
-  meshOut->Initialize();
-  energyOut->Initialize();
+  auto clear = [&]
+  {
+    objectOut->Initialize();
+    meshOut->Initialize();
+    energyOut->Initialize();
+  };
+  clear();
   this->LastShadingMs = this->LastShadowMs = 0.0;
+  this->LastCutMs = this->LastDirectMs = this->LastSolveMs = 0.0;
+  this->LastIterations = -1;
   vtkLightFieldDataObject* input = this->GetInputField(inputVector);
   vtkPolyData* objectIn = vtkPolyData::GetData(inputVector[1]);
   if (!input)
@@ -269,307 +368,321 @@ int vtkLightFieldDynamicObject::RequestData(
     vtkErrorMacro("no object on input port 1");
     return 0;
   }
-  Cache& c = *this->State;
   try
   {
-    // The static side.
-    if (c.field != input->GetField() || c.scene != input->GetScene())
-    {
-      c.shading.reset();
-      c.embree.reset();
-      c.lit = false;
-      c.field = input->GetField();
-      c.scene = input->GetScene();
-      c.embree = std::make_unique<vlf::EmbreeScene>(*c.scene);
-      c.shading = std::make_unique<vlf::ObjectShading>(*c.scene, *c.field, *c.embree);
-      c.elementMesh = vlf::elementMeshPolyData(*c.scene, *c.field);
-      const vtkIdType cells = c.elementMesh->GetNumberOfCells();
-      c.elementArea.assign(static_cast<std::size_t>(cells), 0.0);
-      for (vtkIdType e = 0; e < cells; ++e)
-      {
-        c.elementArea[static_cast<std::size_t>(e)] = c.field->elements.area(static_cast<std::size_t>(e));
-      }
-    }
-
-    // The object.
-    std::optional<glm::dvec3> colour;
-    if (this->UseColor)
-    {
-      colour = glm::dvec3(this->Color[0], this->Color[1], this->Color[2]);
-    }
-    vlf::ObjectTransform transform;
-    if (this->Transform)
-    {
-      transform = decompose(this->Transform->GetMatrix());
-    }
-    else
-    {
-      transform.scale = this->Scale;
-      transform.rotationDegrees = { this->Rotation[0], this->Rotation[1], this->Rotation[2] };
-      transform.translation = { this->Translation[0], this->Translation[1], this->Translation[2] };
-    }
-    transform.validate();
-    if (!c.object || c.objectInput != objectIn || c.objectTime != objectIn->GetMTime() || c.colour != colour ||
-      c.spacing != this->SampleSpacing)
-    {
-      c.object.reset();
-      c.lit = false;
-      vtkNew<vtkPolyData> withReflectance;
-      withReflectance->ShallowCopy(objectIn);
-      if (!objectIn->GetCellData()->GetArray("reflectance"))
-      {
-        auto reflectance = tripleArray("reflectance", objectIn->GetNumberOfCells());
-        for (vtkIdType i = 0; i < objectIn->GetNumberOfCells(); ++i)
-        {
-          reflectance->SetTuple(i, this->DefaultReflectance);
-        }
-        withReflectance->GetCellData()->AddArray(reflectance);
-      }
-      vlf::LoadReport report;
-      vlf::Scene mesh =
-        vlf::sceneFromPolyData(withReflectance, "the object on input port 1 of vtkLightFieldDynamicObject", false, &report);
-      for (const std::string& warning : report.warnings)
-      {
-        vtkWarningMacro(<< warning);
-      }
-      c.object = std::make_unique<vlf::DynamicObject>(
-        std::move(mesh), "object", transform, colour, this->SampleSpacing);
-      c.objectInput = objectIn;
-      c.objectTime = objectIn->GetMTime();
-      c.colour = colour;
-      c.spacing = this->SampleSpacing;
-    }
-    else if (!sameTransform(c.object->transform(), transform))
-    {
-      c.object->moveTo(transform);
-      c.lit = false;
-    }
-    const vlf::DynamicObject& object = *c.object;
-
-    // Its light.
-    // Full shading sees the object's shadows on the scene, so it depends on
-    // the shadow mode too; the other modes do not.
-    vlf::ObjectShadowSettings shadowSettings;
-    shadowSettings.mode = static_cast<vlf::ObjectShadowMode>(this->ShadowMode);
-    const int responseMode = this->ShadingMode == SHADING_FULL ? this->ShadowMode : -1;
-    if (!c.lit || c.litMode != this->ShadingMode || c.litShadowMode != responseMode ||
-      !sameTransform(c.litAt, transform))
-    {
-      const Clock::time_point shadeStart = Clock::now();
-      vlf::ObjectShadingSettings settings;
-      settings.mode = static_cast<vlf::ObjectShadingMode>(this->ShadingMode);
-      c.lighting = vlf::shadeWithSceneResponse(*c.shading, object, settings, shadowSettings);
-      c.lit = true;
-      c.litMode = this->ShadingMode;
-      c.litShadowMode = responseMode;
-      c.litAt = transform;
-      this->LastShadingMs = millisecondsSince(shadeStart);
-    }
-    const vlf::ObjectLighting& lighting = c.lighting;
-
-    // What it does to the scene.
-    const Clock::time_point shadowStart = Clock::now();
-    const vlf::ObjectInfluence influence(*c.shading, object, lighting, shadowSettings);
-    const vlf::ElementChanges changes = influence.elementChanges();
-    this->LastShadowMs = millisecondsSince(shadowStart);
-    this->LastEvaluated = static_cast<vtkIdType>(changes.evaluated);
-    this->LastSkipped = static_cast<vtkIdType>(changes.skipped);
-
-    // Port 0: the object in world space.
-    {
-      const vlf::Scene& world = object.mesh();
-      const int n = this->Subdivisions;
-      const auto triangles = static_cast<vtkIdType>(world.triangleCount());
-      const vtkIdType pointsPerTriangle = (n + 1) * (n + 2) / 2;
-      auto points = vtkSmartPointer<vtkPoints>::New();
-      points->SetDataTypeToDouble();
-      points->SetNumberOfPoints(triangles * pointsPerTriangle);
-      auto pointIrradiance = tripleArray("irradiance", triangles * pointsPerTriangle);
-      auto pointRadiance = tripleArray("radiance", triangles * pointsPerTriangle);
-      auto cellIrradiance = tripleArray("irradiance", triangles * n * n);
-      auto cellRadiance = tripleArray("radiance", triangles * n * n);
-      auto triangleId = vtkSmartPointer<vtkIdTypeArray>::New();
-      triangleId->SetName("triangle_id");
-      triangleId->SetNumberOfTuples(triangles * n * n);
-      auto cells = vtkSmartPointer<vtkCellArray>::New();
-      cells->AllocateExact(triangles * n * n, 3 * triangles * n * n);
-      auto lightAt = [&](std::uint32_t t, double u, double v, glm::dvec3& e, glm::dvec3& l)
-      {
-        const vlf::DynamicObject::Interpolation in = object.interpolation(t, u, v);
-        e = l = glm::dvec3(0.0);
-        for (int k = 0; k < 3; ++k)
-        {
-          e += in.weight[k] * lighting.irradiance[2 * in.sample[k]];
-          l += in.weight[k] * lighting.radiance[2 * in.sample[k]];
-        }
-      };
-      // Lattice point (i, j) of a triangle: u = i / n, v = j / n, i + j <= n.
-      auto latticeIndex = [n](int i, int j) { return static_cast<vtkIdType>(j * (n + 1) - j * (j - 1) / 2 + i); };
-      vtkIdType cell = 0;
-      for (vtkIdType t = 0; t < triangles; ++t)
-      {
-        const auto tri = static_cast<std::uint32_t>(t);
-        const glm::dvec3 a = world.vertex(tri, 0), b = world.vertex(tri, 1), cc = world.vertex(tri, 2);
-        const vtkIdType first = t * pointsPerTriangle;
-        for (int j = 0; j <= n; ++j)
-        {
-          for (int i = 0; i + j <= n; ++i)
-          {
-            const double u = double(i) / n, v = double(j) / n;
-            const glm::dvec3 p = (1.0 - u - v) * a + u * b + v * cc;
-            const vtkIdType id = first + latticeIndex(i, j);
-            points->SetPoint(id, p.x, p.y, p.z);
-            glm::dvec3 e, l;
-            lightAt(tri, u, v, e, l);
-            setTuple(pointIrradiance, id, e);
-            setTuple(pointRadiance, id, l);
-          }
-        }
-        auto addCell = [&](vtkIdType p0, vtkIdType p1, vtkIdType p2, double u, double v)
-        {
-          const vtkIdType ids[3] = { first + p0, first + p1, first + p2 };
-          cells->InsertNextCell(3, ids);
-          glm::dvec3 e, l;
-          lightAt(tri, u, v, e, l);
-          setTuple(cellIrradiance, cell, e);
-          setTuple(cellRadiance, cell, l);
-          triangleId->SetValue(cell, t);
-          ++cell;
-        };
-        for (int j = 0; j < n; ++j)
-        {
-          for (int i = 0; i + j < n; ++i)
-          {
-            addCell(latticeIndex(i, j), latticeIndex(i + 1, j), latticeIndex(i, j + 1), (i + 1.0 / 3) / n,
-              (j + 1.0 / 3) / n);
-            if (i + j + 1 < n)
-            {
-              addCell(latticeIndex(i + 1, j), latticeIndex(i + 1, j + 1), latticeIndex(i, j + 1),
-                (i + 2.0 / 3) / n, (j + 2.0 / 3) / n);
-            }
-          }
-        }
-      }
-      objectOut->SetPoints(points);
-      objectOut->SetPolys(cells);
-      objectOut->GetPointData()->AddArray(pointIrradiance);
-      objectOut->GetPointData()->AddArray(pointRadiance);
-      objectOut->GetPointData()->SetActiveScalars("radiance");
-      objectOut->GetCellData()->AddArray(cellIrradiance);
-      objectOut->GetCellData()->AddArray(cellRadiance);
-      objectOut->GetCellData()->AddArray(triangleId);
-    }
-
-    // Port 1: the element mesh with the object's influence.
-    {
-      vtkPolyData* base = c.elementMesh;
-      meshOut->CopyStructure(base);
-      meshOut->GetCellData()->PassData(base->GetCellData());
-      const vtkIdType cells = base->GetNumberOfCells();
-      vtkDataArray* baseFront = base->GetCellData()->GetArray("radiance_front");
-      vtkDataArray* baseBack = base->GetCellData()->GetArray("radiance_back");
-      auto front = tripleArray("radiance_front", cells);
-      auto back = tripleArray("radiance_back", cells);
-      auto changeFront = tripleArray("radiance_change_front", cells);
-      auto changeBack = tripleArray("radiance_change_back", cells);
-      vtkDataArray* baseIrradiance = base->GetCellData()->GetArray("irradiance_front");
-      auto irradiance = tripleArray("irradiance_front", cells);
-      const bool changed = !changes.radiance.empty();
-      for (vtkIdType e = 0; e < cells; ++e)
-      {
-        const auto i = static_cast<std::size_t>(e);
-        const glm::dvec3 df = changed ? changes.radiance[2 * i] : glm::dvec3(0.0);
-        const glm::dvec3 db = changed ? changes.radiance[2 * i + 1] : glm::dvec3(0.0);
-        const glm::dvec3 de =
-          changed ? changes.directIrradiance[2 * i] + changes.indirectIrradiance[2 * i] : glm::dvec3(0.0);
-        setTuple(irradiance, e, glm::max(getTuple(baseIrradiance, e) + de, glm::dvec3(0.0)));
-        // The shadow rays of the change and of the build's direct light
-        // differ: never darker than black.
-        setTuple(front, e, glm::max(getTuple(baseFront, e) + df, glm::dvec3(0.0)));
-        setTuple(back, e, glm::max(getTuple(baseBack, e) + db, glm::dvec3(0.0)));
-        setTuple(changeFront, e, df);
-        setTuple(changeBack, e, db);
-      }
-      meshOut->GetCellData()->AddArray(front);
-      meshOut->GetCellData()->AddArray(back);
-      meshOut->GetCellData()->AddArray(changeFront);
-      meshOut->GetCellData()->AddArray(changeBack);
-      meshOut->GetCellData()->AddArray(irradiance);
-
-      const vtkIdType pointCount = base->GetNumberOfPoints();
-      std::vector<glm::dvec3> sum(static_cast<std::size_t>(pointCount), glm::dvec3(0.0));
-      std::vector<double> weight(static_cast<std::size_t>(pointCount), 0.0);
-      vtkCellArray* polys = base->GetPolys();
-      vtkIdType npts = 0;
-      const vtkIdType* pts = nullptr;
-      vtkIdType e = 0;
-      for (polys->InitTraversal(); polys->GetNextCell(npts, pts); ++e)
-      {
-        const double area = c.elementArea[static_cast<std::size_t>(e)];
-        const glm::dvec3 value = getTuple(front, e);
-        for (vtkIdType k = 0; k < npts; ++k)
-        {
-          sum[static_cast<std::size_t>(pts[k])] += area * value;
-          weight[static_cast<std::size_t>(pts[k])] += area;
-        }
-      }
-      auto radiance = tripleArray("radiance", pointCount);
-      for (vtkIdType p = 0; p < pointCount; ++p)
-      {
-        const auto i = static_cast<std::size_t>(p);
-        setTuple(radiance, p, weight[i] > 0.0 ? sum[i] / weight[i] : glm::dvec3(0.0));
-      }
-      meshOut->GetPointData()->AddArray(radiance);
-      meshOut->GetPointData()->SetActiveScalars("radiance");
-    }
-
-    // Port 2: the energy.
-    const vlf::ObjectEnergy energy = vlf::objectEnergy(object, lighting, *c.scene, c.field->elements, changes);
-    auto sum3 = [](const glm::dvec3& v) { return v.x + v.y + v.z; };
-    auto column = [&](const char* name, double value)
-    {
-      auto array = vtkSmartPointer<vtkDoubleArray>::New();
-      array->SetName(name);
-      array->SetNumberOfTuples(1);
-      array->SetValue(0, value);
-      energyOut->AddColumn(array);
-    };
+    this->UpdateStaticSide(input);
+    this->UpdateObject(objectIn);
+    this->PlaceObject();
+    this->FillObjectOutput(objectOut);
+    this->FillElementOutput(meshOut);
     this->LastUpdateMs = millisecondsSince(start);
-    column("intercepted", sum3(energy.intercepted));
-    column("absorbed", sum3(energy.absorbed));
-    column("reemitted", sum3(energy.reemitted));
-    column("static_received_change", sum3(energy.staticReceivedChange));
-    column("static_absorbed_change", sum3(energy.staticAbsorbedChange));
-    column("closed_imbalance", energy.closedImbalance());
-    column("evaluated_sides", static_cast<double>(changes.evaluated));
-    column("skipped_sides", static_cast<double>(changes.skipped));
-    column("bounces", lighting.bounces);
-    column("shading_ms", this->LastShadingMs);
-    column("shadow_ms", this->LastShadowMs);
-    column("update_ms", this->LastUpdateMs);
-
-    auto fieldValue = [&](const char* name, double value)
-    {
-      auto array = vtkSmartPointer<vtkDoubleArray>::New();
-      array->SetName(name);
-      array->SetNumberOfTuples(1);
-      array->SetValue(0, value);
-      meshOut->GetFieldData()->AddArray(array);
-    };
-    fieldValue("evaluated_sides", static_cast<double>(changes.evaluated));
-    fieldValue("skipped_sides", static_cast<double>(changes.skipped));
-    fieldValue("shading_ms", this->LastShadingMs);
-    fieldValue("shadow_ms", this->LastShadowMs);
+    this->FillEnergyOutput(energyOut);
   }
   catch (const std::exception& e)
   {
-    objectOut->Initialize();
-    meshOut->Initialize();
-    energyOut->Initialize();
+    clear();
     vtkErrorMacro(<< e.what());
     return 0;
   }
   return 1;
+}
+
+// The static side, kept while the input field is the same: the Embree scene,
+// the object shading's gathers and lights, the field coupling over them, the
+// base element mesh.
+void vtkLightFieldDynamicObject::UpdateStaticSide(vtkLightFieldDataObject* input)
+{
+  Cache& c = *this->State;
+  if (c.shading && c.field == input->GetField() && c.scene == input->GetScene())
+  {
+    return;
+  }
+  auto forget = [&c]
+  {
+    // In reverse order of dependence: the coupling reads the shading, which
+    // reads the Embree scene, the scene and the field.
+    c.placed = false;
+    c.coupling.reset();
+    c.shading.reset();
+    c.embree.reset();
+    c.elementMesh = nullptr;
+    c.field.reset();
+    c.scene.reset();
+  };
+  forget();
+  try
+  {
+    c.field = input->GetField();
+    c.scene = input->GetScene();
+    c.embree = std::make_unique<vlf::EmbreeScene>(*c.scene);
+    c.shading = std::make_unique<vlf::ObjectShading>(*c.scene, *c.field, *c.embree);
+    c.coupling = std::make_unique<vlf::FieldCoupling>(*c.shading);
+    c.elementMesh = vlf::elementMeshPolyData(*c.scene, *c.field);
+    const vtkIdType cells = c.elementMesh->GetNumberOfCells();
+    c.elementArea.assign(static_cast<std::size_t>(cells), 0.0);
+    for (vtkIdType e = 0; e < cells; ++e)
+    {
+      c.elementArea[static_cast<std::size_t>(e)] = c.field->elements.area(static_cast<std::size_t>(e));
+    }
+  }
+  catch (...)
+  {
+    forget();
+    throw;
+  }
+}
+
+// The object, rebuilt when its polydata or look changed, moved otherwise.
+void vtkLightFieldDynamicObject::UpdateObject(vtkPolyData* objectIn)
+{
+  Cache& c = *this->State;
+  std::optional<glm::dvec3> colour;
+  if (this->UseColor)
+  {
+    colour = glm::dvec3(this->Color[0], this->Color[1], this->Color[2]);
+  }
+  c.transform = transformOf(this);
+  if (c.object && c.objectInput == objectIn && c.objectTime == objectIn->GetMTime() && c.colour == colour &&
+    c.spacing == this->SampleSpacing)
+  {
+    if (!sameTransform(c.object->transform(), c.transform))
+    {
+      c.object->moveTo(c.transform);
+      c.placed = false;
+    }
+    return;
+  }
+  c.object.reset();
+  c.placed = false;
+  vtkNew<vtkPolyData> withReflectance;
+  withReflectance->ShallowCopy(objectIn);
+  if (!objectIn->GetCellData()->GetArray("reflectance"))
+  {
+    auto reflectance = tripleArray("reflectance", objectIn->GetNumberOfCells());
+    for (vtkIdType i = 0; i < objectIn->GetNumberOfCells(); ++i)
+    {
+      reflectance->SetTuple(i, this->DefaultReflectance);
+    }
+    withReflectance->GetCellData()->AddArray(reflectance);
+  }
+  vlf::LoadReport report;
+  vlf::Scene mesh =
+    vlf::sceneFromPolyData(withReflectance, "the object on input port 1 of vtkLightFieldDynamicObject", false, &report);
+  for (const std::string& warning : report.warnings)
+  {
+    vtkWarningMacro(<< warning);
+  }
+  c.object = std::make_unique<vlf::DynamicObject>(std::move(mesh), "object", c.transform, colour, this->SampleSpacing);
+  c.objectInput = objectIn;
+  c.objectTime = objectIn->GetMTime();
+  c.colour = colour;
+  c.spacing = this->SampleSpacing;
+}
+
+// Its light and its changes to the scene, in one call for every combination
+// of modes; kept until the object moves, changes, or a mode changes.
+void vtkLightFieldDynamicObject::PlaceObject()
+{
+  Cache& c = *this->State;
+  c.placedNow = false;
+  if (!c.placed || c.placedShading != this->ShadingMode || c.placedShadows != this->ShadowMode ||
+    !sameTransform(c.placedAt, c.transform))
+  {
+    c.placed = false;
+    vlf::ObjectShadingSettings shading;
+    shading.mode = static_cast<vlf::ObjectShadingMode>(this->ShadingMode);
+    vlf::ObjectShadowSettings shadows;
+    shadows.mode = static_cast<vlf::ObjectShadowMode>(this->ShadowMode);
+    const Clock::time_point start = Clock::now();
+    c.placement = vlf::placeObjectInField(*c.coupling, *c.object, shading, shadows);
+    this->LastShadingMs = millisecondsSince(start);
+    c.placed = c.placedNow = true;
+    c.placedAt = c.transform;
+    c.placedShading = this->ShadingMode;
+    c.placedShadows = this->ShadowMode;
+  }
+  if (const std::optional<vlf::FieldUpdate>& update = c.placement.update)
+  {
+    this->LastIterations = update->iterations;
+    if (c.placedNow)
+    {
+      this->LastCutMs = 1e3 * update->secondsCut;
+      this->LastDirectMs = 1e3 * update->secondsDirect;
+      this->LastSolveMs = 1e3 * update->secondsSolve;
+    }
+  }
+  this->LastEvaluated = static_cast<vtkIdType>(c.placement.changes.evaluated);
+  this->LastSkipped = static_cast<vtkIdType>(c.placement.changes.skipped);
+}
+
+// Port 0: the object in world space, each triangle cut into Subdivisions^2.
+void vtkLightFieldDynamicObject::FillObjectOutput(vtkPolyData* output)
+{
+  const vlf::DynamicObject& object = *this->State->object;
+  const vlf::ObjectLighting& lighting = this->State->placement.lighting;
+  const vlf::Scene& world = object.mesh();
+  const int n = this->Subdivisions;
+  const auto triangles = static_cast<vtkIdType>(world.triangleCount());
+  const vtkIdType pointsPerTriangle = (n + 1) * (n + 2) / 2;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(triangles * pointsPerTriangle);
+  auto pointIrradiance = tripleArray("irradiance", triangles * pointsPerTriangle);
+  auto pointRadiance = tripleArray("radiance", triangles * pointsPerTriangle);
+  auto cellIrradiance = tripleArray("irradiance", triangles * n * n);
+  auto cellRadiance = tripleArray("radiance", triangles * n * n);
+  auto triangleId = vtkSmartPointer<vtkIdTypeArray>::New();
+  triangleId->SetName("triangle_id");
+  triangleId->SetNumberOfTuples(triangles * n * n);
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->AllocateExact(triangles * n * n, 3 * triangles * n * n);
+  // Lattice point (i, j) of a triangle: u = i / n, v = j / n, i + j <= n.
+  auto latticeIndex = [n](int i, int j) { return static_cast<vtkIdType>(j * (n + 1) - j * (j - 1) / 2 + i); };
+  vtkIdType cell = 0;
+  for (vtkIdType t = 0; t < triangles; ++t)
+  {
+    const auto tri = static_cast<std::uint32_t>(t);
+    const glm::dvec3 a = world.vertex(tri, 0), b = world.vertex(tri, 1), cc = world.vertex(tri, 2);
+    const vtkIdType first = t * pointsPerTriangle;
+    glm::dvec3 e, l;
+    for (int j = 0; j <= n; ++j)
+    {
+      for (int i = 0; i + j <= n; ++i)
+      {
+        const double u = double(i) / n, v = double(j) / n;
+        const glm::dvec3 p = (1.0 - u - v) * a + u * b + v * cc;
+        const vtkIdType id = first + latticeIndex(i, j);
+        points->SetPoint(id, p.x, p.y, p.z);
+        objectLightAt(object, lighting, tri, u, v, e, l);
+        setTuple(pointIrradiance, id, e);
+        setTuple(pointRadiance, id, l);
+      }
+    }
+    auto addCell = [&](vtkIdType p0, vtkIdType p1, vtkIdType p2, double u, double v)
+    {
+      const vtkIdType ids[3] = { first + p0, first + p1, first + p2 };
+      cells->InsertNextCell(3, ids);
+      objectLightAt(object, lighting, tri, u, v, e, l);
+      setTuple(cellIrradiance, cell, e);
+      setTuple(cellRadiance, cell, l);
+      triangleId->SetValue(cell, t);
+      ++cell;
+    };
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i + j < n; ++i)
+      {
+        addCell(latticeIndex(i, j), latticeIndex(i + 1, j), latticeIndex(i, j + 1), (i + 1.0 / 3) / n,
+          (j + 1.0 / 3) / n);
+        if (i + j + 1 < n)
+        {
+          addCell(latticeIndex(i + 1, j), latticeIndex(i + 1, j + 1), latticeIndex(i, j + 1), (i + 2.0 / 3) / n,
+            (j + 2.0 / 3) / n);
+        }
+      }
+    }
+  }
+  output->SetPoints(points);
+  output->SetPolys(cells);
+  output->GetPointData()->AddArray(pointIrradiance);
+  output->GetPointData()->AddArray(pointRadiance);
+  output->GetPointData()->SetActiveScalars("radiance");
+  output->GetCellData()->AddArray(cellIrradiance);
+  output->GetCellData()->AddArray(cellRadiance);
+  output->GetCellData()->AddArray(triangleId);
+}
+
+// Port 1: the element mesh with the object's changes, and what they cost.
+void vtkLightFieldDynamicObject::FillElementOutput(vtkPolyData* output)
+{
+  const Clock::time_point start = Clock::now();
+  const Cache& c = *this->State;
+  const vlf::ElementChanges& changes = c.placement.changes;
+  vtkPolyData* base = c.elementMesh;
+  output->CopyStructure(base);
+  output->GetCellData()->PassData(base->GetCellData());
+  const vtkIdType cells = base->GetNumberOfCells();
+  vtkDataArray* baseFront = base->GetCellData()->GetArray("radiance_front");
+  vtkDataArray* baseBack = base->GetCellData()->GetArray("radiance_back");
+  vtkDataArray* baseIrradiance = base->GetCellData()->GetArray("irradiance_front");
+  auto front = tripleArray("radiance_front", cells);
+  auto back = tripleArray("radiance_back", cells);
+  auto changeFront = tripleArray("radiance_change_front", cells);
+  auto changeBack = tripleArray("radiance_change_back", cells);
+  auto irradiance = tripleArray("irradiance_front", cells);
+  const bool changed = !changes.radiance.empty();
+  for (vtkIdType e = 0; e < cells; ++e)
+  {
+    const auto i = static_cast<std::size_t>(e);
+    const glm::dvec3 df = changed ? changes.radiance[2 * i] : glm::dvec3(0.0);
+    const glm::dvec3 db = changed ? changes.radiance[2 * i + 1] : glm::dvec3(0.0);
+    const glm::dvec3 de =
+      changed ? changes.directIrradiance[2 * i] + changes.indirectIrradiance[2 * i] : glm::dvec3(0.0);
+    setTuple(irradiance, e, glm::max(getTuple(baseIrradiance, e) + de, glm::dvec3(0.0)));
+    // The shadow rays of the change and of the build's direct light
+    // differ: never darker than black.
+    setTuple(front, e, glm::max(getTuple(baseFront, e) + df, glm::dvec3(0.0)));
+    setTuple(back, e, glm::max(getTuple(baseBack, e) + db, glm::dvec3(0.0)));
+    setTuple(changeFront, e, df);
+    setTuple(changeBack, e, db);
+  }
+  output->GetCellData()->AddArray(front);
+  output->GetCellData()->AddArray(back);
+  output->GetCellData()->AddArray(changeFront);
+  output->GetCellData()->AddArray(changeBack);
+  output->GetCellData()->AddArray(irradiance);
+  output->GetPointData()->AddArray(pointMean(base, front, c.elementArea, "radiance"));
+  output->GetPointData()->SetActiveScalars("radiance");
+  this->LastShadowMs = millisecondsSince(start);
+
+  vtkFieldData* fieldData = output->GetFieldData();
+  fieldData->AddArray(oneValue("evaluated_sides", static_cast<double>(changes.evaluated)));
+  fieldData->AddArray(oneValue("skipped_sides", static_cast<double>(changes.skipped)));
+  fieldData->AddArray(oneValue("shading_ms", this->LastShadingMs));
+  fieldData->AddArray(oneValue("shadow_ms", this->LastShadowMs));
+}
+
+// Port 2: the object's energy, the work done and, with a field mode, the
+// coupled ledger; one row, channel sums.
+void vtkLightFieldDynamicObject::FillEnergyOutput(vtkTable* output)
+{
+  const Cache& c = *this->State;
+  const vlf::ObjectPlacement& placement = c.placement;
+  const vlf::ElementChanges& changes = placement.changes;
+  const vlf::ObjectEnergy energy =
+    vlf::objectEnergy(*c.object, placement.lighting, *c.scene, c.field->elements, changes);
+  auto column = [output](const char* name, double value) { output->AddColumn(oneValue(name, value)); };
+  column("intercepted", channelSum(energy.intercepted));
+  column("absorbed", channelSum(energy.absorbed));
+  column("reemitted", channelSum(energy.reemitted));
+  column("static_received_change", channelSum(energy.staticReceivedChange));
+  column("static_absorbed_change", channelSum(energy.staticAbsorbedChange));
+  column("closed_imbalance", energy.closedImbalance());
+  column("evaluated_sides", static_cast<double>(changes.evaluated));
+  column("skipped_sides", static_cast<double>(changes.skipped));
+  column("bounces", placement.lighting.bounces);
+  column("shading_ms", this->LastShadingMs);
+  column("shadow_ms", this->LastShadowMs);
+  column("update_ms", this->LastUpdateMs);
+  if (!placement.update)
+  {
+    return;
+  }
+  const vlf::FieldUpdate& update = *placement.update;
+  const vlf::CoupledLedger& ledger = update.ledger;
+  column("emitted", channelSum(ledger.emitted));
+  column("absorbed_by_scene", channelSum(ledger.absorbedByScene));
+  column("absorbed_by_object", channelSum(ledger.absorbedByObject));
+  column("escaped", channelSum(ledger.escaped));
+  column("unshot", channelSum(ledger.unshot));
+  column("intercepted_by_object", channelSum(ledger.interceptedByObject));
+  column("imbalance", ledger.imbalance());
+  column("cut_rays", static_cast<double>(update.cutRays));
+  column("iterations", update.iterations);
+  column("residual", update.residual);
+  column("cut_ms", this->LastCutMs);
+  column("direct_ms", this->LastDirectMs);
+  column("solve_ms", this->LastSolveMs);
 }
 
 void vtkLightFieldDynamicObject::PrintSelf(ostream& os, vtkIndent indent)

@@ -5,7 +5,8 @@
  * Input port 0: a vtkLightFieldDataObject (vtkLightFieldBuilder or
  * vtkLightFieldReader port 1). Input port 1: the object, a vtkPolyData of
  * triangles in its own frame, with an optional 3-component cell array
- * `reflectance` (DefaultReflectance otherwise) and no emission.
+ * `reflectance` (DefaultReflectance otherwise) and an optional `emission`,
+ * which only SHADING_FIELD with SHADOWS_FIELD carries (an error otherwise).
  *
  * The placement is Scale, then Rotation (degrees about x, then y, then z),
  * then Translation, as the core's vlf::ObjectTransform; or, when a Transform
@@ -20,18 +21,27 @@
  *    `radiance` (3 components, the front side).
  *  - port 1: the static element mesh (as the builder's port 0) with
  *    `radiance_front` / `radiance_back` including the object's shadow and
- *    bounce as ShadowMode casts them (and `irradiance_front` with the
- *    irradiance change), the changes `radiance_change_front` /
- *    `radiance_change_back`, and the point array `radiance` (area-weighted
- *    mean of the front radiance around each corner). Field data:
+ *    bounce as ShadowMode casts them (every bounce with SHADOWS_FIELD), and
+ *    `irradiance_front` with the irradiance change; the changes
+ *    `radiance_change_front` / `radiance_change_back`, and the point array
+ *    `radiance` (area-weighted mean of the front radiance around each
+ *    corner). Field data:
  *    `evaluated_sides`, `skipped_sides` (element sides out of the object's
  *    reach, left unchanged), `shading_ms`, `shadow_ms`.
  *  - port 2: a vtkTable of one row: the object's energy (objectEnergy,
- *    channel sums) and the work counts.
+ *    channel sums) and the work counts. With a field mode (SHADING_FIELD or
+ *    SHADOWS_FIELD), also the coupled ledger of the field with the object in
+ *    it (vlf::CoupledLedger, channel sums): `emitted`, `absorbed_by_scene`,
+ *    `absorbed_by_object`, `escaped`, `unshot`, `intercepted_by_object`,
+ *    `imbalance` (the ledger's own, max over channels), and the solve:
+ *    `cut_rays`, `iterations`, `residual`, `cut_ms`, `direct_ms`, `solve_ms`.
  *
- * Only what a change needs is recomputed: the field-side caches (Embree
- * scene, gathers, the base element mesh) are kept while the input field is
- * the same; the object's lighting is kept when only ShadowMode changed.
+ * The object is placed by vlf::placeObjectInField, in any combination of
+ * modes: its light and its changes to the scene come out together. Only what
+ * a change needs is recomputed: the field-side caches (Embree scene, gathers,
+ * the field coupling, the base element mesh) are kept while the input field
+ * is the same; the placement is kept until the object moves, the object
+ * itself or a mode changes (Subdivisions, for one, only redraws).
  */
 #ifndef vtkLightFieldDynamicObject_h
 #define vtkLightFieldDynamicObject_h
@@ -41,6 +51,7 @@
 
 #include <memory>
 
+class vtkLightFieldDataObject;
 class vtkLinearTransform;
 class vtkPolyData;
 class vtkTable;
@@ -57,7 +68,8 @@ public:
   {
     SHADING_SIMPLE = 0,
     SHADING_ADVANCED = 1,
-    SHADING_FULL = 2
+    SHADING_FULL = 2,
+    SHADING_FIELD = 3
   };
   /// The values of vlf::ObjectShadowMode.
   enum ShadowModes
@@ -65,18 +77,21 @@ public:
     SHADOWS_NONE = 0,
     SHADOWS_HARD = 1,
     SHADOWS_SOFT = 2,
-    SHADOWS_FULL = 3
+    SHADOWS_FULL = 3,
+    SHADOWS_FIELD = 4
   };
 
   ///@{
   /**
    * The light the object receives and what it does to the scene; by
-   * default the core's (vlf::ObjectShadingSettings, ObjectShadowSettings).
+   * default the core's (vlf::ObjectShadingSettings, ObjectShadowSettings:
+   * SHADING_FIELD and SHADOWS_FIELD, the object in the field's own
+   * transport).
    */
-  vtkSetClampMacro(ShadingMode, int, SHADING_SIMPLE, SHADING_FULL);
+  vtkSetClampMacro(ShadingMode, int, SHADING_SIMPLE, SHADING_FIELD);
   vtkGetMacro(ShadingMode, int);
   const char* GetShadingModeAsString() const;
-  vtkSetClampMacro(ShadowMode, int, SHADOWS_NONE, SHADOWS_FULL);
+  vtkSetClampMacro(ShadowMode, int, SHADOWS_NONE, SHADOWS_FIELD);
   vtkGetMacro(ShadowMode, int);
   const char* GetShadowModeAsString() const;
   ///@}
@@ -140,15 +155,30 @@ public:
 
   ///@{
   /**
-   * What the last execution did: milliseconds spent shading the object and
-   * casting its influence on the scene (0 when reused), the element sides
-   * evaluated and skipped.
+   * What the last execution did, in milliseconds: placing the object (its
+   * light and its changes to the scene, which vlf::placeObjectInField works
+   * out together; 0 when the placement was reused), putting the changes on
+   * the element mesh, and the whole update; the element sides evaluated and
+   * skipped.
    */
   double GetLastShadingTime() const { return this->LastShadingMs; }
   double GetLastShadowTime() const { return this->LastShadowMs; }
   double GetLastUpdateTime() const { return this->LastUpdateMs; }
   vtkIdType GetLastEvaluatedSides() const { return this->LastEvaluated; }
   vtkIdType GetLastSkippedSides() const { return this->LastSkipped; }
+  ///@}
+
+  ///@{
+  /**
+   * With a field mode, the split of the placement's time (the links the
+   * object cuts, the direct light, the coupled solve; 0 when reused or
+   * without a field mode) and the solve's iterations (-1 without a field
+   * mode).
+   */
+  double GetLastCutTime() const { return this->LastCutMs; }
+  double GetLastDirectTime() const { return this->LastDirectMs; }
+  double GetLastSolveTime() const { return this->LastSolveMs; }
+  int GetLastIterations() const { return this->LastIterations; }
   ///@}
 
   vtkMTimeType GetMTime() override;
@@ -161,8 +191,8 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int ShadingMode = SHADING_FULL;
-  int ShadowMode = SHADOWS_FULL;
+  int ShadingMode = SHADING_FIELD; // the constructor reads the core's defaults
+  int ShadowMode = SHADOWS_FIELD;
   double Scale = 1.0;
   double Rotation[3] = { 0.0, 0.0, 0.0 };
   double Translation[3] = { 0.0, 0.0, 0.0 };
@@ -177,9 +207,20 @@ private:
   vtkLightFieldDynamicObject(const vtkLightFieldDynamicObject&) = delete;
   void operator=(const vtkLightFieldDynamicObject&) = delete;
 
+  // The steps of RequestData, in order; each throws std::exception on bad
+  // input, and works on State.
+  void UpdateStaticSide(vtkLightFieldDataObject* input);
+  void UpdateObject(vtkPolyData* objectIn);
+  void PlaceObject();
+  void FillObjectOutput(vtkPolyData* output);
+  void FillElementOutput(vtkPolyData* output);
+  void FillEnergyOutput(vtkTable* output);
+
   struct Cache;
   std::unique_ptr<Cache> State;
   double LastShadingMs = 0.0, LastShadowMs = 0.0, LastUpdateMs = 0.0;
+  double LastCutMs = 0.0, LastDirectMs = 0.0, LastSolveMs = 0.0;
+  int LastIterations = -1;
   vtkIdType LastEvaluated = 0, LastSkipped = 0;
 };
 

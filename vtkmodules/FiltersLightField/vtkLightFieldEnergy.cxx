@@ -8,7 +8,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkTable.h"
 
-#include "light_field.h"
+#include "field/light_field.h"
 
 vtkStandardNewMacro(vtkLightFieldEnergy);
 

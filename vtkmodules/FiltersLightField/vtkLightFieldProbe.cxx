@@ -13,8 +13,8 @@
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
-#include "gather.h"
-#include "light_field.h"
+#include "field/gather.h"
+#include "field/light_field.h"
 
 #include <cmath>
 #include <numbers>

@@ -12,8 +12,8 @@
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
-#include "gather.h"
-#include "light_field.h"
+#include "field/gather.h"
+#include "field/light_field.h"
 
 #include <cmath>
 #include <limits>

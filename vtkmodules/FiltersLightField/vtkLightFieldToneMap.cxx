@@ -8,7 +8,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkUnsignedCharArray.h"
 
-#include "image.h"
+#include "io/image.h"
 
 vtkStandardNewMacro(vtkLightFieldToneMap);
 

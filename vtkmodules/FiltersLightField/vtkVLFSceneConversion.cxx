@@ -13,8 +13,8 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 
-#include "error.h"
-#include "light_field.h"
+#include "util/error.h"
+#include "field/light_field.h"
 
 #include <cmath>
 #include <cstdint>

@@ -15,8 +15,8 @@
 #include "vlfFiltersLightFieldModule.h"
 #include "vtkSmartPointer.h"
 
-#include "obj_loader.h"
-#include "scene.h"
+#include "geometry/obj_loader.h"
+#include "geometry/scene.h"
 
 #include <string>
 

@@ -7,7 +7,7 @@
 #include "vtkPolyData.h"
 #include "vtkVLFSceneConversion.h"
 
-#include "field_file.h"
+#include "io/field_file.h"
 
 #include <memory>
 

@@ -7,7 +7,7 @@
 #include "vtkVLFSceneConversion.h"
 #include "vtkXMLPolyDataReader.h"
 
-#include "error.h"
+#include "util/error.h"
 
 #include <sys/resource.h>
 #include <sys/wait.h>

@@ -5,8 +5,8 @@
 
 #include "vlfIOLightFieldModule.h"
 
-#include "obj_loader.h"
-#include "scene.h"
+#include "geometry/obj_loader.h"
+#include "geometry/scene.h"
 
 #include <filesystem>
 

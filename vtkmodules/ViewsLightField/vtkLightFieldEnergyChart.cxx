@@ -3,8 +3,10 @@
 #include "vtkAxis.h"
 #include "vtkDoubleArray.h"
 #include "vtkObjectFactory.h"
+#include "vtkPen.h"
 #include "vtkPlot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -25,8 +27,38 @@ vtkLightFieldEnergyChart::vtkLightFieldEnergyChart()
 
 void vtkLightFieldEnergyChart::SetEnergyTable(vtkTable* energy)
 {
+  this->Energy = energy;
+  this->Rebuild();
+}
+
+void vtkLightFieldEnergyChart::SetObjectEnergyTable(vtkTable* objectEnergy)
+{
+  const char* names[4] = { "emitted", "absorbed_by_scene", "absorbed_by_object", "escaped" };
+  double ledger[4] = { 0.0, 0.0, 0.0, 0.0 };
+  bool has = objectEnergy && objectEnergy->GetNumberOfRows() > 0;
+  for (int k = 0; has && k < 4; ++k)
+  {
+    vtkAbstractArray* column = objectEnergy->GetColumnByName(names[k]);
+    has = column != nullptr;
+    ledger[k] = has ? column->GetVariantValue(0).ToDouble() : 0.0;
+  }
+  if (has == this->HasObjectLedger && std::equal(ledger, ledger + 4, this->ObjectLedger))
+  {
+    return;
+  }
+  this->HasObjectLedger = has;
+  std::copy(ledger, ledger + 4, this->ObjectLedger);
+  if (this->Energy)
+  {
+    this->Rebuild();
+  }
+}
+
+void vtkLightFieldEnergyChart::Rebuild()
+{
   this->ClearPlots();
   this->Shown->Initialize();
+  vtkTable* energy = this->Energy;
   vtkAbstractArray* iteration = energy ? energy->GetColumnByName("iteration") : nullptr;
   if (!iteration)
   {
@@ -54,29 +86,41 @@ void vtkLightFieldEnergyChart::SetEnergyTable(vtkTable* energy)
     const char* label;
     unsigned char r, g, b;
     int corner;
+    int level; // -1: the column per iteration; k: ObjectLedger[k] at every iteration
   };
-  const Line lines[] = { { "emitted", "emitted", 230, 160, 30, 0 }, { "absorbed", "absorbed", 200, 60, 50, 0 },
-    { "escaped", "escaped", 60, 130, 200, 0 }, { "unshot", "|unshot|", 120, 120, 120, 0 },
-    { "residual", "residual (right)", 40, 160, 70, 1 } };
+  const Line lines[] = { { "emitted", "emitted", 230, 160, 30, 0, -1 },
+    { "absorbed", "absorbed", 200, 60, 50, 0, -1 }, { "escaped", "escaped", 60, 130, 200, 0, -1 },
+    { "unshot", "|unshot|", 120, 120, 120, 0, -1 }, { "residual", "residual (right)", 40, 160, 70, 1, -1 },
+    { nullptr, "with object: emitted", 230, 160, 30, 0, 0 },
+    { nullptr, "with object: absorbed by scene", 200, 60, 50, 0, 1 },
+    { nullptr, "with object: absorbed by object", 150, 70, 190, 0, 2 },
+    { nullptr, "with object: escaped", 60, 130, 200, 0, 3 } };
   for (const Line& line : lines)
   {
-    vtkAbstractArray* source = energy->GetColumnByName(line.column);
-    if (!source)
+    vtkAbstractArray* source = line.column ? energy->GetColumnByName(line.column) : nullptr;
+    if (line.level < 0 ? !source : !this->HasObjectLedger)
     {
       continue;
     }
     vtkDoubleArray* y = column(line.label);
     for (vtkIdType row = 0; row < rows; ++row)
     {
-      const double value = std::abs(source->GetVariantValue(row).ToDouble());
+      const double value =
+        std::abs(line.level < 0 ? source->GetVariantValue(row).ToDouble() : this->ObjectLedger[line.level]);
       y->SetValue(row, value > 0.0 ? value : std::numeric_limits<double>::quiet_NaN());
     }
     vtkPlot* plot = this->AddPlot(vtkChart::LINE);
     plot->SetInputData(this->Shown, "iteration", line.label);
     plot->SetColor(line.r, line.g, line.b, 255);
-    plot->SetWidth(2.0);
+    plot->SetWidth(line.level < 0 ? 2.0 : 1.5);
+    if (line.level >= 0)
+    {
+      plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
+    }
     this->SetPlotCorner(plot, line.corner);
   }
+  this->SetTitle(this->HasObjectLedger ? "Energy ledger of the propagation (dashed: with the object in the field)"
+                                       : "Energy ledger of the propagation");
   this->RecalculateBounds();
   this->Modified();
 }
@@ -85,4 +129,5 @@ void vtkLightFieldEnergyChart::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Rows shown: " << this->Shown->GetNumberOfRows() << "\n";
+  os << indent << "Object ledger: " << (this->HasObjectLedger ? "shown" : "none") << "\n";
 }

@@ -6,6 +6,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkLightFieldDynamicObject.h"
+#include "vtkLightFieldEnergyChart.h"
 #include "vtkLightFieldToneMap.h"
 #include "vtkLightFieldViewer.h"
 #include "vtkObjectFactory.h"
@@ -110,6 +111,7 @@ void vtkLightFieldObjectView::SetUp(vtkLightFieldViewer* viewer, vtkLightFieldDy
   viewer->GetRenderer()->AddObserver(vtkCommand::StartEvent, this->OnRenderStart);
 
   filter->Update(0);
+  viewer->GetEnergyChart()->SetObjectEnergyTable(filter->GetEnergy());
   double bounds[6];
   filter->GetObjectMesh()->GetBounds(bounds);
   this->Representation->SetRenderer(viewer->GetRenderer());
@@ -188,13 +190,15 @@ void vtkLightFieldObjectView::MoveBy(double dx, double dy, double dz)
 
 void vtkLightFieldObjectView::CycleShadingMode()
 {
-  this->Filter->SetShadingMode((this->Filter->GetShadingMode() + 1) % 3);
+  const int modes = vtkLightFieldDynamicObject::SHADING_FIELD + 1;
+  this->Filter->SetShadingMode((this->Filter->GetShadingMode() + 1) % modes);
   this->Render();
 }
 
 void vtkLightFieldObjectView::CycleShadowMode()
 {
-  this->Filter->SetShadowMode((this->Filter->GetShadowMode() + 1) % 4);
+  const int modes = vtkLightFieldDynamicObject::SHADOWS_FIELD + 1;
+  this->Filter->SetShadowMode((this->Filter->GetShadowMode() + 1) % modes);
   this->Render();
 }
 
@@ -214,14 +218,21 @@ void vtkLightFieldObjectView::UpdateStatus()
   {
     return;
   }
-  char text[256];
+  vtkLightFieldDynamicObject* f = this->Filter;
+  // With a field mode, the placement's split and the solve's iterations.
+  char field[96] = "";
+  if (f->GetLastIterations() >= 0)
+  {
+    std::snprintf(field, sizeof field, ": cut %.0f, direct %.0f, solve %.0f, %d iterations", f->GetLastCutTime(),
+      f->GetLastDirectTime(), f->GetLastSolveTime(), f->GetLastIterations());
+  }
+  char text[384];
   std::snprintf(text, sizeof text,
-    "object: shading %s  shadows %s   update %.0f ms (shading %.0f, shadows %.0f; %lld of %lld element sides)"
+    "object: shading %s  shadows %s   update %.0f ms (placement %.0f%s; mesh %.0f; %lld of %lld element sides)"
     "   [s] shading  [d] shadows  drag the box to move",
-    this->Filter->GetShadingModeAsString(), this->Filter->GetShadowModeAsString(), this->Filter->GetLastUpdateTime(),
-    this->Filter->GetLastShadingTime(), this->Filter->GetLastShadowTime(),
-    static_cast<long long>(this->Filter->GetLastEvaluatedSides()),
-    static_cast<long long>(this->Filter->GetLastEvaluatedSides() + this->Filter->GetLastSkippedSides()));
+    f->GetShadingModeAsString(), f->GetShadowModeAsString(), f->GetLastUpdateTime(), f->GetLastShadingTime(), field,
+    f->GetLastShadowTime(), static_cast<long long>(f->GetLastEvaluatedSides()),
+    static_cast<long long>(f->GetLastEvaluatedSides() + f->GetLastSkippedSides()));
   this->StatusText = text;
   this->Status->SetInput(text);
 }
@@ -234,6 +245,7 @@ void vtkLightFieldObjectView::Render()
   }
   this->Filter->Update(0);
   this->UpdateStatus();
+  this->Viewer->GetEnergyChart()->SetObjectEnergyTable(this->Filter->GetEnergy());
   this->Viewer->Render();
 }
 

@@ -11,8 +11,11 @@
  * set up, is the filter's Transform, so a drag re-executes the filter only.
  *
  * Keys (on the interactor given to SetupInteractor, before the viewer's):
- * `s` cycles the shading mode, `d` the shadow mode. A status line shows the
- * modes and the filter's last update time in milliseconds.
+ * `s` cycles the shading mode (simple, advanced, full, field), `d` the
+ * shadow mode (none, hard, soft, full, field). A status line shows the modes
+ * and the filter's last update time in milliseconds. The viewer's energy
+ * chart (`e`) draws the object's coupled ledger, in a field mode, over the
+ * propagation's.
  */
 #ifndef vtkLightFieldObjectView_h
 #define vtkLightFieldObjectView_h
