@@ -62,6 +62,17 @@ bool ownsEdge(const glm::dvec2& a, const glm::dvec2& b) {
   return e.y < 0.0 || (e.y == 0.0 && e.x > 0.0);
 }
 
+// ceil and floor to int without a call into libm (no SSE4.1 rounding in the
+// baseline x86-64 this builds for).
+int ceilToInt(double x) {
+  const int i = int(x);
+  return i + (x > i);
+}
+int floorToInt(double x) {
+  const int i = int(x);
+  return i - (x < i);
+}
+
 double edgeFunction(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& p) {
   return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
 }
@@ -86,8 +97,10 @@ void rasterise(const SubfieldGrid& grid, const std::array<Projected, 3>& triangl
   }
   const int n = grid.resolution;
   const glm::dvec2 lo = glm::min(q[0], glm::min(q[1], q[2])), hi = glm::max(q[0], glm::max(q[1], q[2]));
-  const int i0 = std::max(0, int(std::ceil(lo.x))), i1 = std::min(n - 1, int(std::floor(hi.x)));
-  const int j0 = std::max(0, int(std::ceil(lo.y))), j1 = std::min(n - 1, int(std::floor(hi.y)));
+  if (hi.x < 0.0 || hi.y < 0.0 || lo.x > n - 1 || lo.y > n - 1) return;
+  const int i0 = std::max(0, ceilToInt(lo.x)), i1 = std::min(n - 1, floorToInt(hi.x));
+  const int j0 = std::max(0, ceilToInt(lo.y)), j1 = std::min(n - 1, floorToInt(hi.y));
+  if (i0 > i1 || j0 > j1) return; // between the rays
   const Side plus = glm::dot(cell.normal, grid.w) >= 0.0 ? Front : Back;
   const Side minus = plus == Front ? Back : Front;
   const auto towardsPlus = std::uint32_t(staticSides + sideIndex(cellIndex, plus));
@@ -116,23 +129,15 @@ public:
   void cut(const Subfield& subfield, std::vector<ObjectHit>& hits, Tally& tally,
            std::vector<CouplingChange>& couplings) const {
     std::sort(hits.begin(), hits.end());
+    Links links;
     for (std::size_t begin = 0; begin < hits.size();) {
       std::size_t end = begin;
       while (end < hits.size() && hits[end].ray == hits[begin].ray) ++end;
-      cutRay(subfield, hits.data() + begin, hits.data() + end, tally, couplings);
+      cutRay(subfield, hits.data() + begin, hits.data() + end, tally, links);
       begin = end;
     }
-    // Neighbouring rays cut the same static links: merge them here, in
-    // parallel over pairs, so that the rows are short.
-    std::sort(couplings.begin(), couplings.end(),
-              [](const CouplingChange& a, const CouplingChange& b) { return a.key < b.key; });
-    std::size_t out = 0;
-    for (std::size_t k = 0; k < couplings.size();) {
-      CouplingChange merged = couplings[k];
-      for (++k; k < couplings.size() && couplings[k].key == merged.key; ++k) merged.count += couplings[k].count;
-      if (merged.count != 0) couplings[out++] = merged;
-    }
-    couplings.resize(out);
+    couplings = std::move(links.removed);
+    couplings.insert(couplings.end(), links.made.begin(), links.made.end());
   }
 
 private:
@@ -145,29 +150,44 @@ private:
     return glm::dot(field_.elements.centroid(scene_, element) - origin, w); // grazing: any point of the element
   }
 
-  static void link(std::uint32_t a, std::uint32_t b, std::int32_t sign, Tally& tally,
-                   std::vector<CouplingChange>& couplings) {
+  // The static links a pair's rays lose, and the links to and between the
+  // object's sides they gain. Neighbouring rays mostly lose the same static
+  // link (an element spans several rays), so a loss repeating the last one is
+  // merged with it; the links made each involve an object side, which a ray
+  // or two cross, and are kept as they come.
+  struct Links {
+    std::vector<CouplingChange> removed, made;
+  };
+
+  static void link(std::uint32_t a, std::uint32_t b, std::int32_t sign, Tally& tally, Links& links) {
     if (a == background && b == background) return;
     if (a == background || b == background) {
       tally.escapes[a == background ? b : a] += sign;
       return;
     }
-    const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
-    couplings.push_back({std::uint64_t(lo) << 32 | hi, sign});
+    const std::uint64_t key = std::uint64_t(std::min(a, b)) << 32 | std::max(a, b);
+    if (sign > 0) {
+      links.made.push_back({key, sign});
+    } else if (!links.removed.empty() && links.removed.back().key == key) {
+      links.removed.back().count += sign;
+    } else {
+      links.removed.push_back({key, sign});
+    }
   }
 
   void cutRay(const Subfield& subfield, const ObjectHit* first, const ObjectHit* last, Tally& tally,
-              std::vector<CouplingChange>& couplings) const {
+              Links& couplings) const {
     const SubfieldGrid& grid = subfield.grid;
     const std::uint32_t ray = first->ray;
     const int n = grid.resolution;
     const glm::dvec3 origin = grid.rayOrigin(int(ray % std::uint32_t(n)), int(ray / std::uint32_t(n)));
     const std::uint32_t begin = subfield.rayStart[ray], end = subfield.rayStart[ray + 1];
     // The side of static crossing k that faces +w, and the one facing -w.
+    // (transport.cpp's rule: the front faces d when normal . d >= 0).
     auto facing = [&](std::uint32_t k, bool plus) {
       const std::uint32_t e = subfield.crossings[k];
-      const bool front = glm::dot(normals_[field_.elements.parent(e)], grid.w) >= 0.0;
-      return sideIndex(e, front == plus ? Front : Back);
+      const glm::dvec3 d = plus ? grid.w : -grid.w;
+      return sideIndex(e, glm::dot(normals_[field_.elements.parent(e)], d) >= 0.0 ? Front : Back);
     };
     ++tally.cutRays;
     const ObjectHit* hit = first;

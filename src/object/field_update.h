@@ -36,7 +36,10 @@ namespace vlf {
 
 struct FieldUpdateSettings {
   int lightSamples = 16;    // shadow rays per light and point, for the object's samples and the static elements
-  double tolerance = 1e-3;  // on the residual power, relative to the change's first residual
+  // On the residual power, relative to the change's first residual: 1e-2
+  // changes the delta error against the path tracer by under 0.1% of the
+  // change in the four cases of docs/BENCHMARKS.md, and takes 5 iterations for 8.
+  double tolerance = 1e-2;
   int maxIterations = 200;
   void validate() const;    // InputError naming the value
 };
