@@ -57,6 +57,37 @@ BlockError blockError(const Image& reference, const Image& image, int blockSize,
   return result;
 }
 
+DeltaError deltaError(const Image& referenceWith, const Image& referenceWithout, const Image& varianceWith,
+                      const Image& varianceWithout, const Image& with, const Image& without, int blockSize) {
+  for (const Image* other : {&referenceWithout, &varianceWith, &varianceWithout, &with, &without})
+    checkSameSize(referenceWith, *other);
+  const int columns = (with.width + blockSize - 1) / blockSize, rows = (with.height + blockSize - 1) / blockSize;
+  const auto rw = blockMeans(referenceWith, blockSize, columns, rows), ro = blockMeans(referenceWithout, blockSize, columns, rows);
+  const auto w = blockMeans(with, blockSize, columns, rows), o = blockMeans(without, blockSize, columns, rows);
+  // The variance of a block mean is the pixels' mean variance over their count.
+  const auto vw = blockMeans(varianceWith, blockSize, columns, rows), vo = blockMeans(varianceWithout, blockSize, columns, rows);
+  std::vector<int> counts(rw.size(), 0);
+  for (int y = 0; y < with.height; ++y)
+    for (int x = 0; x < with.width; ++x) ++counts[std::size_t(y / blockSize) * columns + x / blockSize];
+  double error = 0.0, change = 0.0, noise = 0.0, brightness = 0.0;
+  for (std::size_t b = 0; b < rw.size(); ++b)
+    for (int c = 0; c < 3; ++c) {
+      const double variance = (vw[b][c] + vo[b][c]) / counts[b];
+      const double referenceDelta = rw[b][c] - ro[b][c], delta = w[b][c] - o[b][c];
+      const double d = delta - referenceDelta;
+      error += std::sqrt(std::max(0.0, d * d - variance));
+      change += std::sqrt(std::max(0.0, referenceDelta * referenceDelta - variance));
+      noise += std::sqrt(variance);
+      brightness += ro[b][c];
+    }
+  DeltaError result;
+  const double inf = std::numeric_limits<double>::infinity();
+  result.relativeError = change > 0.0 ? error / change : (error > 0.0 ? inf : 0.0);
+  result.noiseFloor = change > 0.0 ? noise / change : inf;
+  result.referenceChange = brightness > 0.0 ? change / brightness : 0.0;
+  return result;
+}
+
 double relativeRmse(const Image& reference, const Image& image, const Image* referenceVariance, double floorFraction) {
   checkSameSize(reference, image);
   if (referenceVariance) checkSameSize(reference, *referenceVariance);

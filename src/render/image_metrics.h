@@ -29,6 +29,24 @@ BlockError blockError(const Image& reference, const Image& image, int blockSize 
 double relativeRmse(const Image& reference, const Image& image, const Image* referenceVariance = nullptr,
                     double floorFraction = 0.05);
 
+// What a dynamic object changes, against the reference's change (issue #12):
+// per 8x8 block and channel, Delta = mean(with the object) - mean(without),
+//     error = sum |Delta - Delta_ref| / sum |Delta_ref|.
+// An effect that is 1% of the image can be 50% wrong; this measures that.
+// The reference's own noise would inflate both sums, so each block's
+// variance of Delta_ref (the two variance images over the block's pixels,
+// squared block size) is taken out of each squared term before the square
+// root, as relativeRmse does per pixel: the result estimates the error
+// against the exact change. `noiseFloor` is what the reference's noise alone
+// would show: sum sigma / sum |Delta_ref|.
+struct DeltaError {
+  double relativeError = 0.0;
+  double noiseFloor = 0.0;
+  double referenceChange = 0.0; // sum |Delta_ref| / sum of the reference's block means: the change's size
+};
+DeltaError deltaError(const Image& referenceWith, const Image& referenceWithout, const Image& varianceWith,
+                      const Image& varianceWithout, const Image& with, const Image& without, int blockSize = 8);
+
 // Mean of the image's channel values: a scene's brightness in one number.
 double meanValue(const Image& image);
 // Whether every channel of every pixel is a finite number.

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cmath>
 #include <limits>
 
@@ -73,4 +75,48 @@ TEST(ImageMetrics, NonFiniteIsFound) {
 TEST(ImageMetrics, SizesMustMatch) {
   EXPECT_THROW(blockError(filled(4, 4, 1.0f), filled(4, 5, 1.0f)), std::invalid_argument);
   EXPECT_THROW(relativeRmse(filled(4, 4, 1.0f), filled(5, 4, 1.0f)), std::invalid_argument);
+}
+
+TEST(ImageMetrics, DeltaErrorComparesTheChangesNotTheImages) {
+  // A 16x16 scene of radiance 1; the object darkens a 8x8 corner by 0.1 in
+  // the reference and by 0.15 in the image: the change is 50% off while the
+  // images differ by 0.3% on average.
+  Image without(16, 16), referenceWith(16, 16), with(16, 16), zero(16, 16);
+  for (glm::vec3& p : without.pixels) p = glm::vec3(1.0f);
+  referenceWith = without;
+  with = without;
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) {
+      referenceWith.at(x, y) = glm::vec3(0.9f);
+      with.at(x, y) = glm::vec3(0.85f);
+    }
+  const DeltaError e = deltaError(referenceWith, without, zero, zero, with, without);
+  EXPECT_NEAR(e.relativeError, 0.5, 1e-5);
+  EXPECT_NEAR(e.referenceChange, 0.1 / 4.0, 1e-6);
+  EXPECT_EQ(e.noiseFloor, 0.0);
+  EXPECT_NEAR(deltaError(referenceWith, without, zero, zero, referenceWith, without).relativeError, 0.0, 1e-7);
+}
+
+TEST(ImageMetrics, DeltaErrorTakesTheReferencesNoiseOut) {
+  // A reference change seen through noise of known variance: the image with
+  // the exact change scores near zero, not near the noise.
+  std::mt19937 random(7);
+  std::normal_distribution<float> noise(0.0f, 0.05f);
+  const int n = 256;
+  Image without(n, n), referenceWith(n, n), referenceWithout(n, n), with(n, n), variance(n, n);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const float exact = x < n / 2 ? 0.8f : 1.0f;
+      without.at(x, y) = glm::vec3(1.0f);
+      with.at(x, y) = glm::vec3(exact);
+      referenceWith.at(x, y) = glm::vec3(exact + noise(random), exact + noise(random), exact + noise(random));
+      referenceWithout.at(x, y) = glm::vec3(1.0f + noise(random), 1.0f + noise(random), 1.0f + noise(random));
+      variance.at(x, y) = glm::vec3(0.05f * 0.05f);
+    }
+  const DeltaError corrected = deltaError(referenceWith, referenceWithout, variance, variance, with, without);
+  const DeltaError naive = deltaError(referenceWith, referenceWithout, Image(n, n), Image(n, n), with, without);
+  EXPECT_GT(naive.relativeError, 0.02); // the noise alone
+  // Per block the subtraction removes about half of what pure noise shows.
+  EXPECT_LT(corrected.relativeError, 0.5 * naive.relativeError);
+  EXPECT_GT(corrected.noiseFloor, 0.02);
 }
