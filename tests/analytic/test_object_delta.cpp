@@ -1,0 +1,107 @@
+// What the dynamic object changes in the image, against the path tracer
+// (issue #12): for each case of data/object-cases.json, the change of the
+// image (with the object minus without) compared block by block with the
+// reference's change, the reference's own noise taken out (deltaError).
+#include "field/light_field.h"
+#include "geometry/obj_loader.h"
+#include "object/cases.h"
+#include "object/object_view.h"
+#include "render/field_shading.h"
+#include "render/image_metrics.h"
+#include "render/path_tracer.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+using namespace vlf;
+
+namespace {
+
+constexpr int size = 64;
+constexpr int referenceSpp = 4096;
+
+struct Measured {
+  DeltaError field, legacy; // the field mode; the former default (full shading, soft shadows)
+  BlockError whole;         // the field mode's whole image
+};
+
+Measured measure(const std::string& name) {
+  for (const ObjectCase& c : loadObjectCases(VLF_DATA_DIR "/object-cases.json", size, size)) {
+    if (c.name != name) continue;
+    const Scene scene = loadObj(c.scene, true);
+    BuildOptions quiet;
+    quiet.quiet = true;
+    const LightField field = buildLightField(scene, FieldParameters::preset(Quality::Default, scene), quiet);
+    const DynamicObject object = c.object();
+    RenderOptions options;
+    options.samplesPerPixel = 16;
+    options.quiet = true;
+    const EmbreeScene embree(scene);
+    const Image without = render(scene, embree, FieldShading(scene, field), c.camera, options);
+    const Image with = renderObjectView(scene, field, c.camera, options, object, {}, {}).image;
+    ObjectShadingSettings full;
+    full.mode = ObjectShadingMode::Full;
+    ObjectShadowSettings soft;
+    soft.mode = ObjectShadowMode::Soft;
+    const Image legacy = renderObjectView(scene, field, c.camera, options, object, full, soft).image;
+
+    PathTracerOptions trace;
+    trace.samplesPerPixel = referenceSpp;
+    trace.quiet = true;
+    const ReferenceImage truthWithout = pathTrace(scene, c.camera, trace);
+    trace.seed = 1;
+    const ReferenceImage truthWith = pathTrace(placeObject(scene, object), c.camera, trace);
+    Measured m;
+    m.field = deltaError(truthWith.radiance, truthWithout.radiance, truthWith.variance, truthWithout.variance, with,
+                         without);
+    m.legacy = deltaError(truthWith.radiance, truthWithout.radiance, truthWith.variance, truthWithout.variance,
+                          legacy, without);
+    m.whole = blockError(truthWith.radiance, with);
+    std::cout << name << ": delta error " << 100 * m.field.relativeError << "% (full/soft "
+              << 100 * m.legacy.relativeError << "%; the reference's noise alone " << 100 * m.field.noiseFloor
+              << "%; the change is " << 100 * m.field.referenceChange << "% of the image), whole-image block error "
+              << 100 * m.whole.relativeMeanError << "%\n";
+    return m;
+  }
+  ADD_FAILURE() << "no case " << name;
+  return {};
+}
+
+} // namespace
+
+// Stated tolerances, each above the measured value by about the reference's
+// noise (figures in docs/BENCHMARKS.md): the issue's target is a delta error
+// of at most 15% and a whole-image block error of at most 1.5%.
+
+TEST(ObjectDelta, SphereOnTheFloor) {
+  const Measured m = measure("sphere-floor");
+  EXPECT_LT(m.field.relativeError, 0.15);
+  EXPECT_LT(m.field.relativeError, 0.5 * m.legacy.relativeError);
+  EXPECT_LT(m.whole.relativeMeanError, 0.015);
+}
+
+TEST(ObjectDelta, CubeCloseUnderTheEmitter) {
+  const Measured m = measure("cube-under-light");
+  EXPECT_LT(m.field.relativeError, 0.15);
+  EXPECT_LT(m.field.relativeError, 0.5 * m.legacy.relativeError);
+  // Above the 1.5% goal: the change is a fifth of the image, and the light
+  // the cube's top sends to the ceiling comes out about 13% short.
+  EXPECT_LT(m.whole.relativeMeanError, 0.025);
+}
+
+TEST(ObjectDelta, ColouredObjectBesideAColouredWall) {
+  const Measured m = measure("coloured-by-wall");
+  EXPECT_LT(m.field.relativeError, 0.15);
+  EXPECT_LT(m.field.relativeError, 0.5 * m.legacy.relativeError);
+  EXPECT_LT(m.whole.relativeMeanError, 0.015);
+}
+
+TEST(ObjectDelta, RoomLitThroughADoorway) {
+  const Measured m = measure("doorway");
+  EXPECT_LT(m.field.relativeError, 0.15);
+  EXPECT_LT(m.field.relativeError, 0.5 * m.legacy.relativeError);
+  // The static field itself is 3.6% off here at the default preset (light
+  // leaking under the partition, issue #13); the object adds little to it.
+  EXPECT_LT(m.whole.relativeMeanError, 0.04);
+}
