@@ -5,7 +5,9 @@
 // bench.json, bench.csv, a log-log plot per configuration and a Markdown
 // summary, which also replaces its section of docs/BENCHMARKS.md.
 #include "io/atomic_file.h"
+#include "bench_object.h"
 #include "bench_plot.h"
+#include "bench_reference.h"
 #include "commands.h"
 #include "util/error.h"
 #include "io/field_file.h"
@@ -152,38 +154,6 @@ json surfaceMeans(const Scene& scene, const std::vector<int>& materials, const I
                     {"relative_error", reference > 0.0 ? (field - reference) / reference : 0.0}};
   }
   return result;
-}
-
-// The ground truth of one configuration, kept in the output folder between
-// runs: path tracing it is most of a run's time. The key says what it is of.
-ReferenceImage groundTruth(const Scene& scene, const Camera& camera, const Configuration& configuration, int spp,
-                           const fs::path& folder) {
-  std::ostringstream key;
-  key << std::hex << scene.hash() << std::dec << "-" << camera.width << "x" << camera.height << "-" << spp;
-  const fs::path exr = folder / ("reference-" + configuration.name + ".exr");
-  const fs::path variance = folder / ("reference-" + configuration.name + ".variance.exr");
-  const fs::path keyFile = folder / ("reference-" + configuration.name + ".key");
-  if (fs::exists(exr) && fs::exists(variance) && fs::exists(keyFile)) {
-    std::ifstream in(keyFile);
-    std::string stored, seconds;
-    std::getline(in, stored);
-    std::getline(in, seconds);
-    if (stored == key.str()) {
-      std::cout << "bench: " << configuration.name << ": ground truth from " << exr.string() << "\n";
-      ReferenceImage cached{readExr(exr), readExr(variance)};
-      cached.seconds = std::stod(seconds);
-      return cached;
-    }
-  }
-  std::cout << "bench: " << configuration.name << ": ground truth, " << spp << " paths per pixel" << std::endl;
-  PathTracerOptions options;
-  options.samplesPerPixel = spp;
-  options.seed = 0;
-  const ReferenceImage truth = pathTrace(scene, camera, options);
-  writeExr(truth.radiance, exr);
-  writeExr(truth.variance, variance);
-  writeTextFile(keyFile, key.str() + "\n" + std::to_string(truth.seconds) + "\n");
-  return truth;
 }
 
 struct CurvePoint {
@@ -354,7 +324,7 @@ void addBenchCommand(CLI::App& app) {
 
     for (const Configuration& configuration : configurations) {
       const Scene seen = configuration.object ? placeObject(scene, *configuration.object) : scene;
-      const ReferenceImage truth = groundTruth(seen, camera, configuration, referenceSpp, folder);
+      const ReferenceImage truth = cachedReference(seen, camera, referenceSpp, 0, folder, configuration.name);
       const std::vector<int> materials = pixelMaterials(seen, camera);
 
       // The path tracer's own curve: independent renders (seed 1) at growing spp.
@@ -484,8 +454,8 @@ void addBenchCommand(CLI::App& app) {
         }());
         md << "Object modes at default quality (move: the object's light and its effect on the scene, per move):\n\n"
            << "| shading | shadows | move | block error | RMSE |\n|---|---|---|---|---|\n";
-        for (const char* shading : {"simple", "advanced", "full"})
-          for (const char* shadows : {"none", "hard", "soft", "full"}) {
+        for (const char* shading : {"simple", "advanced", "full", "field"})
+          for (const char* shadows : {"none", "hard", "soft", "full", "field"}) {
             ObjectOptions modes = configuration.objectOptions;
             modes.shading = shading;
             modes.shadows = shadows;
@@ -514,6 +484,12 @@ void addBenchCommand(CLI::App& app) {
                                           {"field", fieldRows},
                                           {"object_modes", modeRows}});
     }
+    BenchObjectOptions objectOptions;
+    objectOptions.folder = folder;
+    objectOptions.quick = o->quick;
+    objectOptions.size = o->quick ? 64 : 128;
+    objectOptions.referenceSpp = referenceSpp;
+    report["object"] = benchObject(objectOptions, md, csv);
     writeTextFile(folder / "bench.json", report.dump(2) + "\n");
     writeTextFile(folder / "bench.csv", csv.str());
     writeTextFile(folder / "summary.md", md.str());
