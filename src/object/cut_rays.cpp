@@ -23,19 +23,7 @@ struct ObjectHit {
   bool operator<(const ObjectHit& o) const { return ray != o.ray ? ray < o.ray : depth < o.depth; }
 };
 
-struct CouplingChange {
-  std::uint64_t key; // (lower side << 32) | higher side
-  std::int32_t count;
-};
-
-// An object cell: its triangle and its corners' barycentric lattice
-// positions there. Projection is linear, so a grid projects the mesh's
-// vertices once and each cell's corners follow from its triangle's.
-struct ObjectCell {
-  std::uint32_t triangle;
-  std::array<glm::dvec2, 3> lattice;
-  glm::dvec3 normal;
-};
+using Link = CutTransport::Link;
 
 // A point on a grid: ray (i, j) at (i, j), and the depth along +w from the window plane.
 struct Projected {
@@ -77,46 +65,77 @@ double edgeFunction(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& 
   return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
 }
 
-// Appends the crossings of the rays of `grid` with one cell.
-void rasterise(const SubfieldGrid& grid, const std::array<Projected, 3>& triangle, const ObjectCell& cell,
-               std::uint32_t cellIndex, std::size_t staticSides, std::vector<ObjectHit>& hits) {
-  std::array<glm::dvec2, 3> q;
-  std::array<double, 3> depth;
-  for (std::size_t k = 0; k < 3; ++k) {
-    const glm::dvec2 b = cell.lattice[k];
-    const double a0 = 1.0 - b.x - b.y;
-    q[k] = a0 * triangle[0].q + b.x * triangle[1].q + b.y * triangle[2].q;
-    depth[k] = a0 * triangle[0].depth + b.x * triangle[1].depth + b.y * triangle[2].depth;
-  }
-  double area = edgeFunction(q[0], q[1], q[2]);
+// Appends the crossings of the rays of `grid` with one triangle of the
+// object, each with the lattice cell it falls in (from its barycentric
+// position, as a traced hit would be). The corners are projected already.
+void rasterise(const SubfieldGrid& grid, std::array<Projected, 3> corner, std::uint32_t triangle,
+               const glm::dvec3& normal, const ElementMesh& cells, std::size_t staticSides,
+               std::vector<ObjectHit>& hits) {
+  // Barycentric (u, v) of the mesh's corners 1 and 2: swapping the corners to
+  // make the projection counter-clockwise swaps them too.
+  bool swapped = false;
+  double area = edgeFunction(corner[0].q, corner[1].q, corner[2].q);
   if (area == 0.0) return; // edge-on: no ray crosses it
   if (area < 0.0) {
-    std::swap(q[1], q[2]);
-    std::swap(depth[1], depth[2]);
+    std::swap(corner[1], corner[2]);
     area = -area;
+    swapped = true;
   }
   const int n = grid.resolution;
-  const glm::dvec2 lo = glm::min(q[0], glm::min(q[1], q[2])), hi = glm::max(q[0], glm::max(q[1], q[2]));
+  const glm::dvec2 lo = glm::min(corner[0].q, glm::min(corner[1].q, corner[2].q));
+  const glm::dvec2 hi = glm::max(corner[0].q, glm::max(corner[1].q, corner[2].q));
   if (hi.x < 0.0 || hi.y < 0.0 || lo.x > n - 1 || lo.y > n - 1) return;
   const int i0 = std::max(0, ceilToInt(lo.x)), i1 = std::min(n - 1, floorToInt(hi.x));
   const int j0 = std::max(0, ceilToInt(lo.y)), j1 = std::min(n - 1, floorToInt(hi.y));
   if (i0 > i1 || j0 > j1) return; // between the rays
-  const Side plus = glm::dot(cell.normal, grid.w) >= 0.0 ? Front : Back;
-  const Side minus = plus == Front ? Back : Front;
-  const auto towardsPlus = std::uint32_t(staticSides + sideIndex(cellIndex, plus));
-  const auto towardsMinus = std::uint32_t(staticSides + sideIndex(cellIndex, minus));
-  const bool owns[3] = {ownsEdge(q[1], q[2]), ownsEdge(q[2], q[0]), ownsEdge(q[0], q[1])};
+  // The transport's rule: the front faces d when normal . d >= 0.
+  const Side plus = glm::dot(normal, grid.w) >= 0.0 ? Front : Back;
+  const Side minus = glm::dot(normal, -grid.w) >= 0.0 ? Front : Back;
+  const bool owns[3] = {ownsEdge(corner[1].q, corner[2].q), ownsEdge(corner[2].q, corner[0].q),
+                        ownsEdge(corner[0].q, corner[1].q)};
+  const bool subdivided = cells.subdivision(triangle) > 1;
+  const std::uint32_t only = cells.firstElement(triangle);
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i) {
       const glm::dvec2 p(i, j);
       // Edge k is the one opposite corner k; its function is corner k's weight.
-      const double e[3] = {edgeFunction(q[1], q[2], p), edgeFunction(q[2], q[0], p), edgeFunction(q[0], q[1], p)};
+      const double e[3] = {edgeFunction(corner[1].q, corner[2].q, p), edgeFunction(corner[2].q, corner[0].q, p),
+                           edgeFunction(corner[0].q, corner[1].q, p)};
       bool inside = true;
       for (int k = 0; k < 3 && inside; ++k) inside = e[k] > 0.0 || (e[k] == 0.0 && owns[k]);
       if (!inside) continue;
-      const double d = (e[0] * depth[0] + e[1] * depth[1] + e[2] * depth[2]) / area;
-      hits.push_back({std::uint32_t(j * n + i), d, towardsMinus, towardsPlus});
+      const double depth = (e[0] * corner[0].depth + e[1] * corner[1].depth + e[2] * corner[2].depth) / area;
+      std::uint32_t cell = only;
+      if (subdivided) {
+        const double u = (swapped ? e[2] : e[1]) / area, v = (swapped ? e[1] : e[2]) / area;
+        cell = cells.elementAt(triangle, u, v);
+      }
+      hits.push_back({std::uint32_t(j * n + i), depth, std::uint32_t(staticSides + sideIndex(cell, minus)),
+                      std::uint32_t(staticSides + sideIndex(cell, plus))});
     }
+}
+
+// Orders hits by ray, each ray's by depth: a counting sort over the rays the
+// object spans (a few rows of the grid), then the one or two hits of a ray
+// by insertion.
+void groupByRay(std::vector<ObjectHit>& hits) {
+  if (hits.empty()) return;
+  std::uint32_t first = hits[0].ray, last = hits[0].ray;
+  for (const ObjectHit& h : hits) {
+    first = std::min(first, h.ray);
+    last = std::max(last, h.ray);
+  }
+  std::vector<std::uint32_t> start(last - first + 2, 0);
+  for (const ObjectHit& h : hits) ++start[h.ray - first + 1];
+  for (std::size_t r = 1; r < start.size(); ++r) start[r] += start[r - 1];
+  std::vector<ObjectHit> sorted(hits.size());
+  std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
+  for (const ObjectHit& h : hits) sorted[cursor[h.ray - first]++] = h;
+  for (std::size_t r = 0; r + 1 < start.size(); ++r)
+    for (std::uint32_t k = start[r] + 1; k < start[r + 1]; ++k)
+      for (std::uint32_t m = k; m > start[r] && sorted[m].depth < sorted[m - 1].depth; --m)
+        std::swap(sorted[m], sorted[m - 1]);
+  hits.swap(sorted);
 }
 
 class PairCutter {
@@ -126,9 +145,8 @@ public:
       : scene_(scene), field_(field), normals_(triangleNormals), offsets_(triangleOffsets) {}
 
   // The changes one subfield's rays make when the object crosses them.
-  void cut(const Subfield& subfield, std::vector<ObjectHit>& hits, Tally& tally,
-           std::vector<CouplingChange>& couplings) const {
-    std::sort(hits.begin(), hits.end());
+  void cut(const Subfield& subfield, std::vector<ObjectHit>& hits, Tally& tally, std::vector<Link>& couplings) const {
+    groupByRay(hits);
     Links links;
     for (std::size_t begin = 0; begin < hits.size();) {
       std::size_t end = begin;
@@ -156,7 +174,7 @@ private:
   // merged with it; the links made each involve an object side, which a ray
   // or two cross, and are kept as they come.
   struct Links {
-    std::vector<CouplingChange> removed, made;
+    std::vector<Link> removed, made;
   };
 
   static void link(std::uint32_t a, std::uint32_t b, std::int32_t sign, Tally& tally, Links& links) {
@@ -165,13 +183,13 @@ private:
       tally.escapes[a == background ? b : a] += sign;
       return;
     }
-    const std::uint64_t key = std::uint64_t(std::min(a, b)) << 32 | std::max(a, b);
+    const Link link{std::min(a, b), std::max(a, b), sign};
     if (sign > 0) {
-      links.made.push_back({key, sign});
-    } else if (!links.removed.empty() && links.removed.back().key == key) {
+      links.made.push_back(link);
+    } else if (!links.removed.empty() && links.removed.back().a == link.a && links.removed.back().b == link.b) {
       links.removed.back().count += sign;
     } else {
-      links.removed.push_back({key, sign});
+      links.removed.push_back(link);
     }
   }
 
@@ -219,12 +237,21 @@ private:
 } // namespace
 
 void CutTransport::addProduct(const std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& y) const {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sides(), 512), [&](const tbb::blocked_range<std::size_t>& rows) {
-    for (std::size_t r = rows.begin(); r != rows.end(); ++r) {
-      glm::dvec3 sum(0.0);
-      for (std::uint64_t k = rowStart[r]; k < rowStart[r + 1]; ++k) sum += double(count[k]) * x[column[k]];
-      y[r] += sum;
+  // Each chunk of links scatters into a buffer of its own; the buffers are
+  // added in chunk order.
+  std::array<std::vector<glm::dvec3>, chunks> scattered;
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    std::vector<glm::dvec3>& buffer = scattered[c];
+    buffer.assign(sides(), glm::dvec3(0.0));
+    for (std::size_t k = chunkStart[c]; k < chunkStart[c + 1]; ++k) {
+      const Link& link = links[k];
+      buffer[link.a] += double(link.count) * x[link.b];
+      if (link.a != link.b) buffer[link.b] += double(link.count) * x[link.a];
     }
+  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sides(), 1024), [&](const tbb::blocked_range<std::size_t>& rows) {
+    for (std::size_t r = rows.begin(); r != rows.end(); ++r)
+      for (const std::vector<glm::dvec3>& buffer : scattered) y[r] += buffer[r];
   });
 }
 
@@ -235,9 +262,6 @@ CutTransport cutTransport(const Scene& scene, const LightField& field, const Dyn
   cut.objectSides = 2 * cells.size();
 
   const Scene& mesh = object.mesh();
-  std::vector<ObjectCell> objectCells(cells.size());
-  for (std::size_t c = 0; c < cells.size(); ++c)
-    objectCells[c] = {cells.parent(c), cells.latticeCorners(c), object.triangleNormal(cells.parent(c))};
   std::vector<glm::dvec3> normals(scene.triangleCount());
   std::vector<double> offsets(scene.triangleCount());
   for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
@@ -251,7 +275,7 @@ CutTransport cutTransport(const Scene& scene, const LightField& field, const Dyn
   tbb::combinable<Tally> tallies([&] {
     return Tally{std::vector<std::int32_t>(cut.sides(), 0), std::vector<std::uint32_t>(cells.size(), 0)};
   });
-  std::vector<std::vector<CouplingChange>> perPair(field.subfields.size());
+  std::vector<std::vector<Link>> perPair(field.subfields.size());
   const double reach = object.radius();
   tbb::parallel_for(std::size_t(0), field.subfields.size(), [&](std::size_t p) {
     const Subfield& subfield = field.subfields[p];
@@ -265,10 +289,10 @@ CutTransport cutTransport(const Scene& scene, const LightField& field, const Dyn
     std::vector<Projected> vertices(mesh.positions.size());
     for (std::size_t v = 0; v < vertices.size(); ++v) vertices[v] = project(grid, mesh.positions[v]);
     std::vector<ObjectHit> hits;
-    for (std::size_t c = 0; c < objectCells.size(); ++c) {
-      const glm::uvec3& t = mesh.triangles[objectCells[c].triangle];
-      rasterise(grid, {vertices[t[0]], vertices[t[1]], vertices[t[2]]}, objectCells[c], std::uint32_t(c),
-                cut.staticSides, hits);
+    for (std::uint32_t t = 0; t < mesh.triangleCount(); ++t) {
+      const glm::uvec3& corners = mesh.triangles[t];
+      rasterise(grid, {vertices[corners[0]], vertices[corners[1]], vertices[corners[2]]}, t,
+                object.triangleNormal(t), cells, cut.staticSides, hits);
     }
     cutter.cut(subfield, hits, tallies.local(), perPair[p]);
   });
@@ -282,38 +306,13 @@ CutTransport cutTransport(const Scene& scene, const LightField& field, const Dyn
     cut.objectHits += t.hits;
   });
 
-  // Both halves, bucketed by row (a counting sort).
-  struct Entry {
-    std::uint32_t column;
-    std::int32_t count;
-  };
-  const std::size_t sides = cut.sides();
-  std::vector<std::uint64_t> bucketStart(sides + 1, 0);
-  for (const auto& list : perPair)
-    for (const CouplingChange& c : list) {
-      ++bucketStart[(c.key >> 32) + 1];
-      ++bucketStart[(c.key & 0xFFFFFFFFu) + 1];
-    }
-  for (std::size_t x = 0; x < sides; ++x) bucketStart[x + 1] += bucketStart[x];
-  std::vector<Entry> buckets(bucketStart[sides]);
-  {
-    std::vector<std::uint64_t> cursor(bucketStart.begin(), bucketStart.end() - 1);
-    for (const auto& list : perPair)
-      for (const CouplingChange& c : list) {
-        const auto lower = std::uint32_t(c.key >> 32), higher = std::uint32_t(c.key);
-        buckets[cursor[lower]++] = {higher, c.count};
-        buckets[cursor[higher]++] = {lower, c.count};
-      }
+  const std::size_t pairs = perPair.size();
+  for (std::size_t p = 0; p < pairs; ++p) {
+    for (std::size_t c = 0; c <= CutTransport::chunks; ++c)
+      if (p == c * pairs / CutTransport::chunks) cut.chunkStart[c] = cut.links.size();
+    cut.links.insert(cut.links.end(), perPair[p].begin(), perPair[p].end());
   }
-  // Rows stay in the order the pairs filled them (the same for any thread
-  // count); a column may repeat across pairs, which the product does not mind.
-  cut.rowStart = std::move(bucketStart);
-  cut.column.resize(buckets.size());
-  cut.count.resize(buckets.size());
-  for (std::size_t k = 0; k < buckets.size(); ++k) {
-    cut.column[k] = buckets[k].column;
-    cut.count[k] = buckets[k].count;
-  }
+  cut.chunkStart[CutTransport::chunks] = cut.links.size();
   return cut;
 }
 

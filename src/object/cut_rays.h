@@ -22,6 +22,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -35,13 +36,18 @@ struct CutTransport {
   std::uint32_t objectSide(std::uint32_t cell, Side side) const {
     return std::uint32_t(staticSides) + sideIndex(cell, side);
   }
-  // The change of the couplings, both halves, CSR over all sides: row x holds
-  // (column[k], count[k]) for k in [rowStart[x], rowStart[x + 1]); a column
-  // may appear more than once in a row (once per subfield that changes it),
-  // the counts adding up.
-  std::vector<std::uint64_t> rowStart;
-  std::vector<std::uint32_t> column;
-  std::vector<std::int32_t> count;
+  // The change of the couplings: each link (a, b) changes G_ab and G_ba by
+  // `count` (a link to itself, G_aa, once). Kept as the subfields made them,
+  // in pair order, in `chunks` fixed runs of pairs, so that the product is
+  // summed in the same order for any thread count. A pair of sides may appear
+  // more than once (once per subfield that changes it); the counts add up.
+  struct Link {
+    std::uint32_t a, b;
+    std::int32_t count;
+  };
+  static constexpr std::size_t chunks = 4;
+  std::vector<Link> links;
+  std::array<std::size_t, chunks + 1> chunkStart{};
   std::vector<std::int32_t> escapeChange;       // per side
   std::vector<std::uint32_t> objectCrossings;   // per object cell: rays crossing it, over every subfield
   std::uint64_t cutRays = 0;                    // rays the object crosses

@@ -23,18 +23,56 @@ using Field3 = std::vector<glm::dvec3>;
 // in object_shading.
 constexpr double objectRayOffset = 1e-5;
 
-// y = G' x: the static transport on the static sides, plus the cut's change.
-void multiplyCoupled(const TransportMatrix& G, const CutTransport& cut, const Field3& x, Field3& y) {
-  y.assign(cut.sides(), glm::dvec3(0.0));
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, G.sides(), 256), [&](const tbb::blocked_range<std::size_t>& rows) {
+} // namespace
+
+FieldCoupling::HalfTransport::HalfTransport(const TransportMatrix& G) {
+  rowStart.assign(G.sides() + 1, 0);
+  for (std::size_t r = 0; r < G.sides(); ++r) {
+    for (std::uint64_t k = G.rowStart[r]; k < G.rowStart[r + 1]; ++k)
+      if (G.column[k] >= r) {
+        column.push_back(G.column[k]);
+        count.push_back(G.count[k]);
+      }
+    rowStart[r + 1] = column.size();
+  }
+  // Fixed chunks of about equal work, whatever the thread count.
+  chunkStart.push_back(0);
+  for (std::size_t r = 0; r < G.sides(); ++r)
+    if (rowStart[r + 1] * chunks >= column.size() * chunkStart.size() && chunkStart.size() < chunks)
+      chunkStart.push_back(r + 1);
+  while (chunkStart.size() <= chunks) chunkStart.push_back(G.sides());
+}
+
+void FieldCoupling::HalfTransport::multiply(const Field3& x, Field3& y) const {
+  // Each chunk gathers its rows' upper half and scatters the lower half into
+  // a buffer of its own; the buffers are added in chunk order, so the sums do
+  // not depend on the threads.
+  const std::size_t n = rowStart.size() - 1;
+  std::vector<Field3> scattered(chunks, Field3(n, glm::dvec3(0.0)));
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    Field3& lower = scattered[c];
+    for (std::size_t r = chunkStart[c]; r < chunkStart[c + 1]; ++r) {
+      glm::dvec3 sum(0.0);
+      const glm::dvec3 xr = x[r];
+      for (std::uint64_t k = rowStart[r]; k < rowStart[r + 1]; ++k) {
+        const std::uint32_t col = column[k];
+        const double g = double(count[k]);
+        sum += g * x[col];
+        if (col != r) lower[col] += g * xr;
+      }
+      lower[r] += sum;
+    }
+  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const tbb::blocked_range<std::size_t>& rows) {
     for (std::size_t r = rows.begin(); r != rows.end(); ++r) {
       glm::dvec3 sum(0.0);
-      for (std::uint64_t k = G.rowStart[r]; k < G.rowStart[r + 1]; ++k) sum += double(G.count[k]) * x[G.column[k]];
+      for (std::size_t c = 0; c < chunks; ++c) sum += scattered[c][r];
       y[r] = sum;
     }
   });
-  cut.addProduct(x, y);
 }
+
+namespace {
 
 // Sum of a per-side quantity, in a fixed order (blocks combined left to right).
 template <class F> glm::dvec3 sumOver(std::size_t n, F f) {
@@ -100,6 +138,7 @@ FieldCoupling::FieldCoupling(const ObjectShading& statics) : statics_(statics) {
     q_[x] = directApart_ ? reflectance_[x] * field.solution.directIrradiance[x] / std::numbers::pi : emission_[x];
   }
   multiplyTransport(field.transport, U_, GU_);
+  half_ = HalfTransport(field.transport);
   emittedPower_ = Emitters(scene).emittedPower();
 }
 
@@ -194,7 +233,9 @@ FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateS
   }
 
   // Conjugate gradients on (C / rho - G') dU = r / rho.
-  Field3 dU(n, glm::dvec3(0.0)), z(n), p(n, glm::dvec3(0.0)), Gp, Mp(n);
+  // G' dU is kept as the solve goes (each step adds alpha G' p), so that the
+  // new G' U needs no product of its own.
+  Field3 dU(n, glm::dvec3(0.0)), GdU(n, glm::dvec3(0.0)), z(n), p(n, glm::dvec3(0.0)), Gp(n), Mp(n);
   auto magnitude = [&](const Field3& v) {
     return largest(sumOver(n, [&](std::size_t x) { return glm::abs(v[x] * rho[x]); }));
   };
@@ -212,7 +253,9 @@ FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateS
         const double beta = iteration > 1 && rzPrevious[k] > 0.0 ? rz[k] / rzPrevious[k] : 0.0;
         p[x][k] = z[x][k] + beta * p[x][k];
       }
-    multiplyCoupled(G, cut, p, Gp);
+    half_.multiply(p, Gp); // the static rows; object rows are zeroed
+    std::fill(Gp.begin() + std::ptrdiff_t(S), Gp.end(), glm::dvec3(0.0));
+    cut.addProduct(p, Gp);
     for (std::size_t x = 0; x < n; ++x)
       for (int k = 0; k < 3; ++k) Mp[x][k] = diagonal[x][k] > 0.0 ? diagonal[x][k] * p[x][k] - Gp[x][k] : 0.0;
     const glm::dvec3 pMp = sumOver(n, [&](std::size_t x) { return p[x] * Mp[x]; });
@@ -220,6 +263,7 @@ FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateS
     for (int k = 0; k < 3; ++k) alpha[k] = pMp[k] > 0.0 ? rz[k] / pMp[k] : 0.0;
     for (std::size_t x = 0; x < n; ++x) {
       dU[x] += alpha * p[x];
+      GdU[x] += alpha * Gp[x];
       r[x] -= alpha * Mp[x];
     }
     rzPrevious = rz;
@@ -229,15 +273,10 @@ FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateS
   result.residual = first > 0.0 ? current / first : 0.0;
   for (std::size_t x = 0; x < n; ++x) U[x] += dU[x];
 
-  // G' U afresh, as the static G U plus what changed: G dU + Delta G U, which
-  // is exactly zero where nothing changed.
-  Field3 change(n, glm::dvec3(0.0));
-  {
-    Field3 dStatic(dU.begin(), dU.begin() + std::ptrdiff_t(S)), GdU;
-    multiplyTransport(G, dStatic, GdU);
-    for (std::size_t x = 0; x < S; ++x) change[x] = GdU[x];
-    cut.addProduct(U, change);
-  }
+  // G' U as the static G U plus what changed, G' dU + Delta G U_static:
+  // exactly zero where nothing changed.
+  Field3 change(n);
+  for (std::size_t x = 0; x < n; ++x) change[x] = GdU[x] + cutU[x];
   auto coupledGU = [&](std::size_t x) { return x < S ? GU_[x] + change[x] : change[x]; };
 
   // The ledger over every side (propagation.cpp's account(), with the object).

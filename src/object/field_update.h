@@ -78,7 +78,20 @@ public:
   const ObjectShading& statics() const { return statics_; }
 
 private:
+  // The static transport's upper half (it is symmetric): half the memory to
+  // stream per product, the solve's main cost.
+  struct HalfTransport {
+    static constexpr std::size_t chunks = 4;
+    std::vector<std::uint64_t> rowStart;
+    std::vector<std::uint32_t> column, count;
+    std::vector<std::size_t> chunkStart; // chunks + 1 row bounds
+    HalfTransport() = default;
+    explicit HalfTransport(const TransportMatrix& G);
+    void multiply(const std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& y) const; // y[0, n) = G x
+  };
+
   const ObjectShading& statics_;
+  HalfTransport half_;
   bool directApart_; // the field carries R, the emitters' first bounce sampled apart
   std::vector<glm::dvec3> U_, GU_, reflectance_, emission_, q_;
   std::vector<double> crossings_;

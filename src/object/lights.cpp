@@ -87,19 +87,15 @@ EmitterLights::EmitterLights(const Scene& scene) : sceneRadius_(std::max(scene.b
   }
 }
 
-EmitterLights::Direct EmitterLights::irradiance(std::size_t index, const EmbreeScene& staticOccluders,
-                                                const DynamicObject* object, const glm::dvec3& x, const glm::dvec3& n,
-                                                int samples, std::uint64_t seed) const {
-  const Light& light = lights_[index];
-  const glm::dvec3 exact = light.exact.unoccludedIrradiance(x, n);
-  if (exact == glm::dvec3(0.0) || samples <= 0) return {exact, exact};
+template <class Visit>
+double EmitterLights::forEachShadowRay(const Light& light, const glm::dvec3& x, const glm::dvec3& n, int samples,
+                                       std::uint64_t seed, Visit&& visit) const {
   const double epsilon = shadowOffset * sceneRadius_;
-  const double objectEpsilon = object ? shadowOffset * object->radius() : 0.0;
   // A Hammersley set shifted by a per-seed offset (Cranley-Patterson
   // rotation); the first coordinate picks the triangle and, rescaled, serves
   // on it as well.
   const double shiftA = unitFromHash(hashMix(seed, 0x51)), shiftB = unitFromHash(hashMix(seed, 0x52));
-  double total = 0.0, visibleStatic = 0.0, visibleBoth = 0.0;
+  double total = 0.0;
   for (int k = 0; k < samples; ++k) {
     const double a = std::fmod((k + 0.5) / samples + shiftA, 1.0);
     const double b = std::fmod(radicalInverse2(std::uint32_t(k)) + shiftB, 1.0);
@@ -119,20 +115,53 @@ EmitterLights::Direct EmitterLights::irradiance(std::size_t index, const EmbreeS
     // Both ends leave their surfaces along the normals (as Emitters does): a
     // ray grazing either surface would meet it within float rounding.
     const glm::dvec3 origin = x + epsilon * n, toSample = y + epsilon * light.normal - origin;
-    const double distance = glm::length(toSample);
-    const glm::dvec3 shadowRay = toSample / distance;
+    const double length = glm::length(toSample);
+    visit(ShadowRay{origin, toSample / length, y, length, weight});
+  }
+  return total;
+}
+
+EmitterLights::Direct EmitterLights::irradiance(std::size_t index, const EmbreeScene& staticOccluders,
+                                                const DynamicObject* object, const glm::dvec3& x, const glm::dvec3& n,
+                                                int samples, std::uint64_t seed) const {
+  const Light& light = lights_[index];
+  const glm::dvec3 exact = light.exact.unoccludedIrradiance(x, n);
+  if (exact == glm::dvec3(0.0) || samples <= 0) return {exact, exact};
+  const double objectEpsilon = object ? shadowOffset * object->radius() : 0.0;
+  double visibleStatic = 0.0, visibleBoth = 0.0;
+  const double total = forEachShadowRay(light, x, n, samples, seed, [&](const ShadowRay& ray) {
     // Static visibility first: where a static occluder already blocks the
     // ray, the object has nothing to take.
-    if (staticOccluders.occluded(origin, shadowRay, 0.0, distance)) continue;
-    visibleStatic += weight;
-    if (object && segmentMeetsSphere(x, y, object->centre(), object->radius()) &&
-        object->embree().occluded(origin, shadowRay, objectEpsilon, distance))
-      continue;
-    visibleBoth += weight;
-  }
+    if (staticOccluders.occluded(ray.origin, ray.direction, 0.0, ray.length)) return;
+    visibleStatic += ray.weight;
+    if (object && segmentMeetsSphere(x, ray.end, object->centre(), object->radius()) &&
+        object->embree().occluded(ray.origin, ray.direction, objectEpsilon, ray.length))
+      return;
+    visibleBoth += ray.weight;
+  });
   // No sample landed where the light is seen (a sliver at the horizon): take it as unoccluded.
   if (total <= 0.0) return {exact, exact};
   return {exact * (visibleStatic / total), exact * (visibleBoth / total)};
+}
+
+glm::dvec3 EmitterLights::change(const EmbreeScene& staticOccluders, const DynamicObject& object, const glm::dvec3& x,
+                                 const glm::dvec3& n, int samples, std::uint64_t seed) const {
+  glm::dvec3 sum(0.0);
+  const double objectEpsilon = shadowOffset * object.radius();
+  for (std::size_t l = 0; l < lights_.size(); ++l) {
+    const Light& light = lights_[l];
+    const glm::dvec3 exact = light.exact.unoccludedIrradiance(x, n);
+    if (exact == glm::dvec3(0.0) || samples <= 0) continue;
+    double blocked = 0.0;
+    const double total = forEachShadowRay(light, x, n, samples, hashMix(seed, l), [&](const ShadowRay& ray) {
+      if (segmentMeetsSphere(x, ray.end, object.centre(), object.radius()) &&
+          object.embree().occluded(ray.origin, ray.direction, objectEpsilon, ray.length) &&
+          !staticOccluders.occluded(ray.origin, ray.direction, 0.0, ray.length))
+        blocked += ray.weight;
+    });
+    if (total > 0.0) sum -= exact * (blocked / total);
+  }
+  return sum;
 }
 
 EmitterLights::Direct EmitterLights::irradiance(const EmbreeScene& staticOccluders, const DynamicObject* object,

@@ -41,6 +41,12 @@ public:
   // The same summed over the lights, light l seeded with hashMix(seed, l).
   Direct irradiance(const EmbreeScene& staticOccluders, const DynamicObject* object, const glm::dvec3& x,
                     const glm::dvec3& n, int samples, std::uint64_t seed) const;
+  // withObject - withoutObject of the same rays, summed over the lights, for
+  // less: only the rays the object blocks are traced against the static
+  // scene (the others change nothing), so a point far from the object's
+  // shadow costs its exact term and a sphere test per ray.
+  glm::dvec3 change(const EmbreeScene& staticOccluders, const DynamicObject& object, const glm::dvec3& x,
+                    const glm::dvec3& n, int samples, std::uint64_t seed) const;
 
 private:
   struct Light {
@@ -48,6 +54,17 @@ private:
     double radius;
     Emitters exact; // this light alone: Lambert's formula and the sample points
   };
+  // One shadow ray of a light's stratified set, leaving both surfaces along
+  // their normals; `end` is the sample point on the light.
+  struct ShadowRay {
+    glm::dvec3 origin, direction, end;
+    double length, weight;
+  };
+  // Calls visit(ray) for each of the `samples` rays from x that see the
+  // light's front; returns the sum of their weights (cos_x cos_y / r^2).
+  template <class Visit>
+  double forEachShadowRay(const Light& light, const glm::dvec3& x, const glm::dvec3& n, int samples,
+                          std::uint64_t seed, Visit&& visit) const;
   std::vector<Light> lights_;
   double sceneRadius_;
 };

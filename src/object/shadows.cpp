@@ -112,8 +112,16 @@ EmitterLights::Direct ObjectInfluence::directIrradiance(const glm::dvec3& x, con
 
 glm::dvec3 ObjectInfluence::directChange(const glm::dvec3& x, const glm::dvec3& n, std::uint64_t seed) const {
   if (settings_.mode == ObjectShadowMode::None || !mayShadow(x)) return glm::dvec3(0.0);
-  const EmitterLights::Direct d = directIrradiance(x, n, seed);
-  return d.withObject - d.withoutObject;
+  return directChange(x, n, settings_.lightSamples, seed);
+}
+
+glm::dvec3 ObjectInfluence::directChange(const glm::dvec3& x, const glm::dvec3& n, int samples,
+                                         std::uint64_t seed) const {
+  if (settings_.mode == ObjectShadowMode::Hard) {
+    const EmitterLights::Direct d = directIrradiance(x, n, samples, seed);
+    return d.withObject - d.withoutObject;
+  }
+  return statics_.lights().change(statics_.staticEmbree(), object_, x, n, samples, seed);
 }
 
 glm::dvec3 ObjectInfluence::indirectChange(const glm::dvec3& x, const glm::dvec3& n) const {
@@ -200,10 +208,7 @@ ElementChanges ObjectInfluence::elementChanges() const {
       evaluated[x] = 1;
       if (shadowable) {
         glm::dvec3 sum(0.0);
-        for (int k = 0; k < 4; ++k) {
-          const EmitterLights::Direct d = directIrradiance(points[k], n, perPoint, hashMix(x, std::uint64_t(k)));
-          sum += d.withObject - d.withoutObject;
-        }
+        for (int k = 0; k < 4; ++k) sum += directChange(points[k], n, perPoint, hashMix(x, std::uint64_t(k)));
         result.directIrradiance[x] = sum / 4.0;
       }
       result.indirectIrradiance[x] = indirectChange(centroid, n);

@@ -81,6 +81,8 @@ public:
   EmitterLights::Direct directIrradiance(const glm::dvec3& x, const glm::dvec3& n, int samples,
                                          std::uint64_t seed) const;
   glm::dvec3 directChange(const glm::dvec3& x, const glm::dvec3& n, std::uint64_t seed) const;
+  // withObject - withoutObject with `samples` rays, traced only where the object blocks (soft, full, field).
+  glm::dvec3 directChange(const glm::dvec3& x, const glm::dvec3& n, int samples, std::uint64_t seed) const;
   // Full only (zero otherwise): the change of the indirect irradiance.
   glm::dvec3 indirectChange(const glm::dvec3& x, const glm::dvec3& n) const;
   // rho / pi (direct + indirect change) at a point of the static scene, on the side facing toEye.

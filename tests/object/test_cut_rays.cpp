@@ -25,15 +25,6 @@ ObjectTransform at(const glm::dvec3& position, double scale) {
   return t;
 }
 
-// The change of the coupling between two sides (both halves of Delta G are
-// stored, a column possibly more than once).
-long long cutCount(const CutTransport& cut, std::uint32_t x, std::uint32_t y) {
-  long long sum = 0;
-  for (std::uint64_t k = cut.rowStart[x]; k < cut.rowStart[x + 1]; ++k)
-    if (cut.column[k] == y) sum += cut.count[k];
-  return sum;
-}
-
 struct CornellCase {
   Scene scene = loadObj(std::string(VLF_DATA_DIR) + "/scenes/cornell-box.obj", false, nullptr);
   LightField field = buildLightField(scene, smallField(scene), {true});
@@ -44,21 +35,23 @@ CornellCase& cornell() {
   return c;
 }
 
-// Every side's couplings plus escapes equal its crossings after the cut, and
-// the change is symmetric: the ledger's identity with the object in place.
+// Every side's couplings plus escapes equal its crossings after the cut (the
+// change is symmetric by its form, a link changing both G_ab and G_ba): the
+// ledger's identity with the object in place.
 void expectConsistent(const LightField& field, const CutTransport& cut, std::size_t cells) {
   const TransportMatrix& G = field.transport;
-  ASSERT_EQ(cut.rowStart.size(), cut.sides() + 1);
   ASSERT_EQ(cut.objectSides, 2 * cells);
+  ASSERT_EQ(cut.chunkStart.back(), cut.links.size());
+  std::vector<long long> rows(cut.sides(), 0);
+  for (const CutTransport::Link& link : cut.links) {
+    ASSERT_LT(link.b, cut.sides());
+    rows[link.a] += link.count;
+    if (link.a != link.b) rows[link.b] += link.count;
+  }
   for (std::uint32_t x = 0; x < cut.sides(); ++x) {
-    long long row = 0;
+    long long row = rows[x];
     if (x < G.sides())
       for (std::uint64_t k = G.rowStart[x]; k < G.rowStart[x + 1]; ++k) row += G.count[k];
-    for (std::uint64_t k = cut.rowStart[x]; k < cut.rowStart[x + 1]; ++k) {
-      row += cut.count[k];
-      ASSERT_EQ(cutCount(cut, cut.column[k], x), cutCount(cut, x, cut.column[k]))
-          << "asymmetric at " << x << ", " << cut.column[k];
-    }
     const long long escapes = (x < G.sides() ? G.escapes[x] : 0) + cut.escapeChange[x];
     const long long crossings = x < G.sides() ? G.crossings[x / 2] : cut.objectCrossings[(x - G.sides()) / 2];
     ASSERT_GE(escapes, 0) << "side " << x;
@@ -109,7 +102,7 @@ TEST(CutRays, NothingChangesForAnObjectOutsideEveryRay) {
   const DynamicObject far(*builtinShape("cube"), "cube", at({1e6, 1e6, 1e6}, 10));
   const CutTransport cut = cutTransport(c.scene, c.field, far);
   EXPECT_EQ(cut.cutRays, 0u);
-  EXPECT_TRUE(cut.column.empty());
+  EXPECT_TRUE(cut.links.empty());
   for (std::int32_t e : cut.escapeChange) EXPECT_EQ(e, 0);
 }
 
@@ -122,8 +115,13 @@ TEST(CutRays, IndependentOfThreadCount) {
     one = cutTransport(c.scene, c.field, sphere);
   }
   many = cutTransport(c.scene, c.field, sphere);
-  EXPECT_EQ(one.column, many.column);
-  EXPECT_EQ(one.count, many.count);
+  ASSERT_EQ(one.links.size(), many.links.size());
+  for (std::size_t k = 0; k < one.links.size(); ++k) {
+    EXPECT_EQ(one.links[k].a, many.links[k].a);
+    EXPECT_EQ(one.links[k].b, many.links[k].b);
+    EXPECT_EQ(one.links[k].count, many.links[k].count);
+  }
+  EXPECT_EQ(one.chunkStart, many.chunkStart);
   EXPECT_EQ(one.escapeChange, many.escapeChange);
   EXPECT_EQ(one.objectCrossings, many.objectCrossings);
 }

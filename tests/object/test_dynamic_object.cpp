@@ -146,15 +146,13 @@ TEST(DynamicObject, ColourReplacesTheReflectance) {
   EXPECT_THROW(DynamicObject(makeCube(), "cube", {}, glm::dvec3(0.5, 1.0, 0.5)), InputError);
 }
 
-TEST(DynamicObject, RefusesAnEmittingMesh) {
+TEST(DynamicObject, SaysWhetherItEmits) {
+  // Only the field mode carries an object's own light (object/placement.h
+  // refuses the other modes for it).
   Scene lamp = facingQuads(0.2);
+  EXPECT_FALSE(DynamicObject(lamp, "quads.obj").emits());
   lamp.materials[0].emission = glm::dvec3(1.0);
-  try {
-    DynamicObject object(lamp, "lamp.obj");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("lamp.obj"), std::string::npos);
-  }
+  EXPECT_TRUE(DynamicObject(lamp, "lamp.obj").emits());
 }
 
 TEST(DynamicObject, PlacedAfterTheStaticTriangles) {

@@ -47,7 +47,7 @@ TEST(ObjectEnergy, InAClosedSceneTheStaticSurfacesLoseWhatTheObjectAbsorbs) {
   const EmbreeScene embree(scene);
   const ObjectShading shading(scene, field, embree);
   const DynamicObject sphere(makeSphere(3), "sphere", at({1.0, 0.8, 1.1}, 0.3), glm::dvec3(0.5));
-  const ObjectLighting lighting = shading.shade(sphere, {});
+  const ObjectLighting lighting = shading.shade(sphere, ObjectShadingSettings{.mode = ObjectShadingMode::Full});
   // Only full shadows account for the indirect light the object takes.
   ObjectShadowSettings full;
   full.mode = ObjectShadowMode::Full;
@@ -71,7 +71,7 @@ TEST(ObjectEnergy, UnderALampTheFloorLosesTheDirectLightTheObjectIntercepts) {
   const EmbreeScene embree(scene);
   const ObjectShading shading(scene, field, embree);
   const DynamicObject sphere(makeSphere(3), "sphere", at({0.2, 1.0, -0.1}, 0.3), glm::dvec3(0.5));
-  const ObjectLighting lighting = shading.shade(sphere, {});
+  const ObjectLighting lighting = shading.shade(sphere, ObjectShadingSettings{.mode = ObjectShadingMode::Full});
   ObjectShadowSettings soft;
   soft.mode = ObjectShadowMode::Soft;
   const ElementChanges changes = ObjectInfluence(shading, sphere, lighting, soft).elementChanges();

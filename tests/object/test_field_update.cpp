@@ -145,8 +145,9 @@ TEST(FieldUpdate, TheLedgerBalancesWithTheObjectInPlace) {
       EXPECT_NEAR(l.absorbedByObject[c] / l.interceptedByObject[c], 1.0 - sphere.mesh().material(0).reflectance[c],
                   0.02);
     }
-    // ... and the solve leaves little of the change unshot.
-    EXPECT_LT(update.residual, 1e-3);
+    // ... and the solve stops where it was asked to.
+    EXPECT_LE(update.residual, FieldUpdateSettings{}.tolerance);
+    EXPECT_GT(update.iterations, 0);
   }
 }
 

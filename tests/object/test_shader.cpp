@@ -42,8 +42,9 @@ struct CornellWithSphere {
     t.scale = 80.0;
     t.translation = {420, 100, 150};
     sphere = std::make_unique<DynamicObject>(makeSphere(3), "sphere", t, glm::dvec3(0.5));
-    lighting = objectShading->shade(*sphere, {});
-    influence = std::make_unique<ObjectInfluence>(*objectShading, *sphere, lighting, ObjectShadowSettings{});
+    lighting = objectShading->shade(*sphere, ObjectShadingSettings{.mode = ObjectShadingMode::Full});
+    influence = std::make_unique<ObjectInfluence>(*objectShading, *sphere, lighting,
+                                                 ObjectShadowSettings{.mode = ObjectShadowMode::Soft});
     changes = influence->elementChanges();
     combined = placeObject(scene, *sphere);
     combinedEmbree = std::make_unique<EmbreeScene>(combined);
@@ -106,16 +107,18 @@ TEST(ObjectShader, TheFloorUnderTheSphereIsDarkerThanWithoutIt) {
   }
 }
 
-TEST(ObjectShader, ElementModesAddTheElementsRadianceChange) {
+TEST(ObjectShader, ElementModesAddTheRadianceChangeInterpolatedAcrossElements) {
+  // The change is read as the static radiance is, from the welded lattice
+  // vertices, so it shows no element blocks.
   const CornellWithSphere& c = cornell();
   const SurfacePoint p = c.hit({420, 10, 150}, {0, -1, 0});
   ShadingSettings settings;
   settings.mode = FieldMode::Elements;
   SampleRandom a(5, 6), b(5, 6);
-  const std::uint32_t x = sideIndex(c.field.elements.elementAt(p.triangle, p.u, p.v), Front);
+  const glm::dvec3 change = c.fieldShading->interpolate(c.fieldShading->smoothed(c.changes.radiance), p, Front);
   EXPECT_EQ(c.shader->radiance(*c.combinedEmbree, p, {0, 1, 0}, settings, a),
-            c.fieldShading->radiance(*c.embree, p, {0, 1, 0}, settings, b) + c.changes.radiance[x]);
-  EXPECT_LT(c.changes.radiance[x].y, 0.0);
+            c.fieldShading->radiance(*c.embree, p, {0, 1, 0}, settings, b) + change);
+  EXPECT_LT(change.y, 0.0);
 }
 
 TEST(ObjectShader, ImagesDoNotDependOnTheThreadCount) {

@@ -47,7 +47,7 @@ struct Placed {
     embree = std::make_unique<EmbreeScene>(scene);
     shading = std::make_unique<ObjectShading>(scene, field, *embree);
     object = std::make_unique<DynamicObject>(std::move(o));
-    lighting = shading->shade(*object, {});
+    lighting = shading->shade(*object, ObjectShadingSettings{.mode = ObjectShadingMode::Full});
   }
   ObjectInfluence influence(ObjectShadowMode mode, int lightSamples = 16) const {
     ObjectShadowSettings s;
@@ -271,8 +271,8 @@ TEST(ObjectShadows, FullShadingSeesItsOwnShadowOnTheFloor) {
   const Placed s(std::move(scene), 0.1, DynamicObject(makeCube(), "cube", at({0, 0.25, 0}, 0.4)));
   ObjectShadowSettings shadows;
   shadows.mode = ObjectShadowMode::Soft;
-  const ObjectLighting plain = s.shading->shade(*s.object, {});
-  const ObjectLighting responded = shadeWithSceneResponse(*s.shading, *s.object, {}, shadows);
+  const ObjectLighting plain = s.shading->shade(*s.object, ObjectShadingSettings{.mode = ObjectShadingMode::Full});
+  const ObjectLighting responded = shadeWithSceneResponse(*s.shading, *s.object, ObjectShadingSettings{.mode = ObjectShadingMode::Full}, shadows);
   double plainBottom = 0.0, respondedBottom = 0.0, plainTop = 0.0, respondedTop = 0.0;
   for (std::size_t k = 0; k < s.object->sampleCount(); ++k) {
     const double ny = s.object->sampleNormal(k).y;
@@ -290,5 +290,5 @@ TEST(ObjectShadows, FullShadingSeesItsOwnShadowOnTheFloor) {
   EXPECT_NEAR(respondedTop, plainTop, 0.01 * plainTop);
   // Without shadows there is no response to fold back.
   shadows.mode = ObjectShadowMode::None;
-  EXPECT_EQ(shadeWithSceneResponse(*s.shading, *s.object, {}, shadows).irradiance, plain.irradiance);
+  EXPECT_EQ(shadeWithSceneResponse(*s.shading, *s.object, ObjectShadingSettings{.mode = ObjectShadingMode::Full}, shadows).irradiance, plain.irradiance);
 }
