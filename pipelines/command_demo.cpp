@@ -60,13 +60,23 @@ void addDemoCommand(CLI::App& app) {
                 << o->object.shadows << "), " << view.objectSeconds * 1e3 << " ms per move\n";
       // Power summed over the colour channels, in the scene's units.
       auto total = [](const nlohmann::json& rgb) { return rgb[0].get<double>() + rgb[1].get<double>() + rgb[2].get<double>(); };
-      std::cout << "  energy: the object intercepts " << total(energy["object"]["intercepted"]) << ", absorbs "
-                << total(energy["object"]["absorbed"]) << ", re-emits " << total(energy["object"]["reemitted"])
-                << "; the static scene's received power changes by " << total(energy["static"]["received_change"])
-                << ", its absorbed power by " << total(energy["static"]["absorbed_change"]) << "; "
-                << energy["static"]["skipped_sides"].get<std::size_t>() << " of "
-                << energy["static"]["skipped_sides"].get<std::size_t>() + energy["static"]["evaluated_sides"].get<std::size_t>()
-                << " element sides skipped\n";
+      if (view.objectReport.contains("field")) {
+        const nlohmann::json& f = view.objectReport["field"];
+        const nlohmann::json& l = f["ledger"];
+        std::cout << "  in the field: " << f["cut_rays"].get<std::uint64_t>() << " rays cut; cut "
+                  << f["seconds"]["cut"].get<double>() * 1e3 << " ms, direct " << f["seconds"]["direct"].get<double>() * 1e3
+                  << " ms, solve " << f["seconds"]["solve"].get<double>() * 1e3 << " ms (" << f["iterations"].get<int>()
+                  << " iterations)\n"
+                  << "  energy: emitted " << total(l["emitted"]) << " = absorbed by the scene "
+                  << total(l["absorbed_by_scene"]) << " + by the object " << total(l["absorbed_by_object"])
+                  << " + escaped " << total(l["escaped"]) << " + unshot " << total(l["unshot"]) << " (imbalance "
+                  << l["imbalance"].get<double>() << ")\n";
+      } else {
+        std::cout << "  energy: the object intercepts " << total(energy["object"]["intercepted"]) << ", absorbs "
+                  << total(energy["object"]["absorbed"]) << ", re-emits " << total(energy["object"]["reemitted"])
+                  << "; the static scene's received power changes by " << total(energy["static"]["received_change"])
+                  << ", its absorbed power by " << total(energy["static"]["absorbed_change"]) << "\n";
+      }
     }
     std::cout << "wrote " << exr.string() << " and " << png.string() << "\n";
   });

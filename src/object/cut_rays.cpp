@@ -236,22 +236,21 @@ private:
 
 } // namespace
 
-void CutTransport::addProduct(const std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& y) const {
-  // Each chunk of links scatters into a buffer of its own; the buffers are
-  // added in chunk order.
-  std::array<std::vector<glm::dvec3>, chunks> scattered;
+void CutTransport::addProduct(const std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& y,
+                              ChunkBuffers& buffers) const {
+  const std::size_t pairs = links.size();
   tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-    std::vector<glm::dvec3>& buffer = scattered[c];
+    std::vector<glm::dvec3>& buffer = buffers[c];
     buffer.assign(sides(), glm::dvec3(0.0));
-    for (std::size_t k = chunkStart[c]; k < chunkStart[c + 1]; ++k) {
-      const Link& link = links[k];
-      buffer[link.a] += double(link.count) * x[link.b];
-      if (link.a != link.b) buffer[link.b] += double(link.count) * x[link.a];
-    }
+    for (std::size_t p = c * pairs / chunks; p < (c + 1) * pairs / chunks; ++p)
+      for (const Link& link : links[p]) {
+        buffer[link.a] += double(link.count) * x[link.b];
+        if (link.a != link.b) buffer[link.b] += double(link.count) * x[link.a];
+      }
   });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sides(), 1024), [&](const tbb::blocked_range<std::size_t>& rows) {
     for (std::size_t r = rows.begin(); r != rows.end(); ++r)
-      for (const std::vector<glm::dvec3>& buffer : scattered) y[r] += buffer[r];
+      for (const std::vector<glm::dvec3>& buffer : buffers) y[r] += buffer[r];
   });
 }
 
@@ -275,7 +274,7 @@ CutTransport cutTransport(const Scene& scene, const LightField& field, const Dyn
   tbb::combinable<Tally> tallies([&] {
     return Tally{std::vector<std::int32_t>(cut.sides(), 0), std::vector<std::uint32_t>(cells.size(), 0)};
   });
-  std::vector<std::vector<Link>> perPair(field.subfields.size());
+  cut.links.resize(field.subfields.size());
   const double reach = object.radius();
   tbb::parallel_for(std::size_t(0), field.subfields.size(), [&](std::size_t p) {
     const Subfield& subfield = field.subfields[p];
@@ -294,7 +293,7 @@ CutTransport cutTransport(const Scene& scene, const LightField& field, const Dyn
       rasterise(grid, {vertices[corners[0]], vertices[corners[1]], vertices[corners[2]]}, t,
                 object.triangleNormal(t), cells, cut.staticSides, hits);
     }
-    cutter.cut(subfield, hits, tallies.local(), perPair[p]);
+    cutter.cut(subfield, hits, tallies.local(), cut.links[p]);
   });
 
   cut.escapeChange.assign(cut.sides(), 0);
@@ -306,13 +305,6 @@ CutTransport cutTransport(const Scene& scene, const LightField& field, const Dyn
     cut.objectHits += t.hits;
   });
 
-  const std::size_t pairs = perPair.size();
-  for (std::size_t p = 0; p < pairs; ++p) {
-    for (std::size_t c = 0; c <= CutTransport::chunks; ++c)
-      if (p == c * pairs / CutTransport::chunks) cut.chunkStart[c] = cut.links.size();
-    cut.links.insert(cut.links.end(), perPair[p].begin(), perPair[p].end());
-  }
-  cut.chunkStart[CutTransport::chunks] = cut.links.size();
   return cut;
 }
 

@@ -37,24 +37,26 @@ struct CutTransport {
     return std::uint32_t(staticSides) + sideIndex(cell, side);
   }
   // The change of the couplings: each link (a, b) changes G_ab and G_ba by
-  // `count` (a link to itself, G_aa, once). Kept as the subfields made them,
-  // in pair order, in `chunks` fixed runs of pairs, so that the product is
-  // summed in the same order for any thread count. A pair of sides may appear
-  // more than once (once per subfield that changes it); the counts add up.
+  // `count` (a link to itself, G_aa, once). Kept as each subfield made them
+  // (links[p] for pair p); a pair of sides may appear in several subfields,
+  // the counts adding up.
   struct Link {
     std::uint32_t a, b;
     std::int32_t count;
   };
-  static constexpr std::size_t chunks = 4;
-  std::vector<Link> links;
-  std::array<std::size_t, chunks + 1> chunkStart{};
+  std::vector<std::vector<Link>> links;
   std::vector<std::int32_t> escapeChange;       // per side
   std::vector<std::uint32_t> objectCrossings;   // per object cell: rays crossing it, over every subfield
   std::uint64_t cutRays = 0;                    // rays the object crosses
   std::uint64_t objectHits = 0;                 // their crossings with it
 
-  // y += (Delta G) x over all sides.
-  void addProduct(const std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& y) const;
+  // y += (Delta G) x over all sides. The pairs are taken in `chunks` fixed
+  // runs, each scattered into a buffer of its own and the buffers added in
+  // order, so the sums are the same for any thread count; `buffers` are
+  // reused from call to call.
+  static constexpr std::size_t chunks = 4;
+  using ChunkBuffers = std::array<std::vector<glm::dvec3>, chunks>;
+  void addProduct(const std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& y, ChunkBuffers& buffers) const;
 };
 
 // Deterministic for any thread count. `scene` is the field's static scene.

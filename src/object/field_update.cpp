@@ -43,14 +43,14 @@ FieldCoupling::HalfTransport::HalfTransport(const TransportMatrix& G) {
   while (chunkStart.size() <= chunks) chunkStart.push_back(G.sides());
 }
 
-void FieldCoupling::HalfTransport::multiply(const Field3& x, Field3& y) const {
+void FieldCoupling::HalfTransport::multiply(const Field3& x, Field3& y, CutTransport::ChunkBuffers& buffers) const {
   // Each chunk gathers its rows' upper half and scatters the lower half into
   // a buffer of its own; the buffers are added in chunk order, so the sums do
   // not depend on the threads.
   const std::size_t n = rowStart.size() - 1;
-  std::vector<Field3> scattered(chunks, Field3(n, glm::dvec3(0.0)));
   tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-    Field3& lower = scattered[c];
+    Field3& lower = buffers[c];
+    lower.assign(n, glm::dvec3(0.0));
     for (std::size_t r = chunkStart[c]; r < chunkStart[c + 1]; ++r) {
       glm::dvec3 sum(0.0);
       const glm::dvec3 xr = x[r];
@@ -66,7 +66,7 @@ void FieldCoupling::HalfTransport::multiply(const Field3& x, Field3& y) const {
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const tbb::blocked_range<std::size_t>& rows) {
     for (std::size_t r = rows.begin(); r != rows.end(); ++r) {
       glm::dvec3 sum(0.0);
-      for (std::size_t c = 0; c < chunks; ++c) sum += scattered[c][r];
+      for (std::size_t c = 0; c < chunks; ++c) sum += buffers[c][r];
       y[r] = sum;
     }
   });
@@ -225,8 +225,9 @@ FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateS
 
   // The residual of the static U under G' (the static solve's own residual
   // left out, so that nothing changes where the object changes nothing).
+  CutTransport::ChunkBuffers buffers;
   Field3 cutU(n, glm::dvec3(0.0)), r(n, glm::dvec3(0.0));
-  cut.addProduct(U, cutU);
+  cut.addProduct(U, cutU, buffers);
   for (std::size_t x = 0; x < n; ++x) {
     const glm::dvec3 residual = x < S ? C[x] * (q[x] - q_[x]) + rho[x] * cutU[x] : rho[x] * cutU[x];
     for (int k = 0; k < 3; ++k) r[x][k] = diagonal[x][k] > 0.0 ? residual[k] / rho[x][k] : 0.0;
@@ -253,9 +254,9 @@ FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateS
         const double beta = iteration > 1 && rzPrevious[k] > 0.0 ? rz[k] / rzPrevious[k] : 0.0;
         p[x][k] = z[x][k] + beta * p[x][k];
       }
-    half_.multiply(p, Gp); // the static rows; object rows are zeroed
+    half_.multiply(p, Gp, buffers); // the static rows; object rows are zeroed
     std::fill(Gp.begin() + std::ptrdiff_t(S), Gp.end(), glm::dvec3(0.0));
-    cut.addProduct(p, Gp);
+    cut.addProduct(p, Gp, buffers);
     for (std::size_t x = 0; x < n; ++x)
       for (int k = 0; k < 3; ++k) Mp[x][k] = diagonal[x][k] > 0.0 ? diagonal[x][k] * p[x][k] - Gp[x][k] : 0.0;
     const glm::dvec3 pMp = sumOver(n, [&](std::size_t x) { return p[x] * Mp[x]; });
@@ -326,7 +327,7 @@ FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateS
     // The field carries the emitters' light too: split the change as the
     // static solution splits it, direct = pi (G' Le) / C.
     Field3 cutLe(n, glm::dvec3(0.0));
-    cut.addProduct(emission, cutLe);
+    cut.addProduct(emission, cutLe, buffers);
     for (std::size_t x = 0; x < S; ++x)
       if (crossings_[x] > 0.0) {
         changes.directIrradiance[x] = std::numbers::pi * cutLe[x] / crossings_[x];

@@ -81,13 +81,14 @@ private:
   // The static transport's upper half (it is symmetric): half the memory to
   // stream per product, the solve's main cost.
   struct HalfTransport {
-    static constexpr std::size_t chunks = 4;
+    static constexpr std::size_t chunks = CutTransport::chunks;
     std::vector<std::uint64_t> rowStart;
     std::vector<std::uint32_t> column, count;
     std::vector<std::size_t> chunkStart; // chunks + 1 row bounds
     HalfTransport() = default;
     explicit HalfTransport(const TransportMatrix& G);
-    void multiply(const std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& y) const; // y[0, n) = G x
+    // y[0, n) = G x; `buffers` reused from call to call.
+    void multiply(const std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& y, CutTransport::ChunkBuffers& buffers) const;
   };
 
   const ObjectShading& statics_;

@@ -8,7 +8,7 @@
 #include "geometry/obj_loader.h"
 #include "object/shader.h"
 #include "object/shading.h"
-#include "object/shadows.h"
+#include "object/placement.h"
 #include "render/renderer.h"
 #include "geometry/shapes.h"
 
@@ -59,23 +59,28 @@ ObjectTransform sphereAt(double x) {
   return t;
 }
 
-// One move: the object's light, then what it does to the static elements.
-void MoveObject(benchmark::State& state, ObjectShadingMode shadingMode, ObjectShadowMode shadowMode) {
+// One move: the object's light and what it does to the static elements
+// (object/placement.h), the sphere sliding along the floor or the cube
+// hanging under the emitter.
+void MoveObject(benchmark::State& state, ObjectShadingMode shadingMode, ObjectShadowMode shadowMode, bool cube) {
   const Fixture& f = fixture();
   const EmbreeScene embree(f.scene);
   const ObjectShading objectShading(f.scene, f.field, embree);
+  const FieldCoupling coupling(objectShading);
   ObjectShadingSettings shadingSettings;
   shadingSettings.mode = shadingMode;
   ObjectShadowSettings shadowSettings;
   shadowSettings.mode = shadowMode;
   double x = 300.0;
-  DynamicObject object(makeSphere(3), "sphere", sphereAt(x));
+  ObjectTransform under;
+  under.scale = 100.0;
+  under.translation = {278.0, 440.0, 280.0};
+  DynamicObject object = cube ? DynamicObject(makeCube(), "cube", under) : DynamicObject(makeSphere(3), "sphere", sphereAt(x));
   for (auto _ : state) {
     x = x < 420.0 ? x + 5.0 : 300.0;
-    object.moveTo(sphereAt(x));
-    const ObjectLighting lighting = shadeWithSceneResponse(objectShading, object, shadingSettings, shadowSettings);
-    const ObjectInfluence influence(objectShading, object, lighting, shadowSettings);
-    benchmark::DoNotOptimize(influence.elementChanges());
+    if (cube) under.translation.x = x - 22.0;
+    object.moveTo(cube ? under : sphereAt(x));
+    benchmark::DoNotOptimize(placeObjectInField(coupling, object, shadingSettings, shadowSettings));
   }
 }
 
@@ -84,8 +89,11 @@ void MoveObject(benchmark::State& state, ObjectShadingMode shadingMode, ObjectSh
 BENCHMARK_CAPTURE(RenderStoredField, hybrid, FieldMode::Hybrid)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(RenderStoredField, elements, FieldMode::Elements)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(RenderStoredField, lookup, FieldMode::Lookup)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK_CAPTURE(MoveObject, simple_none, ObjectShadingMode::Simple, ObjectShadowMode::None)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(MoveObject, advanced_hard, ObjectShadingMode::Advanced, ObjectShadowMode::Hard)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(MoveObject, full_soft, ObjectShadingMode::Full, ObjectShadowMode::Soft)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(MoveObject, full_full, ObjectShadingMode::Full, ObjectShadowMode::Full)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(MoveObject, simple_none, ObjectShadingMode::Simple, ObjectShadowMode::None, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(MoveObject, advanced_hard, ObjectShadingMode::Advanced, ObjectShadowMode::Hard, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(MoveObject, full_soft, ObjectShadingMode::Full, ObjectShadowMode::Soft, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(MoveObject, full_full, ObjectShadingMode::Full, ObjectShadowMode::Full, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(MoveObject, field_field, ObjectShadingMode::Field, ObjectShadowMode::Field, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(MoveObject, cube_under_light_full_full, ObjectShadingMode::Full, ObjectShadowMode::Full, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(MoveObject, cube_under_light_field_field, ObjectShadingMode::Field, ObjectShadowMode::Field, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

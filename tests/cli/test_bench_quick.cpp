@@ -65,7 +65,24 @@ TEST(BenchQuick, WritesTheTablePlotsAndSummary) {
     EXPECT_GT(fs::file_size(plot), 10000u) << plot;
     EXPECT_TRUE(fs::exists(docs / "bench" / plot.filename())) << "the picture beside the Markdown file";
   }
-  EXPECT_EQ(report["configurations"][1]["object_modes"].size(), 12u);
+  EXPECT_EQ(report["configurations"][1]["object_modes"].size(), 20u); // 4 shading x 5 shadow modes
+
+  // The object's effect against the path tracer: in --quick the first case,
+  // each mode's delta error, the field mode's well below the former default's.
+  const nlohmann::json& cases = report["object"]["cases"];
+  ASSERT_EQ(cases.size(), 1u);
+  const nlohmann::json& modes = cases[0]["modes"];
+  ASSERT_EQ(modes.size(), 4u);
+  EXPECT_EQ(modes[0]["shading"], "field");
+  EXPECT_EQ(modes[2]["shadows"], "soft");
+  EXPECT_LT(modes[0]["delta_error"].get<double>(), 0.5 * modes[2]["delta_error"].get<double>());
+  // What a move costs: a row per object at the default preset, each with rays cut and a solve.
+  const nlohmann::json& moves = report["object"]["moves"];
+  ASSERT_EQ(moves.size(), 5u);
+  for (const nlohmann::json& m : moves) {
+    EXPECT_GT(m["cut_rays"].get<double>(), 1000.0);
+    EXPECT_GT(m["iterations"].get<int>(), 0);
+  }
 
   const std::string csv = readText(folder / "bench.csv");
   EXPECT_EQ(csv.rfind("configuration,kind,label,", 0), 0u);

@@ -41,13 +41,14 @@ CornellCase& cornell() {
 void expectConsistent(const LightField& field, const CutTransport& cut, std::size_t cells) {
   const TransportMatrix& G = field.transport;
   ASSERT_EQ(cut.objectSides, 2 * cells);
-  ASSERT_EQ(cut.chunkStart.back(), cut.links.size());
+  ASSERT_EQ(cut.links.size(), field.subfields.size());
   std::vector<long long> rows(cut.sides(), 0);
-  for (const CutTransport::Link& link : cut.links) {
-    ASSERT_LT(link.b, cut.sides());
-    rows[link.a] += link.count;
-    if (link.a != link.b) rows[link.b] += link.count;
-  }
+  for (const auto& pair : cut.links)
+    for (const CutTransport::Link& link : pair) {
+      ASSERT_LT(link.b, cut.sides());
+      rows[link.a] += link.count;
+      if (link.a != link.b) rows[link.b] += link.count;
+    }
   for (std::uint32_t x = 0; x < cut.sides(); ++x) {
     long long row = rows[x];
     if (x < G.sides())
@@ -102,7 +103,7 @@ TEST(CutRays, NothingChangesForAnObjectOutsideEveryRay) {
   const DynamicObject far(*builtinShape("cube"), "cube", at({1e6, 1e6, 1e6}, 10));
   const CutTransport cut = cutTransport(c.scene, c.field, far);
   EXPECT_EQ(cut.cutRays, 0u);
-  EXPECT_TRUE(cut.links.empty());
+  for (const auto& pair : cut.links) EXPECT_TRUE(pair.empty());
   for (std::int32_t e : cut.escapeChange) EXPECT_EQ(e, 0);
 }
 
@@ -116,12 +117,14 @@ TEST(CutRays, IndependentOfThreadCount) {
   }
   many = cutTransport(c.scene, c.field, sphere);
   ASSERT_EQ(one.links.size(), many.links.size());
-  for (std::size_t k = 0; k < one.links.size(); ++k) {
-    EXPECT_EQ(one.links[k].a, many.links[k].a);
-    EXPECT_EQ(one.links[k].b, many.links[k].b);
-    EXPECT_EQ(one.links[k].count, many.links[k].count);
+  for (std::size_t p = 0; p < one.links.size(); ++p) {
+    ASSERT_EQ(one.links[p].size(), many.links[p].size());
+    for (std::size_t k = 0; k < one.links[p].size(); ++k) {
+      EXPECT_EQ(one.links[p][k].a, many.links[p][k].a);
+      EXPECT_EQ(one.links[p][k].b, many.links[p][k].b);
+      EXPECT_EQ(one.links[p][k].count, many.links[p][k].count);
+    }
   }
-  EXPECT_EQ(one.chunkStart, many.chunkStart);
   EXPECT_EQ(one.escapeChange, many.escapeChange);
   EXPECT_EQ(one.objectCrossings, many.objectCrossings);
 }
