@@ -204,7 +204,7 @@ void addViewCommand(CLI::App& app) {
     camera.fovDegrees = o->fov;
     camera.width = width;
     camera.height = height;
-    camera.at = o->at ? parseVector("--at", *o->at) : bounds.center();
+    camera.at = o->at ? parseVector("--at", *o->at) : bounds.centre();
     camera.up = o->up ? parseVector("--up", *o->up) : glm::dvec3(0.0, 1.0, 0.0);
     // Far enough along -z for the bounding sphere to fit the vertical view.
     const double fit = bounds.radius() / std::sin(0.5 * std::clamp(o->fov, 1.0, 179.0) * std::numbers::pi / 180.0);

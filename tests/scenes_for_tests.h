@@ -4,6 +4,8 @@
 
 #include <glm/glm.hpp>
 
+#include <numbers>
+
 namespace vlf::scenes {
 
 // Adds the quad a, b, c, d (counter-clockwise seen from its front) with material m.
@@ -59,8 +61,8 @@ inline Scene squareEmitterOverFloor(double s, double h, double L, double floorHa
 inline double squareEmitterIrradiance(double s, double h, double L) {
   const double X = s / h, Y = s / h;
   const double a = std::sqrt(1 + X * X), b = std::sqrt(1 + Y * Y);
-  const double corner = (X / a * std::atan(Y / a) + Y / b * std::atan(X / b)) / (2 * M_PI);
-  return M_PI * L * 4.0 * corner;
+  const double corner = (X / a * std::atan(Y / a) + Y / b * std::atan(X / b)) / (2 * std::numbers::pi);
+  return std::numbers::pi * L * 4.0 * corner;
 }
 
 } // namespace vlf::scenes

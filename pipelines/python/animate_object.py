@@ -1,7 +1,7 @@
 """Frames of a dynamic object moving through the Cornell box's light field.
 
     vlf python pipelines/python/animate_object.py OUTPUT_FOLDER [--frames N] [--size WxH]
-        [--shading simple|advanced|full] [--shadows none|hard|soft|full]
+        [--shading simple|advanced|full|field] [--shadows none|hard|soft|full|field]
 
 Builds the field of data/scenes/cornell-box.obj at draft quality with
 vtkLightFieldBuilder, once, and moves a ball (vtkSphereSource) along an upright
@@ -29,8 +29,8 @@ SCENE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "da
 PATH_CENTRE = (370.0, 230.0, 130.0)
 PATH_RADIUS = 100.0
 BALL_RADIUS = 45.0
-SHADING = ["simple", "advanced", "full"]
-SHADOWS = ["none", "hard", "soft", "full"]
+SHADING = ["simple", "advanced", "full", "field"]
+SHADOWS = ["none", "hard", "soft", "full", "field"]
 
 
 def parse_arguments():
@@ -38,9 +38,9 @@ def parse_arguments():
     parser.add_argument("output", help="folder for the frames and energy.csv (created if missing)")
     parser.add_argument("--frames", type=int, default=24, help="number of frames (default 24)")
     parser.add_argument("--size", default="320x320", help="frame size WIDTHxHEIGHT (default 320x320)")
-    parser.add_argument("--shading", choices=SHADING, default="full", help="light the ball receives (default full)")
-    parser.add_argument("--shadows", choices=SHADOWS, default="soft",
-                        help="what the ball does to the box (default soft)")
+    parser.add_argument("--shading", choices=SHADING, default="field", help="light the ball receives (default field)")
+    parser.add_argument("--shadows", choices=SHADOWS, default="field",
+                        help="what the ball does to the box (default field)")
     arguments = parser.parse_args()
     try:
         width, height = (int(side) for side in arguments.size.lower().split("x"))

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace vlf {
 
@@ -32,7 +33,7 @@ Emitters::Emitters(const Scene& scene) : sceneRadius_(std::max(scene.bounds().ra
     const glm::dvec3 p0 = scene.vertex(t, 0);
     Emitter e{p0, scene.vertex(t, 1) - p0, scene.vertex(t, 2) - p0, scene.normal(t), m.emission, scene.area(t), t};
     triangles_.push_back(e);
-    emittedPower_ += M_PI * e.area * e.radiance;
+    emittedPower_ += std::numbers::pi * e.area * e.radiance;
     total += e.area * (e.radiance.x + e.radiance.y + e.radiance.z);
     cdf_.push_back(total);
   }
@@ -46,7 +47,7 @@ glm::dvec3 Emitters::irradiance(const EmbreeScene& embree, const glm::dvec3& x, 
   // A Hammersley set shifted by a per-seed random offset (Cranley-Patterson
   // rotation): stratified for any count and unbiased. The first coordinate
   // picks the emitter through the CDF and, rescaled, serves on it as well.
-  const double epsilon = 1e-5 * sceneRadius_;
+  const double epsilon = rayOffset * sceneRadius_;
   const double shiftA = unitFromHash(hashMix(seed, 0x51)), shiftB = unitFromHash(hashMix(seed, 0x52));
   const bool analytic = triangles_.size() <= maxAnalyticTriangles;
   glm::dvec3 sum(0.0), unoccludedSum(0.0);

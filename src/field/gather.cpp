@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace vlf {
 
@@ -104,7 +105,7 @@ glm::dvec3 FieldGather::hemisphere(const glm::dvec3& x, const glm::dvec3& n, int
     weighted += c * directions.solidAngle(i) * incoming(x, i, reading);
     cosines += c * directions.solidAngle(i);
   }
-  return cosines > 0.0 ? M_PI * weighted / cosines : glm::dvec3(0.0);
+  return cosines > 0.0 ? std::numbers::pi * weighted / cosines : glm::dvec3(0.0);
 }
 
 std::vector<glm::dvec3> FieldGather::incomingAll(const glm::dvec3& x) const {

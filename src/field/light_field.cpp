@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 namespace vlf {
@@ -68,7 +69,7 @@ DirectLight sampleDirectLight(const Scene& scene, const ElementMesh& elements, c
 // unchanged.
 void gatherUncrossedElements(const Scene& scene, LightField& field, bool directSampled) {
   const FieldGather gather(scene, field);
-  const double offset = 1e-5 * scene.bounds().radius(); // the tracer's step past a crossing
+  const double offset = rayOffset * scene.bounds().radius(); // the tracer's step past a crossing
   Radiosity& solution = field.solution;
   // The gather reads only crossed elements, so the writes do not race with it.
   tbb::parallel_for(std::size_t(0), field.elements.size(), [&](std::size_t e) {
@@ -88,7 +89,7 @@ void gatherUncrossedElements(const Scene& scene, LightField& field, bool directS
         solution.directIrradiance[x] = solution.irradiance[x] - reflected;
       }
       solution.radiance[x] = sideEmission(scene, field.elements, x) +
-                             sideReflectance(scene, field.elements, x) / M_PI * solution.irradiance[x];
+                             sideReflectance(scene, field.elements, x) / std::numbers::pi * solution.irradiance[x];
     }
   });
 }
@@ -186,7 +187,7 @@ nlohmann::json ledgerJson(const std::vector<LedgerEntry>& ledger) {
 
 SubfieldGrid subfieldGrid(const Scene& scene, const DirectionSet& directions, std::size_t pair, int resolution) {
   const Bounds bounds = scene.bounds();
-  return SubfieldGrid(directions.direction(directions.pairDirection(pair)), bounds.center(), bounds.radius(), resolution);
+  return SubfieldGrid(directions.direction(directions.pairDirection(pair)), bounds.centre(), bounds.radius(), resolution);
 }
 
 double fluxPerRay(const Scene& scene, const DirectionSet& directions, int resolution) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace vlf {
 
@@ -89,8 +90,8 @@ Radiosity propagate(const Scene& scene, const ElementMesh& elements, const Trans
     reflectance[x] = sideReflectance(scene, elements, x);
     const double C = T.crossings[x / 2];
     if (direct) {
-      q[x] = reflectance[x] * direct->irradiance[x] / M_PI;
-      directReceived[x] = C * direct->irradiance[x] / M_PI;
+      q[x] = reflectance[x] * direct->irradiance[x] / std::numbers::pi;
+      directReceived[x] = C * direct->irradiance[x] / std::numbers::pi;
     } else {
       q[x] = emission[x];
     }
@@ -152,13 +153,13 @@ Radiosity propagate(const Scene& scene, const ElementMesh& elements, const Trans
   if (!direct) multiplyTransport(T, emission, GLe);
   for (std::size_t x = 0; x < n; ++x) {
     const double C = T.crossings[x / 2];
-    const glm::dvec3 fieldIrradiance = C > 0.0 ? M_PI * GU[x] / C : glm::dvec3(0.0);
+    const glm::dvec3 fieldIrradiance = C > 0.0 ? std::numbers::pi * GU[x] / C : glm::dvec3(0.0);
     if (direct) {
       result.directIrradiance[x] = direct->irradiance[x];
       result.irradiance[x] = direct->irradiance[x] + fieldIrradiance;
       result.radiance[x] = emission[x] + U[x];
     } else {
-      result.directIrradiance[x] = C > 0.0 ? M_PI * GLe[x] / C : glm::dvec3(0.0);
+      result.directIrradiance[x] = C > 0.0 ? std::numbers::pi * GLe[x] / C : glm::dvec3(0.0);
       result.irradiance[x] = fieldIrradiance;
       result.radiance[x] = U[x];
     }

@@ -70,9 +70,9 @@ Subfield traceSubfield(const EmbreeScene& embree, const Scene& scene, const Elem
   hits.reserve(grid.cellCount());
   hitRay.reserve(grid.cellCount());
 
-  // Step past a crossing: one part in 10^5 of the scene's radius. Shared edges
-  // are then counted once, and surfaces closer than this merge.
-  const float step = 1e-5f;
+  // Step past a crossing (rayOffset of the scene's radius). Shared edges are
+  // then counted once, and surfaces closer than this merge.
+  const float step = float(rayOffset);
   const float tEnd = float(2.0 * grid.radius / embree.scale()) * 1.0001f;
 
   RTCIntersectContext context;

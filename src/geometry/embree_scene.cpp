@@ -3,14 +3,32 @@
 #include <cmath>
 
 #include <limits>
+#include <mutex>
 #include <stdexcept>
+#include <string>
 
 namespace vlf {
+
+namespace {
+// Embree's own words for its last error (it may report from any of its
+// threads), for the exception that follows.
+std::mutex embreeErrorMutex;
+std::string embreeErrorText;
+void recordEmbreeError(void*, RTCError code, const char* message) {
+  const std::lock_guard<std::mutex> lock(embreeErrorMutex);
+  embreeErrorText = std::string(message ? message : "no message") + " (error " + std::to_string(int(code)) + ")";
+}
+std::string lastEmbreeError() {
+  const std::lock_guard<std::mutex> lock(embreeErrorMutex);
+  return embreeErrorText;
+}
+} // namespace
 
 RTCDevice embreeDevice() {
   static RTCDevice device = [] {
     RTCDevice created = rtcNewDevice(nullptr);
     if (!created) throw std::runtime_error("Embree: cannot create a device");
+    rtcSetDeviceErrorFunction(created, recordEmbreeError, nullptr);
     return created;
   }();
   return device;
@@ -18,7 +36,7 @@ RTCDevice embreeDevice() {
 
 EmbreeScene::EmbreeScene(const Scene& scene) {
   const Bounds bounds = scene.bounds();
-  centre_ = bounds.center();
+  centre_ = bounds.centre();
   scale_ = bounds.radius() > 0.0 ? bounds.radius() : 1.0;
 
   RTCDevice device = embreeDevice();
@@ -45,7 +63,8 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
   rtcAttachGeometry(scene_, geometry);
   rtcReleaseGeometry(geometry);
   rtcCommitScene(scene_);
-  if (rtcGetDeviceError(device) != RTC_ERROR_NONE) throw std::runtime_error("Embree: scene build failed");
+  if (rtcGetDeviceError(device) != RTC_ERROR_NONE)
+    throw std::runtime_error("Embree: scene build failed: " + lastEmbreeError());
 }
 
 EmbreeScene::~EmbreeScene() {

@@ -12,6 +12,12 @@
 
 namespace vlf {
 
+// Rays leave a surface, and step past a crossing, this far relative to the
+// radius of the geometry they are traced against: well above Embree's float
+// precision in its normalised frame (radius 1), well below any feature of a
+// scene. The one rule for every ray offset.
+constexpr double rayOffset = 1e-5;
+
 class EmbreeScene {
 public:
   explicit EmbreeScene(const Scene& scene);

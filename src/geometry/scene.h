@@ -18,7 +18,7 @@ struct Material {
 
 struct Bounds {
   glm::dvec3 lower{0.0}, upper{0.0};
-  glm::dvec3 center() const { return 0.5 * (lower + upper); }
+  glm::dvec3 centre() const { return 0.5 * (lower + upper); }
   double radius() const { return 0.5 * glm::length(upper - lower); } // bounding sphere of the box
 };
 

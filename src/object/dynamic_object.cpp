@@ -113,7 +113,7 @@ DynamicObject::DynamicObject(Scene mesh, const std::string& name, const ObjectTr
     throw InputError("--object-sample-spacing " + std::to_string(sampleSpacing) + ": must be a positive fraction of the object's radius");
 
   const Bounds bounds = local_.bounds();
-  localCentre_ = bounds.center();
+  localCentre_ = bounds.centre();
   for (const glm::uvec3& t : local_.triangles)
     for (int c = 0; c < 3; ++c) localRadius_ = std::max(localRadius_, glm::distance(local_.positions[t[c]], localCentre_));
   closed_ = isClosed(local_, weldPositions(local_));

@@ -19,9 +19,6 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 using Field3 = std::vector<glm::dvec3>;
 
-// Rays leave an object sample this far (relative to the object's radius), as
-// in object_shading.
-constexpr double objectRayOffset = 1e-5;
 
 } // namespace
 
@@ -169,7 +166,7 @@ FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateS
     tbb::parallel_for(std::size_t(0), samples, [&](std::size_t s) {
       for (int side = 0; side < object.sides(); ++side) {
         const glm::dvec3 normal = side == Front ? object.sampleNormal(s) : -object.sampleNormal(s);
-        const glm::dvec3 p = object.samplePosition(s) + objectRayOffset * object.radius() * normal;
+        const glm::dvec3 p = object.samplePosition(s) + rayOffset * object.radius() * normal;
         lighting.directIrradiance[2 * s + std::size_t(side)] =
             statics_.lights()
                 .irradiance(statics_.staticEmbree(), selfOccluder, p, normal, settings.lightSamples,

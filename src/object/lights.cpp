@@ -10,11 +10,6 @@ namespace vlf {
 
 namespace {
 
-// Shadow rays start this far (relative to the radius of the scene they are
-// traced in) from their origin and stop as far before the light: as in the
-// build's direct light, well above Embree's float precision in its
-// normalised frame and well below any feature of a scene.
-constexpr double shadowOffset = 1e-5;
 // Emitting triangles are one light when their normals agree this closely.
 constexpr double coplanarCosine = 1.0 - 1e-9;
 
@@ -90,7 +85,7 @@ EmitterLights::EmitterLights(const Scene& scene) : sceneRadius_(std::max(scene.b
 template <class Visit>
 double EmitterLights::forEachShadowRay(const Light& light, const glm::dvec3& x, const glm::dvec3& n, int samples,
                                        std::uint64_t seed, Visit&& visit) const {
-  const double epsilon = shadowOffset * sceneRadius_;
+  const double epsilon = rayOffset * sceneRadius_;
   // A Hammersley set shifted by a per-seed offset (Cranley-Patterson
   // rotation); the first coordinate picks the triangle and, rescaled, serves
   // on it as well.
@@ -127,7 +122,7 @@ EmitterLights::Direct EmitterLights::irradiance(std::size_t index, const EmbreeS
   const Light& light = lights_[index];
   const glm::dvec3 exact = light.exact.unoccludedIrradiance(x, n);
   if (exact == glm::dvec3(0.0) || samples <= 0) return {exact, exact};
-  const double objectEpsilon = object ? shadowOffset * object->radius() : 0.0;
+  const double objectEpsilon = object ? rayOffset * object->radius() : 0.0;
   double visibleStatic = 0.0, visibleBoth = 0.0;
   const double total = forEachShadowRay(light, x, n, samples, seed, [&](const ShadowRay& ray) {
     // Static visibility first: where a static occluder already blocks the
@@ -147,7 +142,7 @@ EmitterLights::Direct EmitterLights::irradiance(std::size_t index, const EmbreeS
 glm::dvec3 EmitterLights::change(const EmbreeScene& staticOccluders, const DynamicObject& object, const glm::dvec3& x,
                                  const glm::dvec3& n, int samples, std::uint64_t seed) const {
   glm::dvec3 sum(0.0);
-  const double objectEpsilon = shadowOffset * object.radius();
+  const double objectEpsilon = rayOffset * object.radius();
   for (std::size_t l = 0; l < lights_.size(); ++l) {
     const Light& light = lights_[l];
     const glm::dvec3 exact = light.exact.unoccludedIrradiance(x, n);

@@ -15,9 +15,6 @@ namespace vlf {
 
 namespace {
 
-// Rays leave an object sample this far (relative to the object's radius) from
-// it: above Embree's float precision in the object's normalised frame.
-constexpr double objectRayOffset = 1e-5;
 
 glm::dvec3 facingNormal(const DynamicObject& object, std::size_t sample, int side) {
   return side == Front ? object.sampleNormal(sample) : -object.sampleNormal(sample);
@@ -145,7 +142,7 @@ ObjectLighting ObjectShading::shadeFull(const DynamicObject& object, const Objec
                                         const SceneResponse& response) const {
   const std::size_t sides = 2 * object.sampleCount();
   const DirectionSet& directions = objectGather_.directions();
-  const double rayOffset = objectRayOffset * object.radius();
+  const double offset = rayOffset * object.radius();
   // What each sample side receives from outside the object: direct light,
   // and the field's indirect light past the object as a weighted sum over
   // static element sides (linear in their radiance, so it can be evaluated
@@ -176,7 +173,7 @@ ObjectLighting ObjectShading::shadeFull(const DynamicObject& object, const Objec
         const double w = c * directions.solidAngle(i);
         cosines += w;
         ObjectGather::ObjectCover cover;
-        if (selfOccluder) cover = objectGather_.cover(object, p, i, settings.objectRays, rayOffset);
+        if (selfOccluder) cover = objectGather_.cover(object, p, i, settings.objectRays, offset);
         const double beyond = selfOccluder ? 1.0 - cover.coverage() : 1.0; // of the sources past the object
         const ObjectGather::Sources found = objectGather_.sources(p, i, cover.nearest, n);
         for (int k = 0; k < found.count; ++k) {

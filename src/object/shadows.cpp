@@ -12,12 +12,6 @@
 
 namespace vlf {
 
-namespace {
-// Shadow and gather rays leave a static point this far, relative to the
-// static scene's radius (as the build's direct light).
-constexpr double rayOffset = 1e-5;
-} // namespace
-
 ObjectShadowMode parseObjectShadows(const std::string& name) {
   if (name == "none") return ObjectShadowMode::None;
   if (name == "hard") return ObjectShadowMode::Hard;

@@ -112,7 +112,7 @@ void FieldShading::computeVertexValues() {
   VertexWelder welder(weldTolerance * bounds.radius());
   for (std::size_t t = 0; t < scene_.triangleCount(); ++t) {
     const std::uint32_t m = mesh.subdivision(t);
-    const glm::dvec3 p0 = scene_.vertex(t, 0) - bounds.center();
+    const glm::dvec3 p0 = scene_.vertex(t, 0) - bounds.centre();
     const glm::dvec3 e1 = scene_.vertex(t, 1) - scene_.vertex(t, 0), e2 = scene_.vertex(t, 2) - scene_.vertex(t, 0);
     for (std::uint32_t b = 0; b <= m; ++b)
       for (std::uint32_t a = 0; a + b <= m; ++a)

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 
 namespace vlf {
@@ -35,7 +36,7 @@ double powerHeuristic(double a, double b) {
 glm::dvec3 cosineDirection(const glm::dvec3& n, glm::dvec2 u) {
   const glm::dvec3 helper = std::abs(n.x) > 0.5 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
   const glm::dvec3 t = glm::normalize(glm::cross(helper, n)), b = glm::cross(n, t);
-  const double r = std::sqrt(u.x), phi = 2.0 * M_PI * u.y;
+  const double r = std::sqrt(u.x), phi = 2.0 * std::numbers::pi * u.y;
   return r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(std::max(0.0, 1.0 - u.x)) * n;
 }
 
@@ -68,7 +69,7 @@ private:
 class Tracer {
 public:
   Tracer(const Scene& scene, const EmbreeScene& embree, const Emitters& emitters)
-      : scene_(scene), embree_(embree), emitters_(emitters), epsilon_(1e-5 * embree.scale()) {}
+      : scene_(scene), embree_(embree), emitters_(emitters), epsilon_(rayOffset * embree.scale()) {}
 
   // Radiance arriving at the eye along `direction`; counts the rays traced.
   glm::dvec3 radiance(const glm::dvec3& eye, const glm::dvec3& direction, PathSampler& sampler, int minBounces,
@@ -96,7 +97,7 @@ public:
       const glm::dvec3& rho = material.reflectance;
       if (std::max({rho.x, rho.y, rho.z}) <= 0.0) break;
       const glm::dvec3 n = cosFront >= 0.0 ? ng : -ng; // the side the path arrived on
-      const glm::dvec3 brdf = rho / M_PI;
+      const glm::dvec3 brdf = rho / std::numbers::pi;
       const std::uint32_t dimension = 1 + 2 * std::uint32_t(bounce);
 
       if (!emitters_.empty()) {
@@ -114,7 +115,7 @@ public:
             if (!embree_.occluded(from, (to - from) / distance, 0.0, distance)) {
               const double lightPdf = light.areaPdf * r2 / cosY; // per solid angle at x
               total += throughput * brdf * light.radiance * (cosX / lightPdf) *
-                       powerHeuristic(lightPdf, cosX / M_PI);
+                       powerHeuristic(lightPdf, cosX / std::numbers::pi);
             }
           }
         }
@@ -122,7 +123,7 @@ public:
 
       // f cos / pdf = (rho / pi) cos / (cos / pi) = rho.
       wi = cosineDirection(n, sampler.pair(dimension + 1));
-      bouncePdf = std::max(glm::dot(n, wi), 0.0) / M_PI;
+      bouncePdf = std::max(glm::dot(n, wi), 0.0) / std::numbers::pi;
       if (bouncePdf <= 0.0) break;
       throughput *= rho;
       if (bounce + 1 >= minBounces) {

@@ -29,7 +29,7 @@ std::vector<std::uint32_t> surfaceIds(const Scene& scene) {
   auto quantise = [](double v) { return std::int64_t(std::llround(v * 1e6)); };
   for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
     const glm::dvec3 n = scene.normal(t);
-    const double offset = glm::dot(n, scene.vertex(t, 0) - scene.bounds().center()) / scale;
+    const double offset = glm::dot(n, scene.vertex(t, 0) - scene.bounds().centre()) / scale;
     const auto key = std::make_tuple(scene.triangleMaterial[t], quantise(n.x), quantise(n.y), quantise(n.z), quantise(offset));
     result[t] = ids.try_emplace(key, std::uint32_t(ids.size())).first->second;
   }

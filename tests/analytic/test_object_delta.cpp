@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 
 using namespace vlf;
@@ -72,36 +73,33 @@ Measured measure(const std::string& name) {
 
 // Stated tolerances, each above the measured value by about the reference's
 // noise (figures in docs/BENCHMARKS.md): the issue's target is a delta error
-// of at most 15% and a whole-image block error of at most 1.5%.
+// of at most 15% and a whole-image block error of at most 1.5%; the field
+// mode's delta error must also be under half the former default's.
+struct Expected {
+  const char* name;
+  double wholeImage; // block error of the image with the object
+};
 
-TEST(ObjectDelta, SphereOnTheFloor) {
-  const Measured m = measure("sphere-floor");
+class ObjectDelta : public testing::TestWithParam<Expected> {};
+
+TEST_P(ObjectDelta, AgainstThePathTracer) {
+  const Measured m = measure(GetParam().name);
   EXPECT_LT(m.field.relativeError, 0.15);
   EXPECT_LT(m.field.relativeError, 0.5 * m.legacy.relativeError);
-  EXPECT_LT(m.whole.relativeMeanError, 0.015);
+  EXPECT_LT(m.whole.relativeMeanError, GetParam().wholeImage);
 }
 
-TEST(ObjectDelta, CubeCloseUnderTheEmitter) {
-  const Measured m = measure("cube-under-light");
-  EXPECT_LT(m.field.relativeError, 0.15);
-  EXPECT_LT(m.field.relativeError, 0.5 * m.legacy.relativeError);
-  // Above the 1.5% goal: the change is a fifth of the image, and the light
-  // the cube's top sends to the ceiling comes out about 13% short.
-  EXPECT_LT(m.whole.relativeMeanError, 0.025);
-}
-
-TEST(ObjectDelta, ColouredObjectBesideAColouredWall) {
-  const Measured m = measure("coloured-by-wall");
-  EXPECT_LT(m.field.relativeError, 0.15);
-  EXPECT_LT(m.field.relativeError, 0.5 * m.legacy.relativeError);
-  EXPECT_LT(m.whole.relativeMeanError, 0.015);
-}
-
-TEST(ObjectDelta, RoomLitThroughADoorway) {
-  const Measured m = measure("doorway");
-  EXPECT_LT(m.field.relativeError, 0.15);
-  EXPECT_LT(m.field.relativeError, 0.5 * m.legacy.relativeError);
-  // The static field itself is 3.6% off here at the default preset (light
-  // leaking under the partition, issue #13); the object adds little to it.
-  EXPECT_LT(m.whole.relativeMeanError, 0.04);
-}
+INSTANTIATE_TEST_SUITE_P(
+    Cases, ObjectDelta,
+    testing::Values(Expected{"sphere-floor", 0.015},
+                    // Above the 1.5% goal: the change is a fifth of the image, and the
+                    // light the cube's top sends to the ceiling comes out about 13% short.
+                    Expected{"cube-under-light", 0.025}, Expected{"coloured-by-wall", 0.015},
+                    // The static field itself is 3.5% off here at the default preset
+                    // (light leaking under the partition, issue #13).
+                    Expected{"doorway", 0.04}),
+    [](const testing::TestParamInfo<Expected>& info) {
+      std::string name = info.param.name;
+      std::replace(name.begin(), name.end(), '-', '_');
+      return name;
+    });

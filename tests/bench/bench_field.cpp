@@ -23,7 +23,7 @@ const Scene& cornellBox() {
 // One direction off the axes, so the rays meet edges at general positions.
 SubfieldGrid benchGrid(const Scene& scene, int resolution) {
   const Bounds b = scene.bounds();
-  return SubfieldGrid(glm::normalize(glm::dvec3(0.3, -0.8, 0.52)), b.center(), b.radius(), resolution);
+  return SubfieldGrid(glm::normalize(glm::dvec3(0.3, -0.8, 0.52)), b.centre(), b.radius(), resolution);
 }
 
 void BuildField(benchmark::State& state, Quality quality) {

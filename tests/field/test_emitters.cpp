@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 using namespace vlf;
 
@@ -15,7 +16,7 @@ namespace {
 // corners at distance h, parallel to it.
 double cornerFormFactor(double a, double b, double h) {
   const double X = a / h, Y = b / h, A = std::sqrt(1 + X * X), B = std::sqrt(1 + Y * Y);
-  return (X / A * std::atan(Y / A) + Y / B * std::atan(X / B)) / (2 * M_PI);
+  return (X / A * std::atan(Y / A) + Y / B * std::atan(X / B)) / (2 * std::numbers::pi);
 }
 
 double irradianceAt(const Scene& scene, const glm::dvec3& x, const glm::dvec3& n, int samples, std::uint64_t seed = 1) {
@@ -45,7 +46,7 @@ TEST(Emitters, OffCentreMatchesTheSumOfCornerFormFactors) {
   const double x = 0.3, z = -0.1;
   const double F = cornerFormFactor(s - x, s - z, h) + cornerFormFactor(s + x, s - z, h) +
                    cornerFormFactor(s - x, s + z, h) + cornerFormFactor(s + x, s + z, h);
-  EXPECT_NEAR(irradianceAt(scene, {x, 0, z}, up, 256 * 256), M_PI * L * F, 0.005 * M_PI * L * F);
+  EXPECT_NEAR(irradianceAt(scene, {x, 0, z}, up, 256 * 256), std::numbers::pi * L * F, 0.005 * std::numbers::pi * L * F);
 }
 
 TEST(Emitters, UnoccludedIsExactWithAnyCount) {
@@ -59,7 +60,7 @@ TEST(Emitters, UnoccludedIsExactWithAnyCount) {
 TEST(Emitters, ExactNextToAnAdjacentEmitter) {
   const Scene box = scenes::furnaceBox(0.5, 1.0);
   for (const glm::dvec3& x : {glm::dvec3(0.5, 0.0, 0.5), glm::dvec3(1e-4, 0.0, 0.5), glm::dvec3(1e-3, 0.0, 1e-3)})
-    EXPECT_NEAR(irradianceAt(box, x, up, 4), M_PI, 1e-9) << x.x << " " << x.z;
+    EXPECT_NEAR(irradianceAt(box, x, up, 4), std::numbers::pi, 1e-9) << x.x << " " << x.z;
 }
 
 // In a penumbra the ratio estimator is consistent: with many samples it agrees

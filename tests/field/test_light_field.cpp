@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <numbers>
+
 using namespace vlf;
 
 namespace {
@@ -34,7 +36,7 @@ double formFactorError(const FieldParameters& p) {
   const LightField field = buildLightField(scene, p, quiet());
   auto corner = [&](double a, double b) {
     const double X = a / h, Y = b / h, A = std::sqrt(1 + X * X), B = std::sqrt(1 + Y * Y);
-    return (X / A * std::atan(Y / A) + Y / B * std::atan(X / B)) / (2 * M_PI);
+    return (X / A * std::atan(Y / A) + Y / B * std::atan(X / B)) / (2 * std::numbers::pi);
   };
   double sum = 0.0;
   int count = 0;
@@ -43,7 +45,7 @@ double formFactorError(const FieldParameters& p) {
     const glm::dvec3 c = field.elements.centroid(scene, e);
     if (std::abs(c.x) > 0.4 || std::abs(c.z) > 0.4) continue;
     const double F = corner(s - c.x, s - c.z) + corner(s + c.x, s - c.z) + corner(s - c.x, s + c.z) + corner(s + c.x, s + c.z);
-    sum += std::abs(field.solution.irradiance[sideIndex(e, Front)].x - M_PI * F) / (M_PI * F);
+    sum += std::abs(field.solution.irradiance[sideIndex(e, Front)].x - std::numbers::pi * F) / (std::numbers::pi * F);
     ++count;
   }
   return sum / count;

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 using namespace vlf;
 
 namespace {
@@ -59,7 +61,7 @@ TEST(Propagation, LedgerBalancesAtEveryIteration) {
   // Converged: everything emitted is absorbed or escapes.
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(last.absorbed[c] + last.escaped[c], last.emitted[c], 1e-7 * last.emitted[c]);
   // The emitted power is the emitter's pi * area * Le, up to the projected-area discretisation.
-  EXPECT_NEAR(last.emitted.x, M_PI * 1.0 * 3.0, 0.02 * M_PI * 3.0);
+  EXPECT_NEAR(last.emitted.x, std::numbers::pi * 1.0 * 3.0, 0.02 * std::numbers::pi * 3.0);
 }
 
 TEST(Propagation, IrradianceBelowASquareEmitterMatchesTheFormFactor) {
@@ -81,10 +83,10 @@ TEST(Propagation, IrradianceBelowASquareEmitterMatchesTheFormFactor) {
   // Corner form factors of the four rectangles around the point below p.
   auto corner = [&](double a, double b) {
     const double X = a / h, Y = b / h, A = std::sqrt(1 + X * X), B = std::sqrt(1 + Y * Y);
-    return (X / A * std::atan(Y / A) + Y / B * std::atan(X / B)) / (2 * M_PI);
+    return (X / A * std::atan(Y / A) + Y / B * std::atan(X / B)) / (2 * std::numbers::pi);
   };
   const double F = corner(s - p.x, s - p.z) + corner(s + p.x, s - p.z) + corner(s - p.x, s + p.z) + corner(s + p.x, s + p.z);
-  const double expected = M_PI * L * F;
+  const double expected = std::numbers::pi * L * F;
   EXPECT_NEAR(expected, scenes::squareEmitterIrradiance(s, h, L), 0.02 * expected); // p is near the centre
   const double got = field.solution.irradiance[sideIndex(centre, Front)].x;
   EXPECT_NEAR(got, expected, 0.01 * expected);

@@ -31,7 +31,7 @@ TEST(Subfield, RaysThroughAClosedBoxCrossItExactlyTwice) {
   const DirectionSet directions(6);
   const Bounds bounds = box.bounds();
   for (std::size_t p = 0; p < directions.pairCount(); ++p) {
-    const SubfieldGrid grid(directions.direction(directions.pairDirection(p)), bounds.center(), bounds.radius(), 96);
+    const SubfieldGrid grid(directions.direction(directions.pairDirection(p)), bounds.centre(), bounds.radius(), 96);
     const Subfield field = traceSubfield(embree, box, mesh, grid);
     EXPECT_EQ(field.tracedRays + field.skippedCells, grid.cellCount());
     std::uint64_t hitRays = 0;
@@ -60,7 +60,7 @@ TEST(Subfield, EmptyCellsAreSkipped) {
   const EmbreeScene embree(flat);
   const ElementMesh mesh(flat, 0.25);
   const Bounds bounds = flat.bounds();
-  const SubfieldGrid grid(glm::normalize(glm::dvec3(1.0, 0.05, 0.3)), bounds.center(), bounds.radius(), 64);
+  const SubfieldGrid grid(glm::normalize(glm::dvec3(1.0, 0.05, 0.3)), bounds.centre(), bounds.radius(), 64);
   const Subfield field = traceSubfield(embree, flat, mesh, grid);
   EXPECT_GT(field.skippedCells, grid.cellCount() / 2);
   EXPECT_GT(field.crossings.size(), 0u);

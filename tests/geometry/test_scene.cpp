@@ -62,7 +62,7 @@ TEST(Scene, BoundsCoverTheTrianglesOnly) {
   const vlf::Bounds bounds = scene.bounds();
   expectNear(bounds.lower, {0, 0, 0});
   expectNear(bounds.upper, {5, 2, 2});
-  expectNear(bounds.center(), {2.5, 1, 1});
+  expectNear(bounds.centre(), {2.5, 1, 1});
   EXPECT_DOUBLE_EQ(bounds.radius(), 0.5 * std::sqrt(25.0 + 4.0 + 4.0));
 }
 

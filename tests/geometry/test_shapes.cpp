@@ -103,7 +103,7 @@ TEST(Sphere, IsAClosedUnitSphereAtTheOriginFacingOut) {
   EXPECT_GT(volume, 0.0);
   EXPECT_LT(volume, 4.0 / 3.0 * std::numbers::pi);
   EXPECT_NEAR(volume, 4.0 / 3.0 * std::numbers::pi, 0.02 * 4.0 / 3.0 * std::numbers::pi);
-  EXPECT_NEAR(glm::length(sphere.bounds().center()), 0.0, 1e-12);
+  EXPECT_NEAR(glm::length(sphere.bounds().centre()), 0.0, 1e-12);
 }
 
 TEST(Sphere, RejectsSubdivisionsOutOfRange) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <numbers>
 #include <string>
 
 #include <unistd.h>
@@ -34,7 +35,7 @@ vlf::Image gradient(int width, int height) {
   vlf::Image image(width, height);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x)
-      image.at(x, y) = glm::vec3(0.1f + 0.37f * x, 1.0f / (3.0f + y), float(M_PI) * (x + 1) * (y + 2));
+      image.at(x, y) = glm::vec3(0.1f + 0.37f * x, 1.0f / (3.0f + y), float(std::numbers::pi) * (x + 1) * (y + 2));
   return image;
 }
 

@@ -27,7 +27,11 @@ ObjectTransform at(const glm::dvec3& position, double scale) {
 
 struct CornellCase {
   Scene scene = loadObj(std::string(VLF_DATA_DIR) + "/scenes/cornell-box.obj", false, nullptr);
-  LightField field = buildLightField(scene, smallField(scene), {true});
+  LightField field = buildLightField(scene, smallField(scene), [] {
+    BuildOptions quiet;
+    quiet.quiet = true;
+    return quiet;
+  }());
 };
 
 CornellCase& cornell() {

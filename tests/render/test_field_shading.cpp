@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 using namespace vlf;
@@ -128,7 +129,7 @@ TEST(FieldShading, HybridDirectLightIsExactUnderASquareEmitter) {
   const glm::dvec3 toEye = glm::normalize(glm::dvec3(0.3, 1, 0.2));
   SampleRandom random(1, 2);
   const glm::dvec3 L = shading.radiance(embree, centre, toEye, {FieldMode::Hybrid, 256 * 256}, random);
-  const double expected = rho / M_PI * scenes::squareEmitterIrradiance(0.5, 0.5, 2.0);
+  const double expected = rho / std::numbers::pi * scenes::squareEmitterIrradiance(0.5, 0.5, 2.0);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(L[c], expected, 0.005 * expected);
   // The emitter shows Le from the front only, and its (black) back nothing.
   const SurfacePoint light = pointHit(scene, embree, {0.1, 0.1, 0.1}, {0, 1, 0});

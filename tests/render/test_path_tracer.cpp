@@ -8,6 +8,7 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <numbers>
 
 using namespace vlf;
 
@@ -89,7 +90,7 @@ TEST(PathTracer, SquareEmitterFormFactor) {
   camera.fovDegrees = 2.0; // the view covers +-0.009 around the centre, where E is flat to 1e-4
   camera.width = camera.height = 8;
   const ReferenceImage r = trace(scene, camera, 256);
-  const double expected = 0.5 * scenes::squareEmitterIrradiance(0.5, 1.0, 3.0) / M_PI;
+  const double expected = 0.5 * scenes::squareEmitterIrradiance(0.5, 1.0, 3.0) / std::numbers::pi;
   const Estimate e = imageMean(r, 0);
   EXPECT_LT(e.standardError, 0.002 * expected);
   EXPECT_NEAR(e.mean, expected, 4.0 * e.standardError + 1e-4 * expected);

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <memory>
+#include <numbers>
 
 using namespace vlf;
 
@@ -131,7 +132,7 @@ TEST(Renderer, RowZeroIsTheTopOfTheView) {
   }
   // The edge, at height 0.4 where the half height of the view is 2 tan 30 =
   // 1.155, lies 34.6% of the half image above the centre.
-  const int edgeRow = int((1.0 - 0.4 / (2.0 * std::tan(M_PI / 6))) * image.height / 2.0);
+  const int edgeRow = int((1.0 - 0.4 / (2.0 * std::tan(std::numbers::pi / 6))) * image.height / 2.0);
   EXPECT_GT(image.at(0, edgeRow - 1).x, 0.5f);
   EXPECT_LT(image.at(0, edgeRow + 1).x, 0.5f);
 }

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -494,7 +495,7 @@ TEST(Stress, ATinyEmitterLightsTheFloorAsAPointSource) {
   EXPECT_TRUE(field.solution.converged);
   expectFiniteOutputs(scene, field);
   expectLedgerBalances(field);
-  EXPECT_NEAR(field.solution.ledger.back().emitted.x, M_PI * area * Le, 1e-9 * M_PI * area * Le);
+  EXPECT_NEAR(field.solution.ledger.back().emitted.x, std::numbers::pi * area * Le, 1e-9 * std::numbers::pi * area * Le);
   // Each floor element's direct irradiance against the point source's mean
   // over the element (a 16 x 16 lattice of its barycentric sub-triangles' centroids).
   double worstElement = 0.0;

@@ -41,6 +41,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <set>
 
 namespace
@@ -354,7 +355,7 @@ TEST_F(CornellBox, TheLightsRadianceIsItsEmissionPlusWhatItReflects)
   for (vtkIdType e = 0; e < mesh->GetNumberOfCells(); ++e)
   {
     const vlf::Material& material = scene().material(static_cast<std::size_t>(triangleId->GetTuple1(e)));
-    const glm::dvec3 reflected = material.reflectance / M_PI * tuple3(irradiance, e);
+    const glm::dvec3 reflected = material.reflectance / std::numbers::pi * tuple3(irradiance, e);
     const glm::dvec3 L = tuple3(radiance, e);
     EXPECT_TRUE(glm::all(glm::greaterThanEqual(L, material.emission))) << "element " << e;
     if (!material.emits())
