@@ -139,64 +139,88 @@ FieldCoupling::FieldCoupling(const ObjectShading& statics) : statics_(statics) {
   emittedPower_ = Emitters(scene).emittedPower();
 }
 
+// One placement's system over every side, static then the object's.
+struct FieldCoupling::System {
+  std::size_t S = 0, n = 0;               // static sides; all sides
+  Field3 C, rho, q, U, emission, directReceived;
+  Field3 diagonal;                        // C / rho where the row is solved for, else 0
+  Field3 cutU;                            // Delta G U_static
+  Field3 dU, GdU;                         // the change and G' times it
+  Field3 escapes;
+  Field3 directChange;                    // per static side
+  Field3 coupledGU;                       // G' U, after the solve
+};
+
 FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateSettings& settings) const {
   settings.validate();
-  const LightField& field = statics_.field();
-  const TransportMatrix& G = field.transport;
-  const std::size_t S = G.sides();
   FieldUpdate result;
-
-  // 1. The links the object cuts and makes.
   auto start = Clock::now();
-  const CutTransport cut = cutTransport(statics_.staticScene(), field, object);
-  const std::size_t n = cut.sides();
+  const CutTransport cut = cutTransport(statics_.staticScene(), statics_.field(), object);
   result.cutRays = cut.cutRays;
   result.objectHits = cut.objectHits;
   result.secondsCut = since(start);
 
-  // 2. The direct light with the object in place: at the object's samples,
-  // and its change on the static element sides.
   start = Clock::now();
-  const std::size_t samples = object.sampleCount();
-  ObjectLighting& lighting = result.lighting;
-  lighting.mode = ObjectShadingMode::Full;
-  lighting.directIrradiance.assign(2 * samples, glm::dvec3(0.0));
-  if (directApart_) {
-    const DynamicObject* selfOccluder = object.convex() ? nullptr : &object;
-    tbb::parallel_for(std::size_t(0), samples, [&](std::size_t s) {
-      for (int side = 0; side < object.sides(); ++side) {
-        const glm::dvec3 normal = side == Front ? object.sampleNormal(s) : -object.sampleNormal(s);
-        const glm::dvec3 p = object.samplePosition(s) + rayOffset * object.radius() * normal;
-        lighting.directIrradiance[2 * s + std::size_t(side)] =
-            statics_.lights()
-                .irradiance(statics_.staticEmbree(), selfOccluder, p, normal, settings.lightSamples,
-                            hashMix(s, std::uint64_t(side)))
-                .withObject;
-      }
-    });
-  }
-  lighting.irradiance = lighting.directIrradiance; // ObjectInfluence checks the layout only
-  Field3 directChange(S, glm::dvec3(0.0));
-  if (directApart_) {
-    ObjectShadowSettings soft;
-    soft.mode = ObjectShadowMode::Soft;
-    soft.lightSamples = settings.lightSamples;
-    directChange = ObjectInfluence(statics_, object, lighting, soft).elementChanges().directIrradiance;
-  }
+  System system;
+  directLight(object, settings, result.lighting, system.directChange);
   result.secondsDirect = since(start);
 
-  // 3. The balance with the object, from the static state.
   start = Clock::now();
+  CutTransport::ChunkBuffers buffers;
+  assemble(object, cut, result.lighting, system, buffers);
+  solve(system, cut, settings, result, buffers);
+  result.ledger = ledger(system);
+  result.changes = staticChanges(system, cut, buffers);
+  objectLighting(system, cut, object, result.lighting);
+  result.secondsSolve = since(start);
+  return result;
+}
+
+void FieldCoupling::directLight(const DynamicObject& object, const FieldUpdateSettings& settings,
+                                ObjectLighting& lighting, std::vector<glm::dvec3>& directChange) const {
+  const std::size_t samples = object.sampleCount();
+  lighting.mode = ObjectShadingMode::Full;
+  lighting.directIrradiance.assign(2 * samples, glm::dvec3(0.0));
+  directChange.assign(statics_.field().transport.sides(), glm::dvec3(0.0));
+  if (!directApart_) return; // the field carries the emitters' light, and the object's shadow with it
+  const DynamicObject* selfOccluder = object.convex() ? nullptr : &object;
+  tbb::parallel_for(std::size_t(0), samples, [&](std::size_t s) {
+    for (int side = 0; side < object.sides(); ++side) {
+      const glm::dvec3 normal = side == Front ? object.sampleNormal(s) : -object.sampleNormal(s);
+      const glm::dvec3 p = object.samplePosition(s) + rayOffset * object.radius() * normal;
+      lighting.directIrradiance[2 * s + std::size_t(side)] =
+          statics_.lights()
+              .irradiance(statics_.staticEmbree(), selfOccluder, p, normal, settings.lightSamples,
+                          hashMix(s, std::uint64_t(side)))
+              .withObject;
+    }
+  });
+  lighting.irradiance = lighting.directIrradiance; // ObjectInfluence checks the layout only
+  ObjectShadowSettings soft;
+  soft.mode = ObjectShadowMode::Soft;
+  soft.lightSamples = settings.lightSamples;
+  directChange = ObjectInfluence(statics_, object, lighting, soft).elementChanges().directIrradiance;
+}
+
+// Per side: C, rho, q (with the new direct light), the static U and, on the
+// object, U = q; and the residual's first part, Delta G U.
+void FieldCoupling::assemble(const DynamicObject& object, const CutTransport& cut, const ObjectLighting& lighting,
+                             System& s, CutTransport::ChunkBuffers& buffers) const {
+  const LightField& field = statics_.field();
   const ElementMesh& cells = object.cells();
-  Field3 C(n, glm::dvec3(0.0)), rho(n), q(n), U(n), emission(n, glm::dvec3(0.0)), directReceived(n, glm::dvec3(0.0));
+  s.S = field.transport.sides();
+  s.n = cut.sides();
+  const std::size_t S = s.S, n = s.n;
+  for (Field3* v : {&s.C, &s.rho, &s.q, &s.U, &s.emission, &s.directReceived, &s.diagonal, &s.cutU, &s.escapes})
+    v->assign(n, glm::dvec3(0.0));
   for (std::size_t x = 0; x < S; ++x) {
-    C[x] = glm::dvec3(crossings_[x]);
-    rho[x] = reflectance_[x];
-    q[x] = q_[x] + reflectance_[x] * directChange[x] / std::numbers::pi;
-    U[x] = U_[x];
-    emission[x] = emission_[x];
+    s.C[x] = glm::dvec3(crossings_[x]);
+    s.rho[x] = reflectance_[x];
+    s.q[x] = q_[x] + reflectance_[x] * s.directChange[x] / std::numbers::pi;
+    s.U[x] = U_[x];
+    s.emission[x] = emission_[x];
     if (directApart_)
-      directReceived[x] = C[x] * (field.solution.directIrradiance[x] + directChange[x]) / std::numbers::pi;
+      s.directReceived[x] = s.C[x] * (field.solution.directIrradiance[x] + s.directChange[x]) / std::numbers::pi;
   }
   for (std::uint32_t c = 0; c < cells.size(); ++c) {
     const Material& material = object.mesh().material(cells.parent(c));
@@ -204,38 +228,43 @@ FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateS
     for (Side side : {Front, Back}) {
       const std::size_t x = cut.objectSide(c, side);
       glm::dvec3 direct(0.0);
-      for (std::uint32_t s : corners) direct += lighting.directIrradiance[2 * s + side] / 3.0;
-      C[x] = glm::dvec3(cut.objectCrossings[c]);
-      rho[x] = material.reflectance;
-      emission[x] = side == Front ? material.emission : glm::dvec3(0.0);
-      q[x] = emission[x] + rho[x] * direct / std::numbers::pi;
-      U[x] = q[x];
-      directReceived[x] = C[x] * direct / std::numbers::pi;
+      for (std::uint32_t sample : corners) direct += lighting.directIrradiance[2 * sample + side] / 3.0;
+      s.C[x] = glm::dvec3(cut.objectCrossings[c]);
+      s.rho[x] = material.reflectance;
+      s.emission[x] = side == Front ? material.emission : glm::dvec3(0.0);
+      s.q[x] = s.emission[x] + s.rho[x] * direct / std::numbers::pi;
+      s.U[x] = s.q[x];
+      s.directReceived[x] = s.C[x] * direct / std::numbers::pi;
     }
   }
   // Rows solved for: some reflectance, some crossing; the others keep U = q
   // (static ones their static U).
-  Field3 diagonal(n, glm::dvec3(0.0));
-  for (std::size_t x = 0; x < n; ++x)
-    for (int k = 0; k < 3; ++k)
-      if (rho[x][k] > 0.0 && C[x][k] > 0.0) diagonal[x][k] = C[x][k] / rho[x][k];
-
-  // The residual of the static U under G' (the static solve's own residual
-  // left out, so that nothing changes where the object changes nothing).
-  CutTransport::ChunkBuffers buffers;
-  Field3 cutU(n, glm::dvec3(0.0)), r(n, glm::dvec3(0.0));
-  cut.addProduct(U, cutU, buffers);
   for (std::size_t x = 0; x < n; ++x) {
-    const glm::dvec3 residual = x < S ? C[x] * (q[x] - q_[x]) + rho[x] * cutU[x] : rho[x] * cutU[x];
-    for (int k = 0; k < 3; ++k) r[x][k] = diagonal[x][k] > 0.0 ? residual[k] / rho[x][k] : 0.0;
+    for (int k = 0; k < 3; ++k)
+      if (s.rho[x][k] > 0.0 && s.C[x][k] > 0.0) s.diagonal[x][k] = s.C[x][k] / s.rho[x][k];
+    const auto& G = field.transport;
+    s.escapes[x] = glm::dvec3(double(x < S ? G.escapes[x] : 0u) + double(cut.escapeChange[x]));
   }
+  cut.addProduct(s.U, s.cutU, buffers);
+}
 
-  // Conjugate gradients on (C / rho - G') dU = r / rho.
-  // G' dU is kept as the solve goes (each step adds alpha G' p), so that the
-  // new G' U needs no product of its own.
-  Field3 dU(n, glm::dvec3(0.0)), GdU(n, glm::dvec3(0.0)), z(n), p(n, glm::dvec3(0.0)), Gp(n), Mp(n);
+// Conjugate gradients on (C / rho - G') dU = r / rho from dU = 0, with the
+// residual of the static U under G' (the static solve's own residual left
+// out, so that nothing changes where the object changes nothing). G' dU is
+// kept as the solve goes (each step adds alpha G' p), so that the new G' U
+// needs no product of its own.
+void FieldCoupling::solve(System& s, const CutTransport& cut, const FieldUpdateSettings& settings, FieldUpdate& result,
+                          CutTransport::ChunkBuffers& buffers) const {
+  const std::size_t S = s.S, n = s.n;
+  Field3 r(n, glm::dvec3(0.0)), z(n), p(n, glm::dvec3(0.0)), Gp(n), Mp(n);
+  for (std::size_t x = 0; x < n; ++x) {
+    const glm::dvec3 residual = x < S ? s.C[x] * (s.q[x] - q_[x]) + s.rho[x] * s.cutU[x] : s.rho[x] * s.cutU[x];
+    for (int k = 0; k < 3; ++k) r[x][k] = s.diagonal[x][k] > 0.0 ? residual[k] / s.rho[x][k] : 0.0;
+  }
+  s.dU.assign(n, glm::dvec3(0.0));
+  s.GdU.assign(n, glm::dvec3(0.0));
   auto magnitude = [&](const Field3& v) {
-    return largest(sumOver(n, [&](std::size_t x) { return glm::abs(v[x] * rho[x]); }));
+    return largest(sumOver(n, [&](std::size_t x) { return glm::abs(v[x] * s.rho[x]); }));
   };
   const double first = magnitude(r);
   double current = first;
@@ -244,7 +273,7 @@ FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateS
   while (current > settings.tolerance * first && iteration < settings.maxIterations) {
     ++iteration;
     for (std::size_t x = 0; x < n; ++x)
-      for (int k = 0; k < 3; ++k) z[x][k] = diagonal[x][k] > 0.0 ? r[x][k] / diagonal[x][k] : 0.0;
+      for (int k = 0; k < 3; ++k) z[x][k] = s.diagonal[x][k] > 0.0 ? r[x][k] / s.diagonal[x][k] : 0.0;
     const glm::dvec3 rz = sumOver(n, [&](std::size_t x) { return r[x] * z[x]; });
     for (std::size_t x = 0; x < n; ++x)
       for (int k = 0; k < 3; ++k) {
@@ -255,13 +284,13 @@ FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateS
     std::fill(Gp.begin() + std::ptrdiff_t(S), Gp.end(), glm::dvec3(0.0));
     cut.addProduct(p, Gp, buffers);
     for (std::size_t x = 0; x < n; ++x)
-      for (int k = 0; k < 3; ++k) Mp[x][k] = diagonal[x][k] > 0.0 ? diagonal[x][k] * p[x][k] - Gp[x][k] : 0.0;
+      for (int k = 0; k < 3; ++k) Mp[x][k] = s.diagonal[x][k] > 0.0 ? s.diagonal[x][k] * p[x][k] - Gp[x][k] : 0.0;
     const glm::dvec3 pMp = sumOver(n, [&](std::size_t x) { return p[x] * Mp[x]; });
     glm::dvec3 alpha(0.0);
     for (int k = 0; k < 3; ++k) alpha[k] = pMp[k] > 0.0 ? rz[k] / pMp[k] : 0.0;
     for (std::size_t x = 0; x < n; ++x) {
-      dU[x] += alpha * p[x];
-      GdU[x] += alpha * Gp[x];
+      s.dU[x] += alpha * p[x];
+      s.GdU[x] += alpha * Gp[x];
       r[x] -= alpha * Mp[x];
     }
     rzPrevious = rz;
@@ -269,81 +298,92 @@ FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateS
   }
   result.iterations = iteration;
   result.residual = first > 0.0 ? current / first : 0.0;
-  for (std::size_t x = 0; x < n; ++x) U[x] += dU[x];
-
   // G' U as the static G U plus what changed, G' dU + Delta G U_static:
   // exactly zero where nothing changed.
-  Field3 change(n);
-  for (std::size_t x = 0; x < n; ++x) change[x] = GdU[x] + cutU[x];
-  auto coupledGU = [&](std::size_t x) { return x < S ? GU_[x] + change[x] : change[x]; };
+  s.coupledGU.resize(n);
+  for (std::size_t x = 0; x < n; ++x) {
+    s.U[x] += s.dU[x];
+    s.coupledGU[x] = (x < S ? GU_[x] : glm::dvec3(0.0)) + s.GdU[x] + s.cutU[x];
+  }
+}
 
-  // The ledger over every side (propagation.cpp's account(), with the object).
-  CoupledLedger& ledger = result.ledger;
-  const double flux = G.fluxPerRay;
-  std::vector<glm::dvec3> escapes(n);
-  for (std::size_t x = 0; x < n; ++x)
-    escapes[x] = glm::dvec3(double(x < S ? G.escapes[x] : 0u) + double(cut.escapeChange[x]));
-  auto absorbedAt = [&](std::size_t x) { return (1.0 - rho[x]) * (coupledGU(x) + directReceived[x]); };
+// The ledger over every side (propagation.cpp's account(), with the object).
+CoupledLedger FieldCoupling::ledger(const System& s) const {
+  const std::size_t S = s.S, n = s.n;
+  const double flux = statics_.field().transport.fluxPerRay;
+  CoupledLedger ledger;
+  auto absorbedAt = [&](std::size_t x) { return (1.0 - s.rho[x]) * (s.coupledGU[x] + s.directReceived[x]); };
   ledger.absorbedByScene = flux * sumOver(S, absorbedAt);
   ledger.absorbedByObject = flux * sumOver(n - S, [&](std::size_t o) { return absorbedAt(S + o); });
   ledger.interceptedByObject =
-      flux * sumOver(n - S, [&](std::size_t o) { return coupledGU(S + o) + directReceived[S + o]; });
+      flux * sumOver(n - S, [&](std::size_t o) { return s.coupledGU[S + o] + s.directReceived[S + o]; });
   ledger.unshot = flux * sumOver(n, [&](std::size_t x) {
     const bool fixed = x < S && !(crossings_[x] > 0.0);
-    return fixed ? glm::dvec3(0.0) : C[x] * q[x] + rho[x] * coupledGU(x) - C[x] * U[x];
+    return fixed ? glm::dvec3(0.0) : s.C[x] * s.q[x] + s.rho[x] * s.coupledGU[x] - s.C[x] * s.U[x];
   });
-  const glm::dvec3 escapedAlongRays = flux * sumOver(n, [&](std::size_t x) { return escapes[x] * U[x]; });
+  const glm::dvec3 escapedAlongRays = flux * sumOver(n, [&](std::size_t x) { return s.escapes[x] * s.U[x]; });
   if (directApart_) {
     // The emitters' power, of which what reached no side escaped; the
     // object's own emission enters the field as a source.
-    const glm::dvec3 objectEmission = flux * sumOver(n - S, [&](std::size_t o) { return C[S + o] * emission[S + o]; });
-    const glm::dvec3 received = flux * sumOver(n, [&](std::size_t x) { return directReceived[x]; });
+    const glm::dvec3 objectEmission =
+        flux * sumOver(n - S, [&](std::size_t o) { return s.C[S + o] * s.emission[S + o]; });
+    const glm::dvec3 received = flux * sumOver(n, [&](std::size_t x) { return s.directReceived[x]; });
     ledger.emitted = emittedPower_ + objectEmission;
     ledger.escaped = escapedAlongRays + emittedPower_ - received;
   } else {
-    ledger.emitted = flux * sumOver(n, [&](std::size_t x) { return C[x] * q[x]; });
+    ledger.emitted = flux * sumOver(n, [&](std::size_t x) { return s.C[x] * s.q[x]; });
     ledger.escaped = escapedAlongRays;
   }
+  return ledger;
+}
 
-  // The static sides' changes, as the renderer reads them.
-  ElementChanges& changes = result.changes;
-  changes.directIrradiance.assign(S, glm::dvec3(0.0));
+// The static sides' changes, as the renderer reads them.
+ElementChanges FieldCoupling::staticChanges(const System& s, const CutTransport& cut,
+                                            CutTransport::ChunkBuffers& buffers) const {
+  const std::size_t S = s.S;
+  ElementChanges changes;
+  changes.directIrradiance = s.directChange;
   changes.indirectIrradiance.assign(S, glm::dvec3(0.0));
   changes.radiance.assign(S, glm::dvec3(0.0));
   for (std::size_t x = 0; x < S; ++x) {
-    changes.directIrradiance[x] = directChange[x];
     if (crossings_[x] > 0.0) {
-      changes.indirectIrradiance[x] = std::numbers::pi * change[x] / crossings_[x];
-      changes.radiance[x] = dU[x];
+      changes.indirectIrradiance[x] = std::numbers::pi * (s.GdU[x] + s.cutU[x]) / crossings_[x];
+      changes.radiance[x] = s.dU[x];
     } else {
-      changes.radiance[x] = reflectance_[x] * directChange[x] / std::numbers::pi;
+      changes.radiance[x] = reflectance_[x] * s.directChange[x] / std::numbers::pi;
     }
     (changes.radiance[x] != glm::dvec3(0.0) ? changes.evaluated : changes.skipped) += 1;
   }
   if (!directApart_) {
     // The field carries the emitters' light too: split the change as the
     // static solution splits it, direct = pi (G' Le) / C.
-    Field3 cutLe(n, glm::dvec3(0.0));
-    cut.addProduct(emission, cutLe, buffers);
+    Field3 cutLe(s.n, glm::dvec3(0.0));
+    cut.addProduct(s.emission, cutLe, buffers);
     for (std::size_t x = 0; x < S; ++x)
       if (crossings_[x] > 0.0) {
         changes.directIrradiance[x] = std::numbers::pi * cutLe[x] / crossings_[x];
         changes.indirectIrradiance[x] -= changes.directIrradiance[x];
       }
   }
+  return changes;
+}
 
-  // The object's light at its samples: the exact direct light plus the
-  // field's, pooled over the cells around each sample (crossings added, so
-  // that cells smaller than the ray spacing lean on their neighbours).
+// The object's light at its samples: the exact direct light plus the
+// field's, pooled over the cells around each sample (crossings added, so that
+// cells smaller than the ray spacing lean on their neighbours).
+void FieldCoupling::objectLighting(const System& s, const CutTransport& cut, const DynamicObject& object,
+                                   ObjectLighting& lighting) const {
+  const ElementMesh& cells = object.cells();
+  const std::size_t samples = object.sampleCount();
   Field3 arriving(2 * samples, glm::dvec3(0.0)), emitted(2 * samples, glm::dvec3(0.0));
   std::vector<double> pooled(2 * samples, 0.0), area(2 * samples, 0.0);
   for (std::uint32_t c = 0; c < cells.size(); ++c) {
     const Material& material = object.mesh().material(cells.parent(c));
-    for (std::uint32_t s : object.cellSamples(c))
+    for (std::uint32_t sample : object.cellSamples(c))
       for (Side side : {Front, Back}) {
-        const std::size_t x = cut.objectSide(c, side), k = 2 * s + side;
-        arriving[k] += coupledGU(x);
-        pooled[k] += C[x].x;
+        const std::size_t x = cut.objectSide(c, side), k = 2 * sample + side;
+        arriving[k] += s.coupledGU[x];
+        pooled[k] += s.C[x].x;
         area[k] += object.cellArea(c);
         if (side == Front) emitted[k] += object.cellArea(c) * material.emission;
       }
@@ -351,14 +391,12 @@ FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateS
   lighting.irradiance.assign(2 * samples, glm::dvec3(0.0));
   lighting.radiance.assign(2 * samples, glm::dvec3(0.0));
   for (std::size_t k = 0; k < 2 * samples; ++k) {
-    const glm::dvec3 indirect = pooled[k] > 0.0 ? std::numbers::pi * arriving[k] / pooled[k] : glm::dvec3(0.0);
     if (int(k % 2) >= object.sides()) continue;
+    const glm::dvec3 indirect = pooled[k] > 0.0 ? std::numbers::pi * arriving[k] / pooled[k] : glm::dvec3(0.0);
     lighting.irradiance[k] = lighting.directIrradiance[k] + indirect;
     const glm::dvec3 le = area[k] > 0.0 ? emitted[k] / area[k] : glm::dvec3(0.0);
     lighting.radiance[k] = le + object.sampleReflectance(k / 2) / std::numbers::pi * lighting.irradiance[k];
   }
-  result.secondsSolve = since(start);
-  return result;
 }
 
 } // namespace vlf

@@ -91,6 +91,19 @@ private:
     void multiply(const std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& y, CutTransport::ChunkBuffers& buffers) const;
   };
 
+  // One placement's steps (field_update.cpp), over its system of sides.
+  struct System;
+  void directLight(const DynamicObject& object, const FieldUpdateSettings& settings, ObjectLighting& lighting,
+                   std::vector<glm::dvec3>& directChange) const;
+  void assemble(const DynamicObject& object, const CutTransport& cut, const ObjectLighting& lighting, System& system,
+                CutTransport::ChunkBuffers& buffers) const;
+  void solve(System& system, const CutTransport& cut, const FieldUpdateSettings& settings, FieldUpdate& result,
+             CutTransport::ChunkBuffers& buffers) const;
+  CoupledLedger ledger(const System& system) const;
+  ElementChanges staticChanges(const System& system, const CutTransport& cut, CutTransport::ChunkBuffers& buffers) const;
+  void objectLighting(const System& system, const CutTransport& cut, const DynamicObject& object,
+                      ObjectLighting& lighting) const;
+
   const ObjectShading& statics_;
   HalfTransport half_;
   bool directApart_; // the field carries R, the emitters' first bounce sampled apart
