@@ -1,6 +1,9 @@
 """Checks the output of pipelines/python/animate_object.py: every frame is
-there, consecutive frames differ (the ball and its shadow moved) but the box
-stays, and the energy table has a row per frame.
+there; between consecutive frames the ball and its shadow move (a few per
+cent of the pixels change a lot) while the box stays (the picture's mean
+change is a small fraction of its brightness), and, the ball being in the
+field's transport, its indirect light reaches far beyond its shadow (many
+more pixels change a little than a lot); the energy table has a row per frame.
 
     vlf python tests/vtk/check_animation.py FOLDER FRAMES
 """
@@ -22,13 +25,21 @@ def pixels(path):
 def main(folder, frames):
     images = [pixels(os.path.join(folder, f"frame_{frame:04d}.png")) for frame in range(frames)]
     assert not os.path.exists(os.path.join(folder, f"frame_{frames:04d}.png")), "one frame too many"
+    brightness = sum(map(sum, images[0])) / (3 * len(images[0]))
+    assert brightness > 20, "the first frame is black"
     for frame, (before, after) in enumerate(zip(images, images[1:])):
-        changed = sum(1 for a, b in zip(before, after) if a != b) / len(before)
-        # The ball and its shadow move, so something changes, but not the
-        # whole picture: the walls far from the ball stay as they were.
-        assert changed > 0.001, f"frames {frame} and {frame + 1} are the same"
-        assert changed < 0.6, f"frames {frame} and {frame + 1} differ in {changed:.0%} of the pixels"
-    assert sum(map(sum, images[0])) / (3 * len(images[0])) > 20, "the first frame is black"
+        pair = f"frames {frame} and {frame + 1}"
+        n = len(before)
+        # Measured at 320x320, draft field, field modes: 42-67% of the pixels
+        # change at all, 3-5% by more than 16 levels, 1.5-2.3 levels on
+        # average for a brightness of 54.
+        changed = sum(1 for a, b in zip(before, after) if a != b) / n
+        strongly = sum(1 for a, b in zip(before, after) if max(abs(x - y) for x, y in zip(a, b)) > 16) / n
+        mean_change = sum(abs(x - y) for a, b in zip(before, after) for x, y in zip(a, b)) / (3 * n)
+        assert strongly > 0.005, f"{pair}: the ball and its shadow did not move ({strongly:.2%} changed a lot)"
+        assert strongly < 0.15, f"{pair}: {strongly:.0%} of the pixels changed a lot, not just the ball's"
+        assert mean_change < 0.1 * brightness, f"{pair}: the picture changed by {mean_change:.1f} levels on average"
+        assert changed > 3 * strongly, f"{pair}: the ball's light reaches no further than its shadow ({changed:.0%})"
     with open(os.path.join(folder, "energy.csv")) as table:
         header = table.readline().strip()
         rows = table.readlines()
