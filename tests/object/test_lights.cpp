@@ -59,3 +59,28 @@ TEST(EmitterLights, SegmentMeetsSphere) {
   EXPECT_FALSE(segmentMeetsSphere({0, 0, 0}, {2, 0, 0}, {3, 0, 0}, 0.9)); // beyond the end
   EXPECT_TRUE(segmentMeetsSphere({0, 0, 0}, {2, 0, 0}, {3, 0, 0}, 1.0));
 }
+
+TEST(EmitterLights, TheChangeIsWhatTheObjectTakesByTheSameRays) {
+  // change() traces against the static scene only the rays the object
+  // blocks; it must give withObject - withoutObject of the full evaluation,
+  // in the penumbra, the umbra and outside the shadow, and with a static
+  // occluder that already shadows part of the lamp.
+  Scene scene = scenes::squareEmitterOverFloor(0.25, 2.0, 3.0, 3.0);
+  scenes::addQuad(scene, {-0.3, 1.5, -0.3}, {-0.3, 1.5, 0.0}, {0.0, 1.5, 0.0}, {0.0, 1.5, -0.3}, 0); // a static blind
+  const EmbreeScene embree(scene);
+  const EmitterLights lights(scene);
+  ObjectTransform t;
+  t.translation = {0.1, 1.0, 0.1};
+  t.scale = 0.4;
+  const DynamicObject cube(makeCube(), "cube", t);
+  int shadowed = 0;
+  for (double x = -1.0; x <= 1.0; x += 0.125)
+    for (double z : {-0.4, 0.1, 0.5}) {
+      const glm::dvec3 p(x, 0.0, z), up(0, 1, 0);
+      const EmitterLights::Direct d = lights.irradiance(embree, &cube, p, up, 16, 11);
+      const glm::dvec3 change = lights.change(embree, cube, p, up, 16, 11);
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(change[c], d.withObject[c] - d.withoutObject[c], 1e-12) << x << "," << z;
+      if (change.x < 0.0) ++shadowed;
+    }
+  EXPECT_GT(shadowed, 5); // the comparison saw the shadow, not only zeros
+}
