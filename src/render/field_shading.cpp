@@ -120,39 +120,23 @@ void FieldShading::computeVertexValues() {
             welder.weld(p0 + (double(a) / m) * e1 + (double(b) / m) * e2, normals_[t], scene_.triangleMaterial[t]);
   }
 
-  // Per welded vertex, the area-weighted mean over its incident elements.
-  struct Sums {
-    glm::dvec3 radiance[2]{glm::dvec3(0.0), glm::dvec3(0.0)};
-    glm::dvec3 indirectIrradiance[2]{glm::dvec3(0.0), glm::dvec3(0.0)};
-    double area = 0.0;
-  };
-  std::vector<Sums> sums(welder.size());
+  // Each element's corners as welded vertices, and the area around each vertex.
   elementVertices_.resize(mesh.size());
+  vertexArea_.assign(welder.size(), 0.0);
   for (std::uint32_t e = 0; e < mesh.size(); ++e) {
     const std::uint32_t t = mesh.parent(e), m = mesh.subdivision(t);
     const auto corners = mesh.latticeCorners(e);
-    const double area = mesh.area(e);
     for (int c = 0; c < 3; ++c) {
       const auto a = std::uint64_t(std::lround(corners[c].x * m)), b = std::uint64_t(std::lround(corners[c].y * m));
       const std::uint32_t vertex = welded[firstVertex[t] + latticeVertexIndex(m, a, b)];
       elementVertices_[e][c] = vertex;
-      Sums& s = sums[vertex];
-      s.area += area;
-      for (Side side : {Front, Back}) {
-        const std::uint32_t x = sideIndex(e, side);
-        s.radiance[side] += area * solution.radiance[x];
-        s.indirectIrradiance[side] += area * (solution.irradiance[x] - solution.directIrradiance[x]);
-      }
+      vertexArea_[vertex] += mesh.area(e);
     }
   }
-  vertexValues_.resize(sums.size());
-  vertexArea_.resize(sums.size());
-  for (std::size_t v = 0; v < sums.size(); ++v) vertexArea_[v] = sums[v].area;
-  for (std::size_t v = 0; v < sums.size(); ++v)
-    for (Side side : {Front, Back}) {
-      vertexValues_[v].radiance[side] = glm::vec3(sums[v].radiance[side] / sums[v].area);
-      vertexValues_[v].indirectIrradiance[side] = glm::vec3(sums[v].indirectIrradiance[side] / sums[v].area);
-    }
+  std::vector<glm::dvec3> indirect(solution.irradiance.size());
+  for (std::size_t x = 0; x < indirect.size(); ++x) indirect[x] = solution.irradiance[x] - solution.directIrradiance[x];
+  radiance_ = smoothed(solution.radiance);
+  indirectIrradiance_ = smoothed(indirect);
 }
 
 FieldShading::Interpolation FieldShading::interpolation(const SurfacePoint& point) const {
@@ -173,20 +157,12 @@ FieldShading::Interpolation FieldShading::interpolation(const SurfacePoint& poin
 }
 
 glm::dvec3 FieldShading::smoothRadiance(const SurfacePoint& point, Side side) const {
-  const Interpolation in = interpolation(point);
-  glm::dvec3 value(0.0);
-  for (int c = 0; c < 3; ++c)
-    value += in.weights[c] * glm::dvec3(vertexValues_[elementVertices_[in.element][c]].radiance[side]);
-  return value;
+  return interpolate(radiance_, point, side);
 }
 
 glm::dvec3 FieldShading::smoothIndirectIrradiance(const SurfacePoint& point, Side side) const {
-  const Interpolation in = interpolation(point);
-  glm::dvec3 value(0.0);
-  for (int c = 0; c < 3; ++c)
-    value += in.weights[c] * glm::dvec3(vertexValues_[elementVertices_[in.element][c]].indirectIrradiance[side]);
   // The solver's residual can leave the difference of the two a hair below zero.
-  return glm::max(value, glm::dvec3(0.0));
+  return glm::max(interpolate(indirectIrradiance_, point, side), glm::dvec3(0.0));
 }
 
 FieldShading::VertexField FieldShading::smoothed(const std::vector<glm::dvec3>& perSide) const {

@@ -91,12 +91,6 @@ public:
   glm::dvec3 interpolate(const VertexField& field, const SurfacePoint& point, Side side) const;
 
 private:
-  // Per welded lattice vertex, per side: the area-weighted mean over the
-  // incident elements.
-  struct VertexValues {
-    glm::vec3 radiance[2];
-    glm::vec3 indirectIrradiance[2];
-  };
   struct Interpolation {
     std::uint32_t element;
     std::array<double, 3> weights; // of the element's corners, as in latticeCorners
@@ -109,8 +103,8 @@ private:
   Emitters emitters_;
   std::vector<glm::dvec3> normals_; // per triangle, unit, front side
   std::vector<std::array<std::uint32_t, 3>> elementVertices_; // welded vertex of each corner
-  std::vector<VertexValues> vertexValues_;
   std::vector<double> vertexArea_; // of the elements around each welded vertex
+  VertexField radiance_, indirectIrradiance_; // the solution's, smoothed
   std::vector<std::uint32_t> pairOf_; // direction -> the pair (subfield) carrying it
 };
 
