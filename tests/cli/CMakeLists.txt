@@ -10,6 +10,13 @@ if(TARGET vlf)
   gtest_discover_tests(test_cli PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 endif()
 
+# The ./vlf script's package and build stamps, on a copy of it in a small
+# CMake project of its own. Label cli.
+add_executable(test_vlf_script test_vlf_script.cpp)
+target_link_libraries(test_vlf_script PRIVATE GTest::gtest_main)
+target_compile_definitions(test_vlf_script PRIVATE VLF_SCRIPT="${PROJECT_SOURCE_DIR}/vlf")
+gtest_discover_tests(test_vlf_script PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+
 # `vlf bench --quick` end to end (label bench): the table, the plots and the
 # summary are written and hold together. Minutes of work; draws with VTK, so
 # it needs the X server that ./vlf test provides.
