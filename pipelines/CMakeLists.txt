@@ -8,7 +8,7 @@ target_link_libraries(vlf PRIVATE vlfcore CLI11::CLI11 TBB::tbb
   VTK::InteractionStyle VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingCore
   VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingUI VTK::ViewsContext2D)
 target_compile_definitions(vlf PRIVATE VLF_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/data/scenes/cornell-box.obj"
-  VLF_DATA_FOLDER="${PROJECT_SOURCE_DIR}/data"
+  VLF_DATA_FOLDER="${PROJECT_SOURCE_DIR}/data" VLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   # `vlf python`: the interpreter with Debian's VTK, and where `import vlfvtk` is found.
   VLF_PYTHON_INTERPRETER="${VLF_PYTHON_INTERPRETER}" VLF_PYTHON_PATH="${VLF_PYTHON_PATH}"
   VLF_LIBRARY_PATH="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")

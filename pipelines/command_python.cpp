@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <memory>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -27,28 +26,26 @@ void prependPath(const char* name, const std::string& first) {
 } // namespace
 
 void addPythonCommand(CLI::App& app) {
-  struct Options {
-    std::string script;
-  };
-  auto o = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
-      "python", "Run a Python script that can import vlfvtk (vlf's VTK filters) with " VLF_PYTHON_INTERPRETER
-                "; the arguments after the script are the script's");
-  command->add_option("script", o->script, "The Python script")->required();
-  // Everything after the script belongs to it, options included.
+      "python", "vlf python SCRIPT [ARGS...]: run a Python script that can import vlfvtk (vlf's VTK filters) with "
+                VLF_PYTHON_INTERPRETER "; the arguments after the script, options included, are the script's");
+  // No declared positional: the script is the first argument CLI11 does not
+  // know, and it and everything after it go to remaining(), so that
+  // `vlf python SCRIPT --help` is the script's help.
   command->prefix_command();
-  command->callback([o, command] {
+  command->callback([command] {
+    std::vector<std::string> arguments = command->remaining();
+    if (arguments.empty()) throw InputError("python: expected a script (vlf python SCRIPT [ARGS...])");
+    const std::string& script = arguments.front();
     std::error_code error;
-    if (!std::filesystem::is_regular_file(o->script, error))
-      throw InputError(o->script + ": no such script");
+    if (!std::filesystem::is_regular_file(script, error)) throw InputError(script + ": no such script");
     prependPath("PYTHONPATH", VLF_PYTHON_PATH);
     prependPath("LD_LIBRARY_PATH", VLF_LIBRARY_PATH);
     // Scripts find this vlf (for its other commands) here.
     const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
     if (!error) setenv("VLF_EXECUTABLE", self.c_str(), 1);
 
-    std::vector<std::string> arguments = {VLF_PYTHON_INTERPRETER, o->script};
-    for (const std::string& argument : command->remaining()) arguments.push_back(argument);
+    arguments.insert(arguments.begin(), VLF_PYTHON_INTERPRETER);
     std::vector<char*> argv;
     for (std::string& argument : arguments) argv.push_back(argument.data());
     argv.push_back(nullptr);

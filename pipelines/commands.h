@@ -21,6 +21,8 @@ void addInspectCommand(CLI::App& app);
 void addPythonCommand(CLI::App& app);
 void addReferenceCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
+// test and fuzz: handed to the ./vlf script.
+void addScriptCommands(CLI::App& app);
 
 // Field quality: a preset, optionally overridden value by value.
 struct FieldOptions {

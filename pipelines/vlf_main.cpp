@@ -8,7 +8,9 @@
 
 int main(int argc, char** argv) {
   vlf::installInterruptCleanup();
-  CLI::App app{"vlf: a virtual light field with dynamic objects"};
+  CLI::App app{"vlf: a virtual light field with dynamic objects. Paths are taken from the current folder; "
+               "`vlf SUBCOMMAND --help` shows a subcommand's options.",
+               "vlf"};
   app.require_subcommand(1);
   vlf::cli::addBuildCommand(app);
   vlf::cli::addDemoCommand(app);
@@ -18,6 +20,7 @@ int main(int argc, char** argv) {
   vlf::cli::addPythonCommand(app);
   vlf::cli::addReferenceCommand(app);
   vlf::cli::addBenchCommand(app);
+  vlf::cli::addScriptCommands(app);
   try {
     // CLI11 would only say that a subcommand is required: name the one given.
     if (argc > 1 && argv[1][0] != '-' &&
