@@ -1,6 +1,6 @@
 // vlf demo: the main job on the default scene, the Cornell box: build the
-// field, render the canonical view, write out/demo.exr and out/demo.png, and
-// print a one-screen summary.
+// field, render the canonical view, write out/demo.exr and out/demo.png (in
+// the current folder unless -o says), and print a one-screen summary.
 #include "io/atomic_file.h"
 #include "render/camera.h"
 #include "commands.h"
@@ -20,14 +20,18 @@ void addDemoCommand(CLI::App& app) {
     std::string scene = VLF_DEFAULT_SCENE, output = "out";
     FieldOptions field;
     ObjectOptions object;
-    int size = 512, spp = 4;
+    std::string size = "512";
+    int spp = 4, threads = 0;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("demo", "Build the Cornell box's field and render it: out/demo.exr, out/demo.png");
+  CLI::App* command = app.add_subcommand(
+      "demo", "Build the Cornell box's field and render it from the box's own camera: out/demo.exr, out/demo.png");
   command->add_option("--scene", o->scene, "Scene file")->capture_default_str();
-  command->add_option("--output-dir", o->output, "Folder for demo.exr and demo.png")->capture_default_str();
-  command->add_option("--size", o->size, "Image width and height in pixels")->capture_default_str();
+  command->add_option("-o,--output-dir", o->output, "Folder for demo.exr and demo.png, made if missing")
+      ->capture_default_str();
+  command->add_option("--size", o->size, "Image size in pixels: N (square) or WIDTHxHEIGHT")->capture_default_str();
   command->add_option("--spp", o->spp, "Primary samples per pixel")->capture_default_str();
+  command->add_option("--threads", o->threads, "Worker threads (0: all cores); results do not depend on it");
   o->field.add(*command);
   o->object.add(*command);
   // The default job places the sphere on the floor between the blocks.
@@ -35,24 +39,29 @@ void addDemoCommand(CLI::App& app) {
   o->object.scale = 80.0;
   o->object.translate = "370,80,110";
   command->callback([o] {
-    std::filesystem::create_directories(o->output);
+    limitThreads(o->threads);
+    const auto [width, height] = parseSize(o->size);
+    RenderOptions options;
+    options.samplesPerPixel = o->spp;
+    options.validate();
+    const std::optional<DynamicObject> object = o->object.resolve();
+    const Scene scene = loadSceneFile(o->scene);
+    const FieldParameters parameters = o->field.resolve(scene);
+    createOutputFolder("--output-dir", o->output);
     const std::filesystem::path exr = std::filesystem::path(o->output) / "demo.exr";
     const std::filesystem::path png = std::filesystem::path(o->output) / "demo.png";
     checkWritable(exr);
-    const std::optional<DynamicObject> object = o->object.resolve();
-    const Scene scene = loadSceneFile(o->scene);
-    const LightField field = buildLightField(scene, o->field.resolve(scene), o->field.buildOptions());
+    checkWritable(png);
+    const LightField field = buildLightField(scene, parameters, o->field.buildOptions());
 
-    RenderOptions options;
-    options.samplesPerPixel = o->spp;
-    const RenderedView view = renderView(scene, field, cornellBoxCamera(o->size, o->size), options, object, o->object);
+    const RenderedView view = renderView(scene, field, cornellBoxCamera(width, height), options, object, o->object);
     const Image& image = view.image;
     writeExr(image, exr);
     writePng(image, png);
 
     std::cout << "vlf demo: " << o->scene << "\n";
     printFieldSummary(field, std::cout);
-    std::cout << "render: " << o->size << "x" << o->size << ", " << o->spp << " spp, hybrid shading, "
+    std::cout << "render: " << width << "x" << height << ", " << o->spp << " spp, hybrid shading, "
               << view.renderSeconds << " s\n";
     if (!view.objectReport.is_null()) {
       const nlohmann::json& energy = view.objectReport["energy"];

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <glm/glm.hpp>
 
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -46,13 +47,18 @@ struct CameraOptions {
   Camera resolve() const;
 };
 
-// "WIDTHxHEIGHT", each side 1..32768; InputError naming --size otherwise.
+// The --size of every command: "N" (N x N) or "WIDTHxHEIGHT", each side
+// 1..32768 pixels; InputError naming --size otherwise.
 std::pair<int, int> parseSize(const std::string& text);
 
 // "x,y,z" given to `option`; InputError naming the option otherwise.
 glm::dvec3 parseVector(const std::string& option, const std::string& text);
 // "64M", "2G", "1.5GB", "123456": bytes.
 std::uint64_t parseBytes(const std::string& option, const std::string& text);
+
+// Makes the output folder `folder` given to `option` (and its parents) if
+// missing; InputError naming the option when it cannot.
+void createOutputFolder(const std::string& option, const std::filesystem::path& folder);
 
 // Limits TBB to `threads` for the rest of the process (0: all cores).
 void limitThreads(int threads);

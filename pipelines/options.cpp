@@ -4,6 +4,7 @@
 
 #include <tbb/global_control.h>
 
+#include <cctype>
 #include <cmath>
 #include <memory>
 
@@ -65,23 +66,37 @@ std::uint64_t parseBytes(const std::string& option, const std::string& text) {
   return std::uint64_t(value * scale);
 }
 
+void createOutputFolder(const std::string& option, const std::filesystem::path& folder) {
+  std::error_code error;
+  if (std::filesystem::exists(folder, error) && !std::filesystem::is_directory(folder, error))
+    throw InputError(option + " " + folder.string() + ": is a file, not a folder");
+  std::filesystem::create_directories(folder, error);
+  if (error) throw InputError(option + " " + folder.string() + ": cannot create the folder (" + error.message() + ")");
+}
+
 void limitThreads(int threads) {
   static std::unique_ptr<tbb::global_control> control;
   if (threads < 0) throw InputError("--threads " + std::to_string(threads) + ": must be 0 (all cores) or more");
   if (threads > 0) control = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
 }
 
-// "WxH", each side 1..32768; InputError naming --size otherwise.
 std::pair<int, int> parseSize(const std::string& text) {
-  const std::size_t x = text.find_first_of("xX");
-  auto side = [&](const std::string& part) {
+  const auto fail = [&] {
+    return InputError("--size " + text + ": expected N (square) or WIDTHxHEIGHT, each 1..32768 pixels");
+  };
+  const auto side = [&](const std::string& part) {
     char* stop = nullptr;
     const long value = std::strtol(part.c_str(), &stop, 10);
-    if (part.empty() || *stop != '\0' || value < 1 || value > 32768)
-      throw InputError("--size " + text + ": expected WIDTHxHEIGHT, each 1..32768 pixels");
+    if (part.empty() || !std::isdigit(static_cast<unsigned char>(part[0])) || *stop != '\0' || value < 1 ||
+        value > 32768)
+      throw fail();
     return int(value);
   };
-  if (x == std::string::npos) throw InputError("--size " + text + ": expected WIDTHxHEIGHT, e.g. 512x512");
+  const std::size_t x = text.find_first_of("xX");
+  if (x == std::string::npos) {
+    const int n = side(text);
+    return {n, n};
+  }
   return {side(text.substr(0, x)), side(text.substr(x + 1))};
 }
 

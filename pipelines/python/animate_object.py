@@ -37,17 +37,18 @@ def parse_arguments():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("output", help="folder for the frames and energy.csv (created if missing)")
     parser.add_argument("--frames", type=int, default=24, help="number of frames (default 24)")
-    parser.add_argument("--size", default="320x320", help="frame size WIDTHxHEIGHT (default 320x320)")
+    parser.add_argument("--size", default="320", help="frame size: N (square) or WIDTHxHEIGHT (default 320)")
     parser.add_argument("--shading", choices=SHADING, default="field", help="light the ball receives (default field)")
     parser.add_argument("--shadows", choices=SHADOWS, default="field",
                         help="what the ball does to the box (default field)")
     arguments = parser.parse_args()
     try:
-        width, height = (int(side) for side in arguments.size.lower().split("x"))
+        sides = [int(side) for side in arguments.size.lower().split("x")]
+        width, height = sides * 2 if len(sides) == 1 else sides
         if width < 1 or height < 1:
             raise ValueError
     except ValueError:
-        parser.error(f"--size {arguments.size}: expected WIDTHxHEIGHT such as 320x320")
+        parser.error(f"--size {arguments.size}: expected N (square) or WIDTHxHEIGHT, such as 320 or 320x240")
     if arguments.frames < 1:
         parser.error(f"--frames {arguments.frames}: at least one frame")
     return arguments, width, height

@@ -399,7 +399,9 @@ TEST_F(CliRender, FieldOfView190) { expectRefused(render(exr_, {{"--fov", "190"}
 
 TEST_F(CliRender, SizeZeroWidth) { expectRefused(render(exr_, {{"--size", "0x10"}}), exr_, {"--size 0x10", "WIDTHxHEIGHT"}); }
 
-TEST_F(CliRender, SizeWithoutHeight) { expectRefused(render(exr_, {{"--size", "64"}}), exr_, {"--size 64", "WIDTHxHEIGHT"}); }
+TEST_F(CliRender, SizeWithoutHeight) { expectRefused(render(exr_, {{"--size", "64x"}}), exr_, {"--size 64x", "WIDTHxHEIGHT"}); }
+
+TEST_F(CliRender, SizeNegative) { expectRefused(render(exr_, {{"--size", "-8"}}), exr_, {"--size -8", "N (square)"}); }
 
 TEST_F(CliRender, EyeEqualsTarget) {
   expectRefused(render(exr_, {{"--at", "278,273,-800"}}), exr_, {"--at 278", "must differ", "--eye 278"});
