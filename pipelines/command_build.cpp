@@ -37,7 +37,7 @@ void addBuildCommand(CLI::App& app) {
     saveLightField(field, scene, o->output, {o->half, !o->uncompressed});
     printFieldSummary(field, std::cout);
     if (!o->report.empty()) {
-      const nlohmann::json report = {{"scene", o->scene}, {"scene_hash", field.sceneHash},
+      const nlohmann::json report = {{"units", unitsJson()}, {"scene", o->scene}, {"scene_hash", field.sceneHash},
                                      {"parameters", parameters.toJson()}, {"stats", field.stats.toJson()},
                                      {"ledger", ledgerJson(field.solution.ledger)}};
       writeTextFile(o->report, report.dump(2) + "\n");

@@ -1,4 +1,4 @@
-// vlf reference SCENE --eye --at --up --fov --size WxH -o OUT.exr: the
+// vlf reference SCENE [camera options] -o OUT.exr: the
 // unbiased path-traced image of the scene (with the dynamic object, if one is
 // given) and, beside it, the variance of each pixel's estimate.
 #include "io/atomic_file.h"
@@ -9,6 +9,7 @@
 #include "object_options.h"
 #include "render/path_tracer.h"
 #include "scene_vtk.h"
+#include "summary.h"
 #include "io/text_file.h"
 
 #include <nlohmann/json.hpp>
@@ -43,7 +44,7 @@ void addReferenceCommand(CLI::App& app) {
   CLI::App* command =
       app.add_subcommand("reference", "Path-trace an unbiased reference image, with its per-pixel variance");
   command->add_option("scene", o->scene, "Scene file (.obj with its .mtl, or .vtp)")->required();
-  o->camera.add(*command);
+  o->camera.add(*command, "512");
   command->add_option("-o,--output", o->output, "Radiance image to write (.exr)")->required();
   command->add_option("--variance", o->variance, "Variance image (.exr; default: OUT.variance.exr beside the output)");
   command->add_option("--png", o->png, "Also write a tone-mapped sRGB PNG");
@@ -57,7 +58,6 @@ void addReferenceCommand(CLI::App& app) {
   o->object.add(*command, false);
   command->callback([o] {
     limitThreads(o->threads);
-    const Camera camera = o->camera.resolve();
     o->tracer.validate();
     if (!std::isfinite(o->exposure)) throw InputError("--exposure: must be a finite number of stops");
     const std::optional<DynamicObject> object = o->object.resolve();
@@ -68,6 +68,7 @@ void addReferenceCommand(CLI::App& app) {
       if (!path.empty()) checkWritable(path);
 
     const Scene staticScene = loadSceneFile(o->scene);
+    const Camera camera = o->camera.resolve(staticScene);
     const Scene scene = object ? placeObject(staticScene, *object) : staticScene;
     const ReferenceImage reference = pathTrace(scene, camera, o->tracer);
 
@@ -82,7 +83,9 @@ void addReferenceCommand(CLI::App& app) {
               << double(reference.rays) / reference.seconds / 1e6 << " M rays/s); relative noise "
               << 100.0 * relativeNoise << "%\n";
     if (!o->report.empty()) {
-      const nlohmann::json report = {{"scene", o->scene},
+      const nlohmann::json report = {{"units", unitsJson()},
+                                     {"scene", o->scene},
+                                     {"camera", cameraJson(camera)},
                                      {"object", o->object.object},
                                      {"width", camera.width},
                                      {"height", camera.height},

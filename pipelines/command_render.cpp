@@ -1,5 +1,5 @@
-// vlf render SCENE [--field FIELD.vdb] --eye --at --up --fov --size WxH -o OUT.exr:
-// render a view of a static scene from its light field (loaded, or built here).
+// vlf render SCENE [--field FIELD.vdb] [camera options] -o OUT.exr: render a
+// view of a static scene from its light field (loaded, or built here).
 #include "io/atomic_file.h"
 #include "render/camera.h"
 #include "commands.h"
@@ -38,7 +38,7 @@ void addRenderCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand("render", "Render a view of a static scene from its light field");
   command->add_option("scene", o->scene, "Scene file (.obj with its .mtl, or .vtp)")->required();
   command->add_option("--field", o->field, "Field file from `vlf build` (.vdb); without it the field is built here");
-  o->camera.add(*command);
+  o->camera.add(*command, "512");
   command->add_option("-o,--output", o->output, "Radiance image to write (.exr)")->required();
   command->add_option("--png", o->png, "Also write a tone-mapped sRGB PNG");
   command->add_option("--exposure", o->exposure, "PNG exposure, in stops")->capture_default_str();
@@ -56,7 +56,6 @@ void addRenderCommand(CLI::App& app) {
   o->object.add(*command);
   command->callback([o, command] {
     limitThreads(o->threads);
-    const Camera camera = o->camera.resolve();
     RenderOptions options;
     options.samplesPerPixel = o->spp;
     options.edgeSamplesPerPixel = o->edgeSpp;
@@ -74,6 +73,7 @@ void addRenderCommand(CLI::App& app) {
                            " loads one already built");
 
     const Scene scene = loadSceneFile(o->scene);
+    const Camera camera = o->camera.resolve(scene);
     const LightField field = o->field.empty()
                                  ? buildLightField(scene, o->build.resolve(scene), o->build.buildOptions())
                                  : loadLightField(o->field, scene);
@@ -92,7 +92,8 @@ void addRenderCommand(CLI::App& app) {
       std::cout << "object: " << o->object.object << ", shading " << o->object.shading << ", shadows "
                 << o->object.shadows << ", " << view.objectSeconds * 1e3 << " ms per move\n";
     if (!o->report.empty()) {
-      const nlohmann::json report = {{"scene", o->scene}, {"render_seconds", seconds},
+      const nlohmann::json report = {{"units", unitsJson()},        {"scene", o->scene},
+                                     {"camera", cameraJson(camera)}, {"render_seconds", seconds},
                                      {"field", field.stats.toJson()}, {"object", view.objectReport}};
       writeTextFile(o->report, report.dump(2) + "\n");
     }

@@ -21,6 +21,8 @@
 #include "vtkVLFSceneConversion.h"
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkRendererCollection.h>
 #include <vtkCamera.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -32,6 +34,7 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -43,7 +46,6 @@
 #include <iostream>
 #include <sstream>
 #include <memory>
-#include <numbers>
 
 namespace vlf::cli {
 
@@ -63,18 +65,6 @@ struct Keyframe {
   glm::dvec3 translate{0.0}, rotate{0.0};
   double scale = 1.0;
 };
-
-glm::dvec3 readTriple(const nlohmann::json& value, const std::string& where) {
-  if (!value.is_array() || value.size() != 3)
-    throw InputError(where + ": expected an array of three numbers");
-  glm::dvec3 v;
-  for (int i = 0; i < 3; ++i) {
-    if (!value[i].is_number()) throw InputError(where + ": expected an array of three numbers");
-    v[i] = value[i].get<double>();
-    if (!std::isfinite(v[i])) throw InputError(where + ": not a finite number");
-  }
-  return v;
-}
 
 // [{"translate":[x,y,z],"rotate":[ax,ay,az],"scale":s}, ...], at least one.
 std::vector<Keyframe> readKeyframes(const std::string& path, const Keyframe& base) {
@@ -132,9 +122,9 @@ void addViewCommand(CLI::App& app) {
   struct Options {
     std::string scene, field, output;
     FieldOptions build;
-    std::optional<std::string> eye, at, up;
-    double fov = 40.0, exposure = 0.0;
-    std::string size = "800x800";
+    CameraOptions camera;
+    std::string saveCamera;
+    double exposure = 0.0;
     bool offscreen = false;
     int threads = 0;
     ObjectOptions object;
@@ -144,16 +134,15 @@ void addViewCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
       "view", "Show the light field of a scene in VTK: the surface elements in their radiance, as the PNG "
-              "outputs tone-map it. Keys: +/- exposure, e energy ledger, p radiance per direction under the mouse; "
+              "outputs tone-map it. Keys: +/- exposure, e energy ledger, p radiance per direction under the mouse, "
+              "c the camera as JSON (to --save-camera, else standard output); "
               "with --object: drag the box to move it, s shading mode, d shadow mode");
   command->add_option("scene", o->scene, "Scene file (.obj with its .mtl, or .vtp)")->required();
   command->add_option("--field", o->field, "Field file (.vdb) built for the scene; without it the field is built");
   o->build.add(*command);
-  command->add_option("--eye", o->eye, "Camera position x,y,z (default: the whole scene in view, looking along +z)");
-  command->add_option("--at", o->at, "Point looked at, x,y,z (default: the centre of the scene)");
-  command->add_option("--up", o->up, "Camera up direction x,y,z (default: 0,1,0)");
-  command->add_option("--fov", o->fov, "Vertical field of view in degrees")->capture_default_str();
-  command->add_option("--size", o->size, "Window size WIDTHxHEIGHT")->capture_default_str();
+  o->camera.add(*command, "800x800");
+  command->add_option("--save-camera", o->saveCamera,
+                      "The file key c writes the window's camera to, as --camera reads it (default: standard output)");
   command->add_option("--exposure", o->exposure, "Exposure in stops (EV), as for the PNG outputs")->capture_default_str();
   auto* offscreen = command->add_flag("--offscreen", o->offscreen, "Render one frame off screen, without interaction");
   auto* output = command->add_option("-o,--output", o->output,
@@ -174,7 +163,7 @@ void addViewCommand(CLI::App& app) {
   command->callback([o] {
     limitThreads(o->threads);
     if (!std::isfinite(o->exposure)) throw InputError("--exposure: must be a finite number of stops");
-    const auto [width, height] = parseSize(o->size);
+    const auto [width, height] = parseSize(o->camera.size);
     if (!o->output.empty() && !o->offscreen && o->animate.empty())
       throw InputError("-o: needs --offscreen (one frame) or --animate (a folder of frames)");
     const bool animating = !o->animate.empty();
@@ -190,26 +179,15 @@ void addViewCommand(CLI::App& app) {
     const std::filesystem::path folder = o->output;
     if (o->offscreen) checkWritable(o->output);
     if (animating) {
-      std::error_code error;
-      std::filesystem::create_directories(folder, error);
-      if (error) throw InputError("-o " + o->output + ": cannot create the folder (" + error.message() + ")");
+      createOutputFolder("-o", folder);
       checkWritable(folder / "energy.csv");
     }
+    if (!o->saveCamera.empty()) checkWritable(o->saveCamera);
+    const Scene scene = loadSceneFile(o->scene);
+    const Camera camera = o->camera.resolve(scene);
     requireDisplay();
 
     VtkMessages messages;
-    const Scene scene = loadSceneFile(o->scene);
-    const Bounds bounds = scene.bounds();
-    Camera camera;
-    camera.fovDegrees = o->fov;
-    camera.width = width;
-    camera.height = height;
-    camera.at = o->at ? parseVector("--at", *o->at) : bounds.centre();
-    camera.up = o->up ? parseVector("--up", *o->up) : glm::dvec3(0.0, 1.0, 0.0);
-    // Far enough along -z for the bounding sphere to fit the vertical view.
-    const double fit = bounds.radius() / std::sin(0.5 * std::clamp(o->fov, 1.0, 179.0) * std::numbers::pi / 180.0);
-    camera.eye = o->eye ? parseVector("--eye", *o->eye) : camera.at - glm::dvec3(0.0, 0.0, fit);
-    camera.validate();
 
     const vtkSmartPointer<vtkPolyData> sceneData = polyDataFromScene(scene);
     vtkSmartPointer<vtkLightFieldAlgorithm> source;
@@ -340,6 +318,33 @@ void addViewCommand(CLI::App& app) {
     vtkNew<vtkRenderWindowInteractor> interactor;
     viewer->SetupInteractor(interactor);
     if (placed) objectView->SetupInteractor(interactor);
+    // Key c: the window's camera, in the --camera format.
+    const std::string saveCamera = o->saveCamera;
+    vtkNew<vtkCallbackCommand> onCameraKey;
+    onCameraKey->SetCallback([](vtkObject* caller, unsigned long, void* clientData, void*) {
+      auto* keys = static_cast<vtkRenderWindowInteractor*>(caller);
+      if (keys->GetKeyCode() != 'c' && keys->GetKeyCode() != 'C') return;
+      vtkCamera* current = keys->GetRenderWindow()->GetRenderers()->GetFirstRenderer()->GetActiveCamera();
+      Camera camera;
+      current->GetPosition(glm::value_ptr(camera.eye));
+      current->GetFocalPoint(glm::value_ptr(camera.at));
+      current->GetViewUp(glm::value_ptr(camera.up));
+      camera.fovDegrees = current->GetViewAngle();
+      const std::string text = cameraJson(camera).dump(2) + "\n";
+      const std::string& path = *static_cast<const std::string*>(clientData);
+      if (path.empty()) {
+        std::cout << text << std::flush;
+        return;
+      }
+      try { // not through VTK's event loop
+        writeTextFile(path, text);
+        std::cout << "wrote " << path << "\n" << std::flush;
+      } catch (const std::exception& e) {
+        std::cerr << "vlf: error: " << e.what() << "\n";
+      }
+    });
+    onCameraKey->SetClientData(const_cast<std::string*>(&saveCamera));
+    interactor->AddObserver(vtkCommand::CharEvent, onCameraKey);
     viewer->Render();
     messages.check("");
     interactor->Initialize();

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <optional>
@@ -38,18 +39,28 @@ struct FieldOptions {
   BuildOptions buildOptions() const;
 };
 
-// The camera contract of `vlf render` and `vlf reference` (src/camera.h).
+// The camera of `vlf render`, `vlf view` and `vlf reference` (render/camera.h):
+// each of eye, at, up and fov from its option, else from the --camera file,
+// else framed from the scene's bounds (render/framing.h).
 struct CameraOptions {
-  std::string eye, at, up = "0,1,0", size;
-  double fov = 40.0;
-  void add(CLI::App& command);
-  // InputError naming the option for a bad value.
-  Camera resolve() const;
+  std::optional<std::string> eye, at, up;
+  std::optional<double> fov;
+  std::string file, size;
+  void add(CLI::App& command, const std::string& defaultSize);
+  // InputError naming the option or the file for a bad value.
+  Camera resolve(const Scene& scene) const;
 };
+
+// The --camera file: {"eye": [x, y, z], "at": [x, y, z], "up": [x, y, z], "fov": degrees},
+// lengths in scene units.
+nlohmann::json cameraJson(const Camera& camera);
 
 // The --size of every command: "N" (N x N) or "WIDTHxHEIGHT", each side
 // 1..32768 pixels; InputError naming --size otherwise.
 std::pair<int, int> parseSize(const std::string& text);
+
+// [x, y, z] in a JSON file; InputError naming `where` otherwise.
+glm::dvec3 readTriple(const nlohmann::json& value, const std::string& where);
 
 // "x,y,z" given to `option`; InputError naming the option otherwise.
 glm::dvec3 parseVector(const std::string& option, const std::string& text);

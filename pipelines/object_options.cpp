@@ -16,7 +16,7 @@ void ObjectOptions::add(CLI::App& command, bool withModes) {
                   ->capture_default_str());
   needsObject(command.add_option("--object-rotate", rotate,
                                  "Rotation in degrees ax,ay,az: about x, then y, then z, after scaling"));
-  needsObject(command.add_option("--object-translate", translate, "Translation x,y,z, applied last"));
+  needsObject(command.add_option("--object-translate", translate, "Translation x,y,z in scene units, applied last"));
   needsObject(command.add_option("--object-color", colour, "Reflectance r,g,b replacing the object's materials"));
   needsObject(command.add_option("--object-sample-spacing", sampleSpacing,
                                  "Spacing of the object's shading samples, as a fraction of its bounding radius")

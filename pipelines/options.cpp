@@ -1,11 +1,13 @@
 #include "commands.h"
 
+#include "render/framing.h"
 #include "util/error.h"
 
 #include <tbb/global_control.h>
 
 #include <cctype>
 #include <cmath>
+#include <fstream>
 #include <memory>
 
 namespace vlf::cli {
@@ -100,24 +102,104 @@ std::pair<int, int> parseSize(const std::string& text) {
   return {side(text.substr(0, x)), side(text.substr(x + 1))};
 }
 
-void CameraOptions::add(CLI::App& command) {
-  command.add_option("--eye", eye, "Camera position x,y,z")->required();
-  command.add_option("--at", at, "Point looked at x,y,z")->required();
-  command.add_option("--up", up, "Up direction x,y,z")->capture_default_str();
-  command.add_option("--fov", fov, "Vertical field of view, degrees")->capture_default_str();
-  command.add_option("--size", size, "Image size WIDTHxHEIGHT in pixels")->required();
+glm::dvec3 readTriple(const nlohmann::json& value, const std::string& where) {
+  if (!value.is_array() || value.size() != 3) throw InputError(where + ": expected an array of three numbers");
+  glm::dvec3 v;
+  for (int i = 0; i < 3; ++i) {
+    if (!value[i].is_number()) throw InputError(where + ": expected an array of three numbers");
+    v[i] = value[i].get<double>();
+    if (!std::isfinite(v[i])) throw InputError(where + ": not a finite number");
+  }
+  return v;
 }
 
-Camera CameraOptions::resolve() const {
+nlohmann::json cameraJson(const Camera& camera) {
+  const auto triple = [](const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+  return {{"eye", triple(camera.eye)}, {"at", triple(camera.at)}, {"up", triple(camera.up)}, {"fov", camera.fovDegrees}};
+}
+
+namespace {
+
+// What a --camera file sets; InputError naming the file and the problem.
+struct CameraFile {
+  std::optional<glm::dvec3> eye, at, up;
+  std::optional<double> fov;
+};
+
+CameraFile readCameraFile(const std::string& path) {
+  const std::string where = "--camera " + path;
+  std::ifstream in(path);
+  if (!in) throw InputError(where + ": cannot be read");
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(where + ": not JSON (" + e.what() + ")");
+  }
+  if (!document.is_object()) throw InputError(where + ": expected an object {\"eye\": [x, y, z], \"at\": ...}");
+  CameraFile camera;
+  for (const auto& [key, value] : document.items()) {
+    if (key == "eye") camera.eye = readTriple(value, where + " eye");
+    else if (key == "at") camera.at = readTriple(value, where + " at");
+    else if (key == "up") camera.up = readTriple(value, where + " up");
+    else if (key == "fov") {
+      if (!value.is_number()) throw InputError(where + " fov: expected a number of degrees");
+      camera.fov = value.get<double>();
+    } else
+      throw InputError(where + ": unknown key \"" + key + "\" (eye, at, up, fov)");
+  }
+  return camera;
+}
+
+} // namespace
+
+void CameraOptions::add(CLI::App& command, const std::string& defaultSize) {
+  size = defaultSize;
+  command.add_option("--eye", eye, "Camera position x,y,z, in scene units (the Cornell box's are millimetres); "
+                                   "default: framed from the scene's bounds (below)");
+  command.add_option("--at", at, "Point looked at, x,y,z, in scene units; default: the centre of the scene's bounds");
+  command.add_option("--up", up, "Up direction x,y,z; default: 0,1,0");
+  command.add_option("--fov", fov, "Vertical field of view in degrees; default: 40, or wider from inside a room (below)");
+  command.add_option("--camera", file,
+                     "Camera file {\"eye\":[x,y,z],\"at\":[x,y,z],\"up\":[x,y,z],\"fov\":degrees} (all "
+                     "optional; `vlf view --save-camera` writes one): what the options above leave out");
+  command.add_option("--size", size, "Image size in pixels: N (square) or WIDTHxHEIGHT")->capture_default_str();
+  command.footer(
+      "Default camera, without --eye: y is up; the camera looks along the longer of the scene's x and z sides "
+      "(towards +x or +z) at the centre of its bounds. It stands in front of the bounds, far enough for their near "
+      "face to fill the view; if a surface hides the centre from there (a closed room's wall), it stands just "
+      "inside that surface instead, and the view widens until the room's cross-section fills it (at most 120 "
+      "degrees).\nUnits: lengths in scene units; radiance in the units of the scene's emitters (Ke, read as "
+      "W sr^-1 m^-2).");
+}
+
+Camera CameraOptions::resolve(const Scene& scene) const {
   const auto [width, height] = parseSize(size);
+  const CameraFile fromFile = file.empty() ? CameraFile{} : readCameraFile(file);
+  const auto pick = [](const std::optional<std::string>& option, const char* name, const std::optional<glm::dvec3>& fallback) {
+    return option ? std::optional<glm::dvec3>(parseVector(name, *option)) : fallback;
+  };
+  const std::optional<glm::dvec3> givenEye = pick(eye, "--eye", fromFile.eye), givenUp = pick(up, "--up", fromFile.up);
+  const glm::dvec3 target = pick(at, "--at", fromFile.at).value_or(scene.bounds().centre());
+  const std::optional<double> givenFov = fov ? fov : fromFile.fov;
+  if (givenFov) checkFieldOfView(*givenFov); // before the framing uses it
   Camera camera;
-  camera.eye = parseVector("--eye", eye);
-  camera.at = parseVector("--at", at);
-  camera.up = parseVector("--up", up);
-  camera.fovDegrees = fov;
-  camera.width = width;
-  camera.height = height;
-  camera.validate();
+  if (givenEye) {
+    camera.eye = *givenEye;
+    camera.at = target;
+    camera.fovDegrees = givenFov.value_or(defaultFovDegrees);
+    camera.width = width;
+    camera.height = height;
+  } else {
+    camera = frameScene(scene, target, givenFov, width, height);
+  }
+  if (givenUp) camera.up = *givenUp;
+  try {
+    camera.validate();
+  } catch (const InputError& e) {
+    if (file.empty()) throw;
+    throw InputError("--camera " + file + ": " + e.what());
+  }
   return camera;
 }
 

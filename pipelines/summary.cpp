@@ -32,9 +32,17 @@ void printFieldSummary(const LightField& field, std::ostream& out) {
     const LedgerEntry& e = field.solution.ledger.back();
     const glm::dvec3 emitted = e.emitted;
     auto share = [&](const glm::dvec3& v) { return 100.0 * (v.x + v.y + v.z) / (emitted.x + emitted.y + emitted.z); };
-    out << format("  energy: emitted %.4g, absorbed %.2f%%, escaped %.2f%%, unshot %.2g%%, imbalance %.1e\n",
+    out << format("  energy (Ke x scene unit^2 x sr): emitted %.4g, absorbed %.2f%%, escaped %.2f%%, unshot %.2g%%, imbalance %.1e\n",
                   emitted.x + emitted.y + emitted.z, share(e.absorbed), share(e.escaped), share(e.unshot), e.imbalance());
   }
+}
+
+nlohmann::json unitsJson() {
+  return {{"length", "scene units (the Cornell box: millimetres)"},
+          {"radiance", "the emitters' Ke: W sr^-1 m^-2"},
+          {"power", "radiance x sr x scene unit^2 (emitted: pi x area x Ke): 1e-6 W for a scene in millimetres, W in metres"},
+          {"time", "s"},
+          {"memory", "bytes"}};
 }
 
 } // namespace vlf::cli

@@ -51,8 +51,7 @@ void Camera::validate() const {
   // Relative, so that the test does not depend on the scene's scale.
   if (!(glm::length(glm::cross(view, up)) > 1e-9 * viewLength * upLength))
     throw InputError("--up " + text(up) + ": the up vector must not be zero or parallel to the view direction");
-  if (!(fovDegrees > 0.0 && fovDegrees < 180.0))
-    throw InputError("--fov " + text(fovDegrees) + ": the field of view must be in (0, 180) degrees");
+  checkFieldOfView(fovDegrees);
   const auto checkSide = [](int side, const char* option, const char* name) {
     if (side <= 0 || side > maxImageSide)
       throw InputError(std::string(option) + " " + std::to_string(side) + ": the image " + name + " must be in 1.." +
@@ -78,6 +77,11 @@ std::optional<glm::dvec2> Camera::project(const glm::dvec3& point) const {
   const double up = glm::dot(offset, basis.up) / depth;
   return glm::dvec2((right / (basis.tanHalfFov * basis.aspect) + 1.0) * width / 2.0,
                     (1.0 - up / basis.tanHalfFov) * height / 2.0);
+}
+
+void checkFieldOfView(double degrees) {
+  if (!(degrees > 0.0 && degrees < 180.0))
+    throw InputError("--fov " + text(degrees) + ": the field of view must be in (0, 180) degrees");
 }
 
 Camera cornellBoxCamera(int width, int height) {

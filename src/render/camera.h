@@ -23,6 +23,9 @@ struct Camera {
   std::optional<glm::dvec2> project(const glm::dvec3& point) const;
 };
 
+// InputError naming --fov unless `degrees` is in (0, 180).
+void checkFieldOfView(double degrees);
+
 // The camera of the original Cornell box data (data/scenes/cornell-box.obj's
 // header): the canonical view of the default scene.
 Camera cornellBoxCamera(int width, int height);

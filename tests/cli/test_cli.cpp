@@ -493,15 +493,9 @@ TEST_F(Cli, ViewOutputUnderARegularFile) {
                 {output.string(), "not a folder"}, /*outputCanExist=*/false);
 }
 
-// The camera is checked once the scene is loaded, which `vlf view` does only
-// with an X display: these need one (./vlf test runs the suite under Xvfb).
+// The camera is checked once the scene is loaded, before anything needs a display.
 class CliView : public Cli {
 protected:
-  void SetUp() override {
-    Cli::SetUp();
-    const char* display = std::getenv("DISPLAY");
-    if (!display || !*display) GTEST_SKIP() << "vlf view checks the camera only with an X display: run under xvfb-run";
-  }
   void expectViewRefused(std::vector<std::string> camera, const std::vector<std::string>& expected) const {
     const fs::path output = file("view.png");
     std::vector<std::string> args{"view", kCornellBox.string(), "--offscreen", "-o", output.string()};
