@@ -3,7 +3,8 @@
 // convergence curve; and a sweep of field qualities, each with its build,
 // render, further-view and move times, memory, file size and error. Writes
 // bench.json, bench.csv, a log-log plot per configuration and a Markdown
-// summary, which also replaces its section of docs/BENCHMARKS.md.
+// summary to the folder -o, and, only when --markdown names a file (such as
+// docs/BENCHMARKS.md), replaces its section there.
 #include "io/atomic_file.h"
 #include "bench_object.h"
 #include "bench_plot.h"
@@ -239,21 +240,23 @@ void replaceSection(const fs::path& file, const std::string& name, const std::st
 
 void addBenchCommand(CLI::App& app) {
   struct Options {
-    std::string scene = VLF_DEFAULT_SCENE, output = "out/bench", markdown = "docs/BENCHMARKS.md";
-    bool quick = false, noMarkdown = false;
-    int size = 256, referenceSpp = 0, spp = 4, edgeSpp = RenderOptions().edgeSamplesPerPixel, lightSamples = 16,
+    std::string scene = VLF_DEFAULT_SCENE, output, markdown, size = "256";
+    bool quick = false;
+    int referenceSpp = 0, spp = 4, edgeSpp = RenderOptions().edgeSamplesPerPixel, lightSamples = 16,
         threads = 0;
   };
   auto o = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
       "bench", "Run time against error: the field at several qualities against a path-traced ground truth");
   command->add_flag("--quick", o->quick, "The presets only, and a shorter ground truth: a few minutes");
-  command->add_option("--output-dir", o->output, "Folder for bench.json, bench.csv, the plots and the summary")
+  command->add_option("-o,--output-dir", o->output,
+                      "Folder for bench.json, bench.csv, the plots and summary.md, made if missing")
+      ->required();
+  command->add_option("--markdown", o->markdown,
+                      "Also replace the bench section of this Markdown file with the summary, its plots in bench/ "
+                      "beside it (docs/BENCHMARKS.md to update the repository's)");
+  command->add_option("--size", o->size, "Image size in pixels: N (square) or WIDTHxHEIGHT, each side 16..4096")
       ->capture_default_str();
-  command->add_option("--markdown", o->markdown, "Markdown file whose bench section the summary replaces")
-      ->capture_default_str();
-  command->add_flag("--no-markdown", o->noMarkdown, "Leave the Markdown file alone");
-  command->add_option("--size", o->size, "Image width and height in pixels")->capture_default_str();
   command->add_option("--reference-spp", o->referenceSpp,
                       "Paths per pixel of the ground truth (default 4096, 1024 with --quick)");
   command->add_option("--spp", o->spp, "Primary samples per pixel of the field's renders")->capture_default_str();
@@ -264,7 +267,10 @@ void addBenchCommand(CLI::App& app) {
   command->add_option("--threads", o->threads, "Worker threads (0: all cores)");
   command->callback([o] {
     limitThreads(o->threads);
-    if (o->size < 16 || o->size > 4096) throw InputError("--size " + std::to_string(o->size) + ": must be 16..4096");
+    const auto [width, height] = parseSize(o->size);
+    if (std::min(width, height) < 16 || std::max(width, height) > 4096)
+      throw InputError("--size " + o->size + ": each side must be 16..4096 pixels");
+    const std::string sizeText = std::to_string(width) + "x" + std::to_string(height);
     const int referenceSpp = o->referenceSpp > 0 ? o->referenceSpp : (o->quick ? 1024 : 4096);
     if (referenceSpp < 16) throw InputError("--reference-spp " + std::to_string(referenceSpp) + ": must be at least 16");
     RenderOptions renderOptions;
@@ -273,15 +279,14 @@ void addBenchCommand(CLI::App& app) {
     renderOptions.lightSamples = o->lightSamples;
     renderOptions.quiet = true;
     renderOptions.validate();
-    if (fs::exists(o->output) && !fs::is_directory(o->output))
-      throw InputError("--output-dir " + o->output + ": is a file, not a folder");
-    fs::create_directories(o->output);
+    const bool markdown = !o->markdown.empty();
+    if (markdown) checkWritable(o->markdown);
+    createOutputFolder("--output-dir", o->output);
     const fs::path folder = o->output;
     for (const char* name : {"bench.json", "bench.csv", "summary.md"}) checkWritable(folder / name);
-    if (!o->noMarkdown) checkWritable(o->markdown);
 
     const Scene scene = loadSceneFile(o->scene);
-    const Camera camera = cornellBoxCamera(o->size, o->size);
+    const Camera camera = cornellBoxCamera(width, height);
     // A further view: the field is view-independent, so a second view costs a render alone.
     Camera further = camera;
     further.eye = {120.0, 420.0, -350.0};
@@ -299,12 +304,12 @@ void addBenchCommand(CLI::App& app) {
     const std::vector<SweepPoint> points = sweepPoints(scene, o->quick);
     // The summary's pictures: beside the Markdown file (in bench/) when it
     // is updated, so that they are committed with it; else beside the summary.
-    const fs::path pictures = o->noMarkdown ? folder : fs::path(o->markdown).parent_path() / "bench";
-    if (!o->noMarkdown) fs::create_directories(pictures);
+    const fs::path pictures = markdown ? fs::path(o->markdown).parent_path() / "bench" : folder;
+    if (markdown) createOutputFolder("--markdown", pictures);
     const auto plotLink = [&](const std::string& name) {
-      return o->noMarkdown ? name : (fs::path("bench") / name).string();
+      return markdown ? (fs::path("bench") / name).string() : name;
     };
-    json report = {{"machine", machine()},   {"scene", o->scene},         {"size", o->size},
+    json report = {{"machine", machine()},   {"scene", o->scene},  {"width", width}, {"height", height},
                    {"quick", o->quick},      {"reference_spp", referenceSpp}, {"render_spp", o->spp},
                    {"light_samples", o->lightSamples}, {"configurations", json::array()}};
     std::ostringstream csv;
@@ -313,7 +318,8 @@ void addBenchCommand(CLI::App& app) {
     std::ostringstream md;
     const json m = report["machine"];
     md << "## `vlf bench" << (o->quick ? " --quick" : "") << "`: run time against error\n\n"
-       << "Written by `./vlf bench" << (o->quick ? " --quick" : "") << "` (" << o->size << "x" << o->size
+       << "Written by `./vlf bench" << (o->quick ? " --quick" : "") << " -o " << o->output
+       << (markdown ? " --markdown " + o->markdown : "") << "` (" << sizeText
        << ", ground truth " << referenceSpp << " paths per pixel, field renders " << o->spp << " spp ("
        << renderOptions.edgeSamplesPerPixel << " on edges) x " << o->lightSamples << " light samples, hybrid shading) on " << m["cpu"].get<std::string>() << ", "
        << m["cores"].get<unsigned>() << " cores, " << m["memory"].get<std::string>() << ", "
@@ -429,8 +435,7 @@ void addBenchCommand(CLI::App& app) {
       const std::string plotName = std::string(o->quick ? "quick-" : "full-") + configuration.name + ".png";
       const fs::path plot = folder / plotName;
       writeLogLogPlot({pathTracer, extrapolated, firstView, furtherView},
-                      configuration.name + ": per-pixel relative RMSE against time, " + std::to_string(o->size) +
-                          "x" + std::to_string(o->size),
+                      configuration.name + ": per-pixel relative RMSE against time, " + sizeText,
                       "seconds", "relative RMSE", plot);
       md << "\n![" << configuration.name << "](" << plotLink(plotName) << ")\n\nPath tracer: ";
       for (const CurvePoint& p : curve) md << p.spp << " spp " << seconds(p.seconds) << " " << percent(p.rmse) << "; ";
@@ -493,7 +498,7 @@ void addBenchCommand(CLI::App& app) {
     writeTextFile(folder / "bench.json", report.dump(2) + "\n");
     writeTextFile(folder / "bench.csv", csv.str());
     writeTextFile(folder / "summary.md", md.str());
-    if (!o->noMarkdown) {
+    if (markdown) {
       for (const Configuration& c : configurations) {
         const std::string name = std::string(o->quick ? "quick-" : "full-") + c.name + ".png";
         fs::copy_file(folder / name, pictures / name, fs::copy_options::overwrite_existing);
@@ -501,7 +506,7 @@ void addBenchCommand(CLI::App& app) {
       replaceSection(o->markdown, o->quick ? "quick" : "full", md.str());
     }
     std::cout << "wrote " << (folder / "bench.json").string() << ", bench.csv, summary.md and the plots"
-              << (o->noMarkdown ? "" : "; updated " + o->markdown) << "\n";
+              << (markdown ? "; updated " + o->markdown : "") << "\n";
   });
 }
 

@@ -17,14 +17,15 @@ target_link_libraries(test_vlf_script PRIVATE GTest::gtest_main)
 target_compile_definitions(test_vlf_script PRIVATE VLF_SCRIPT="${PROJECT_SOURCE_DIR}/vlf")
 gtest_discover_tests(test_vlf_script PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 
-# `vlf bench --quick` end to end (label bench): the table, the plots and the
-# summary are written and hold together. Minutes of work; draws with VTK, so
-# it needs the X server that ./vlf test provides.
+# `vlf bench --quick` end to end (label bench), from a temporary folder with
+# relative paths: the table, the plots and the summary are written there and
+# hold together, the source tree is unchanged. Minutes of work; draws with
+# VTK, so it needs the X server that ./vlf test provides.
 if(TARGET vlf)
   add_executable(test_bench_quick test_bench_quick.cpp)
   target_link_libraries(test_bench_quick PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(test_bench_quick PRIVATE VLF_EXECUTABLE="$<TARGET_FILE:vlf>"
-    VLF_BENCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench-quick")
+    VLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VLF_BUILD_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(test_bench_quick vlf)
   add_test(NAME bench_quick COMMAND test_bench_quick)
   set_tests_properties(bench_quick PROPERTIES LABELS bench TIMEOUT 1200)

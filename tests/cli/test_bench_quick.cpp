@@ -1,6 +1,10 @@
-// `vlf bench --quick`, end to end: it runs, writes bench.json, bench.csv, a
-// plot per configuration and the summary, and replaces its own section of
-// the Markdown file, leaving the rest of it alone.
+// `vlf bench --quick`, end to end, from a temporary folder with relative
+// paths: it runs, writes bench.json, bench.csv, a plot per configuration and
+// the summary to -o, and replaces its own section of the --markdown file,
+// leaving the rest of it alone; nothing else is written there, and nothing in
+// the source tree.
+#include "source_listing.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -9,7 +13,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <string>
+
+#include <unistd.h>
 
 namespace {
 
@@ -27,17 +34,19 @@ bool isFraction(const nlohmann::json& v) {
 } // namespace
 
 TEST(BenchQuick, WritesTheTablePlotsAndSummary) {
-  const fs::path folder = VLF_BENCH_DIR, docs = folder / "docs", markdown = docs / "BENCHMARKS.md";
-  fs::remove_all(folder);
+  const fs::path work = fs::temp_directory_path() / ("vlf-bench-quick-" + std::to_string(getpid()));
+  const fs::path folder = work / "bench", docs = work / "docs", markdown = docs / "BENCHMARKS.md";
+  fs::remove_all(work);
   fs::create_directories(docs);
+  const auto source = vlf::test::sourceListing();
   const std::string head = "# Benchmarks\n\nText before.\n\n", tail = "\nText after.\n";
   const std::string stale = "<!-- vlf bench quick: begin (written by vlf bench, do not edit) -->\nstale figures\n"
                             "<!-- vlf bench quick: end -->\n";
   std::ofstream(markdown) << head << stale << tail;
 
-  const std::string command = std::string(VLF_EXECUTABLE) + " bench --quick --output-dir " + folder.string() +
-                              " --markdown " + markdown.string() + " > " + (folder / "log.txt").string() + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << readText(folder / "log.txt");
+  const std::string command = "cd " + work.string() + " && " + VLF_EXECUTABLE +
+                              " bench --quick -o bench --markdown docs/BENCHMARKS.md > log.txt 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << readText(work / "log.txt");
 
   const nlohmann::json report = nlohmann::json::parse(readText(folder / "bench.json"));
   EXPECT_FALSE(report["machine"]["cpu"].get<std::string>().empty());
@@ -94,4 +103,15 @@ TEST(BenchQuick, WritesTheTablePlotsAndSummary) {
   EXPECT_EQ(updated.rfind(head, 0), 0u) << "the text before the section is kept";
   EXPECT_NE(updated.find(summary), std::string::npos);
   EXPECT_EQ(updated.substr(updated.size() - tail.size()), tail) << "the text after the section is kept";
+
+  // Nothing but the outputs asked for, and the source tree as it was.
+  std::set<std::string> written;
+  for (const fs::directory_entry& entry : fs::recursive_directory_iterator(work))
+    if (entry.is_regular_file()) written.insert(fs::relative(entry.path(), work).string());
+  for (const std::string& file : written)
+    EXPECT_TRUE(file == "log.txt" || file.starts_with("bench/") || file == "docs/BENCHMARKS.md" ||
+                file.starts_with("docs/bench/"))
+        << "written outside the folders asked for: " << file;
+  vlf::test::expectSourceUnchanged(source);
+  if (!HasFailure()) fs::remove_all(work);
 }

@@ -696,7 +696,7 @@ TEST_F(CliReference, BadCamera) {
 
 TEST_F(Cli, BenchSizeTooSmall) {
   const fs::path folder = file("bench");
-  const Outcome outcome = run({"bench", "--quick", "--size", "4", "--output-dir", folder.string(), "--no-markdown"});
+  const Outcome outcome = run({"bench", "--quick", "--size", "4", "--output-dir", folder.string()});
   EXPECT_TRUE(outcome.exited && outcome.status == 2) << outcome;
   EXPECT_NE(outcome.err.find("--size 4"), std::string::npos) << outcome;
   EXPECT_FALSE(fs::exists(folder / "bench.json"));
@@ -705,7 +705,7 @@ TEST_F(Cli, BenchSizeTooSmall) {
 TEST_F(Cli, BenchReferenceTooShort) {
   const fs::path folder = file("bench");
   const Outcome outcome =
-      run({"bench", "--quick", "--reference-spp", "8", "--output-dir", folder.string(), "--no-markdown"});
+      run({"bench", "--quick", "--reference-spp", "8", "--output-dir", folder.string()});
   EXPECT_TRUE(outcome.exited && outcome.status == 2) << outcome;
   EXPECT_NE(outcome.err.find("--reference-spp 8"), std::string::npos) << outcome;
   EXPECT_FALSE(fs::exists(folder / "bench.json"));
