@@ -10,6 +10,17 @@ if(TARGET vlf)
   gtest_discover_tests(test_cli PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 endif()
 
+# The commands through the ./vlf script, from a temporary folder with relative
+# paths: outputs there only, the source tree unchanged. Label cli.
+if(TARGET vlf)
+  add_executable(test_working_folder test_working_folder.cpp)
+  target_link_libraries(test_working_folder PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_working_folder PRIVATE VLF_SCRIPT="${PROJECT_SOURCE_DIR}/vlf"
+    VLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VLF_BUILD_DIR="${CMAKE_BINARY_DIR}")
+  add_dependencies(test_working_folder vlf)
+  gtest_discover_tests(test_working_folder PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+endif()
+
 # The ./vlf script's package and build stamps, on a copy of it in a small
 # CMake project of its own. Label cli.
 add_executable(test_vlf_script test_vlf_script.cpp)
