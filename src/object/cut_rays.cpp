@@ -2,6 +2,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -31,9 +32,21 @@ struct Projected {
   double depth;
 };
 
-Projected project(const SubfieldGrid& grid, const glm::dvec3& p) {
-  return {grid.cellPosition(p) - 0.5, glm::dot(p - grid.centre, grid.w) + grid.radius};
-}
+// A grid's projection as one affine map, three dot products per point.
+class GridProjection {
+public:
+  explicit GridProjection(const SubfieldGrid& grid)
+      : u_(grid.u / grid.spacing()), v_(grid.v / grid.spacing()), w_(grid.w),
+        offset_((grid.radius - glm::dot(grid.centre, grid.u)) / grid.spacing() - 0.5,
+                (grid.radius - glm::dot(grid.centre, grid.v)) / grid.spacing() - 0.5,
+                grid.radius - glm::dot(grid.centre, grid.w)) {}
+  Projected operator()(const glm::dvec3& p) const {
+    return {{glm::dot(p, u_) + offset_.x, glm::dot(p, v_) + offset_.y}, glm::dot(p, w_) + offset_.z};
+  }
+
+private:
+  glm::dvec3 u_, v_, w_, offset_;
+};
 
 // Per pair, the changes it makes: couplings, escapes, object crossings.
 struct Tally {
@@ -65,12 +78,29 @@ double edgeFunction(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& 
   return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
 }
 
-// Appends the crossings of the rays of `grid` with one triangle of the
-// object, each with the lattice cell it falls in (from its barycentric
-// position, as a traced hit would be). The corners are projected already.
-void rasterise(const SubfieldGrid& grid, std::array<Projected, 3> corner, std::uint32_t triangle,
-               const glm::dvec3& normal, const ElementMesh& cells, std::size_t staticSides,
-               std::vector<ObjectHit>& hits) {
+// What rasterising needs of an object triangle, gathered once per placement.
+struct ObjectTriangle {
+  glm::uvec3 corners;
+  glm::dvec3 normal;
+  std::uint32_t firstCell;
+  bool subdivided;
+};
+
+// Appends the crossings of the rays of a grid (resolution n, direction w)
+// with one triangle of the object, each with the lattice cell it falls in
+// (from its barycentric position, as a traced hit would be). `projected` are
+// the object's vertices on the grid.
+void rasterise(int n, const glm::dvec3& w, const Projected* projected, const ObjectTriangle& triangle,
+               std::uint32_t index, const ElementMesh& cells, std::size_t staticSides, std::vector<ObjectHit>& hits) {
+  std::array<Projected, 3> corner{projected[triangle.corners[0]], projected[triangle.corners[1]],
+                                  projected[triangle.corners[2]]};
+  // Most triangles hold one ray centre or none: the bounding box first.
+  const glm::dvec2 lo = glm::min(corner[0].q, glm::min(corner[1].q, corner[2].q));
+  const glm::dvec2 hi = glm::max(corner[0].q, glm::max(corner[1].q, corner[2].q));
+  if (hi.x < 0.0 || hi.y < 0.0 || lo.x > n - 1 || lo.y > n - 1) return;
+  const int i0 = std::max(0, ceilToInt(lo.x)), i1 = std::min(n - 1, floorToInt(hi.x));
+  const int j0 = std::max(0, ceilToInt(lo.y)), j1 = std::min(n - 1, floorToInt(hi.y));
+  if (i0 > i1 || j0 > j1) return; // between the rays
   // Barycentric (u, v) of the mesh's corners 1 and 2: swapping the corners to
   // make the projection counter-clockwise swaps them too.
   bool swapped = false;
@@ -81,20 +111,12 @@ void rasterise(const SubfieldGrid& grid, std::array<Projected, 3> corner, std::u
     area = -area;
     swapped = true;
   }
-  const int n = grid.resolution;
-  const glm::dvec2 lo = glm::min(corner[0].q, glm::min(corner[1].q, corner[2].q));
-  const glm::dvec2 hi = glm::max(corner[0].q, glm::max(corner[1].q, corner[2].q));
-  if (hi.x < 0.0 || hi.y < 0.0 || lo.x > n - 1 || lo.y > n - 1) return;
-  const int i0 = std::max(0, ceilToInt(lo.x)), i1 = std::min(n - 1, floorToInt(hi.x));
-  const int j0 = std::max(0, ceilToInt(lo.y)), j1 = std::min(n - 1, floorToInt(hi.y));
-  if (i0 > i1 || j0 > j1) return; // between the rays
   // The transport's rule: the front faces d when normal . d >= 0.
-  const Side plus = glm::dot(normal, grid.w) >= 0.0 ? Front : Back;
-  const Side minus = glm::dot(normal, -grid.w) >= 0.0 ? Front : Back;
+  const double facing = glm::dot(triangle.normal, w);
+  const Side plus = facing >= 0.0 ? Front : Back;
+  const Side minus = -facing >= 0.0 ? Front : Back;
   const bool owns[3] = {ownsEdge(corner[1].q, corner[2].q), ownsEdge(corner[2].q, corner[0].q),
                         ownsEdge(corner[0].q, corner[1].q)};
-  const bool subdivided = cells.subdivision(triangle) > 1;
-  const std::uint32_t only = cells.firstElement(triangle);
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i) {
       const glm::dvec2 p(i, j);
@@ -105,35 +127,46 @@ void rasterise(const SubfieldGrid& grid, std::array<Projected, 3> corner, std::u
       for (int k = 0; k < 3 && inside; ++k) inside = e[k] > 0.0 || (e[k] == 0.0 && owns[k]);
       if (!inside) continue;
       const double depth = (e[0] * corner[0].depth + e[1] * corner[1].depth + e[2] * corner[2].depth) / area;
-      std::uint32_t cell = only;
-      if (subdivided) {
+      std::uint32_t cell = triangle.firstCell;
+      if (triangle.subdivided) {
         const double u = (swapped ? e[2] : e[1]) / area, v = (swapped ? e[1] : e[2]) / area;
-        cell = cells.elementAt(triangle, u, v);
+        cell = cells.elementAt(index, u, v);
       }
       hits.push_back({std::uint32_t(j * n + i), depth, std::uint32_t(staticSides + sideIndex(cell, minus)),
                       std::uint32_t(staticSides + sideIndex(cell, plus))});
     }
 }
 
+// A thread's working memory, reused from pair to pair.
+struct Scratch {
+  std::vector<Projected> projected; // the object's vertices on the pair's grid
+  std::vector<ObjectHit> hits, sorted;
+  std::vector<std::uint32_t> start;
+};
+
 // Orders hits by ray, each ray's by depth: a counting sort over the rays the
 // object spans (a few rows of the grid), then the one or two hits of a ray
-// by insertion.
-void groupByRay(std::vector<ObjectHit>& hits) {
+// by insertion. The result is left in scratch.hits.
+void groupByRay(Scratch& scratch) {
+  std::vector<ObjectHit>& hits = scratch.hits;
   if (hits.empty()) return;
   std::uint32_t first = hits[0].ray, last = hits[0].ray;
   for (const ObjectHit& h : hits) {
     first = std::min(first, h.ray);
     last = std::max(last, h.ray);
   }
-  std::vector<std::uint32_t> start(last - first + 2, 0);
+  // start[r] counts the hits before ray first + r; placing a hit moves its
+  // ray's start on, so that afterwards start[r] is where ray r + 1 begins.
+  std::vector<std::uint32_t>& start = scratch.start;
+  start.assign(last - first + 2, 0);
   for (const ObjectHit& h : hits) ++start[h.ray - first + 1];
   for (std::size_t r = 1; r < start.size(); ++r) start[r] += start[r - 1];
-  std::vector<ObjectHit> sorted(hits.size());
-  std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
-  for (const ObjectHit& h : hits) sorted[cursor[h.ray - first]++] = h;
+  std::vector<ObjectHit>& sorted = scratch.sorted;
+  sorted.resize(hits.size());
+  for (const ObjectHit& h : hits) sorted[start[h.ray - first]++] = h;
   for (std::size_t r = 0; r + 1 < start.size(); ++r)
-    for (std::uint32_t k = start[r] + 1; k < start[r + 1]; ++k)
-      for (std::uint32_t m = k; m > start[r] && sorted[m].depth < sorted[m - 1].depth; --m)
+    for (std::uint32_t k = (r > 0 ? start[r - 1] : 0) + 1; k < start[r]; ++k)
+      for (std::uint32_t m = k; m > (r > 0 ? start[r - 1] : 0) && sorted[m].depth < sorted[m - 1].depth; --m)
         std::swap(sorted[m], sorted[m - 1]);
   hits.swap(sorted);
 }
@@ -141,12 +174,14 @@ void groupByRay(std::vector<ObjectHit>& hits) {
 class PairCutter {
 public:
   PairCutter(const Scene& scene, const LightField& field, const std::vector<glm::dvec3>& triangleNormals,
-             const std::vector<double>& triangleOffsets)
-      : scene_(scene), field_(field), normals_(triangleNormals), offsets_(triangleOffsets) {}
+             const std::vector<double>& triangleOffsets, bool closedObject)
+      : scene_(scene), field_(field), normals_(triangleNormals), offsets_(triangleOffsets),
+        closedObject_(closedObject) {}
 
   // The changes one subfield's rays make when the object crosses them.
-  void cut(const Subfield& subfield, std::vector<ObjectHit>& hits, Tally& tally, std::vector<Link>& couplings) const {
-    groupByRay(hits);
+  void cut(const Subfield& subfield, Scratch& scratch, Tally& tally, std::vector<Link>& couplings) const {
+    groupByRay(scratch);
+    const std::vector<ObjectHit>& hits = scratch.hits;
     Links links;
     for (std::size_t begin = 0; begin < hits.size();) {
       std::size_t end = begin;
@@ -219,7 +254,8 @@ private:
       link(upstream, downstream, -1, tally, couplings);
       std::uint32_t previous = upstream;
       for (; hit != last && hit->depth < gapEnd; ++hit) {
-        link(previous, hit->towardsMinus, +1, tally, couplings);
+        if (!(closedObject_ && insideObject(previous) && insideObject(hit->towardsMinus)))
+          link(previous, hit->towardsMinus, +1, tally, couplings);
         previous = hit->towardsPlus;
         ++tally.crossings[(hit->towardsPlus - std::uint32_t(field_.transport.sides())) / 2];
         ++tally.hits;
@@ -228,29 +264,39 @@ private:
     }
   }
 
+  // Inside a closed object both ends are back sides, which get no light
+  // (DynamicObject::sides) and emit none: the link would carry zero both
+  // ways, so it is left out of the products.
+  bool insideObject(std::uint32_t side) const {
+    const std::uint32_t staticSides = std::uint32_t(field_.transport.sides());
+    return side != background && side >= staticSides && (side - staticSides) % 2 == Back;
+  }
+
   const Scene& scene_;
   const LightField& field_;
   const std::vector<glm::dvec3>& normals_;
   const std::vector<double>& offsets_;
+  const bool closedObject_;
 };
 
 } // namespace
 
 void CutTransport::addProduct(const std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& y,
-                              ChunkBuffers& buffers) const {
-  const std::size_t pairs = links.size();
+                              ProductBuffers& buffers) const {
+  const std::size_t pairs = links.size(), chunks = ProductBuffers::chunks;
+  buffers.packOperand(x);
+  const std::vector<Packed>& packed = buffers.operand;
   tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-    std::vector<glm::dvec3>& buffer = buffers[c];
-    buffer.assign(sides(), glm::dvec3(0.0));
+    std::vector<Packed>& buffer = buffers.chunk[c];
+    buffer.assign(sides(), Packed{_mm_setzero_ps()});
     for (std::size_t p = c * pairs / chunks; p < (c + 1) * pairs / chunks; ++p)
       for (const Link& link : links[p]) {
-        buffer[link.a] += double(link.count) * x[link.b];
-        if (link.a != link.b) buffer[link.b] += double(link.count) * x[link.a];
+        multiplyAdd(buffer[link.a], float(link.count), packed[link.b]);
+        if (link.a != link.b) multiplyAdd(buffer[link.b], float(link.count), packed[link.a]);
       }
   });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sides(), 1024), [&](const tbb::blocked_range<std::size_t>& rows) {
-    for (std::size_t r = rows.begin(); r != rows.end(); ++r)
-      for (const std::vector<glm::dvec3>& buffer : buffers) y[r] += buffer[r];
+    for (std::size_t r = rows.begin(); r != rows.end(); ++r) y[r] += buffers.chunkSum(r);
   });
 }
 
@@ -267,7 +313,7 @@ CutTransport cutTransport(const Scene& scene, const LightField& field, const Dyn
     normals[t] = scene.normal(t);
     offsets[t] = glm::dot(normals[t], scene.vertex(t, 0));
   }
-  const PairCutter cutter(scene, field, normals, offsets);
+  const PairCutter cutter(scene, field, normals, offsets, object.closed());
 
   // Pairs in parallel; the tallies are integers, so their sums do not depend
   // on the order, and the coupling lists are merged in pair order.
@@ -275,6 +321,10 @@ CutTransport cutTransport(const Scene& scene, const LightField& field, const Dyn
     return Tally{std::vector<std::int32_t>(cut.sides(), 0), std::vector<std::uint32_t>(cells.size(), 0)};
   });
   cut.links.resize(field.subfields.size());
+  std::vector<ObjectTriangle> triangles(mesh.triangleCount());
+  for (std::uint32_t t = 0; t < mesh.triangleCount(); ++t)
+    triangles[t] = {mesh.triangles[t], object.triangleNormal(t), cells.firstElement(t), cells.subdivision(t) > 1};
+  tbb::enumerable_thread_specific<Scratch> scratches;
   const double reach = object.radius();
   tbb::parallel_for(std::size_t(0), field.subfields.size(), [&](std::size_t p) {
     const Subfield& subfield = field.subfields[p];
@@ -285,15 +335,15 @@ CutTransport cutTransport(const Scene& scene, const LightField& field, const Dyn
     if (centre.x + r < 0.0 || centre.y + r < 0.0 || centre.x - r > grid.resolution - 1 ||
         centre.y - r > grid.resolution - 1)
       return;
-    std::vector<Projected> vertices(mesh.positions.size());
-    for (std::size_t v = 0; v < vertices.size(); ++v) vertices[v] = project(grid, mesh.positions[v]);
-    std::vector<ObjectHit> hits;
-    for (std::uint32_t t = 0; t < mesh.triangleCount(); ++t) {
-      const glm::uvec3& corners = mesh.triangles[t];
-      rasterise(grid, {vertices[corners[0]], vertices[corners[1]], vertices[corners[2]]}, t,
-                object.triangleNormal(t), cells, cut.staticSides, hits);
-    }
-    cutter.cut(subfield, hits, tallies.local(), cut.links[p]);
+    Scratch& scratch = scratches.local();
+    const GridProjection project(grid);
+    scratch.projected.resize(mesh.positions.size());
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) scratch.projected[v] = project(mesh.positions[v]);
+    scratch.hits.clear();
+    for (std::uint32_t t = 0; t < triangles.size(); ++t)
+      rasterise(grid.resolution, grid.w, scratch.projected.data(), triangles[t], t, cells, cut.staticSides,
+                scratch.hits);
+    cutter.cut(subfield, scratch, tallies.local(), cut.links[p]);
   });
 
   cut.escapeChange.assign(cut.sides(), 0);

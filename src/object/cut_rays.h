@@ -19,6 +19,7 @@
 // the same way for both of its directions by construction.
 #include "object/dynamic_object.h"
 #include "field/light_field.h"
+#include "object/packed_product.h"
 
 #include <glm/glm.hpp>
 
@@ -50,13 +51,11 @@ struct CutTransport {
   std::uint64_t cutRays = 0;                    // rays the object crosses
   std::uint64_t objectHits = 0;                 // their crossings with it
 
-  // y += (Delta G) x over all sides. The pairs are taken in `chunks` fixed
-  // runs, each scattered into a buffer of its own and the buffers added in
-  // order, so the sums are the same for any thread count; `buffers` are
-  // reused from call to call.
-  static constexpr std::size_t chunks = 4;
-  using ChunkBuffers = std::array<std::vector<glm::dvec3>, chunks>;
-  void addProduct(const std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& y, ChunkBuffers& buffers) const;
+  // y += (Delta G) x over all sides, in single precision
+  // (object/packed_product.h). The pairs are taken in fixed chunks, each
+  // scattered into a buffer of its own, so the sums are the same for any
+  // thread count.
+  void addProduct(const std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& y, ProductBuffers& buffers) const;
 };
 
 // Deterministic for any thread count. `scene` is the field's static scene.

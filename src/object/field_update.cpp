@@ -24,11 +24,14 @@ using Field3 = std::vector<glm::dvec3>;
 
 FieldCoupling::HalfTransport::HalfTransport(const TransportMatrix& G) {
   rowStart.assign(G.sides() + 1, 0);
+  diagonal.assign(G.sides(), 0.0f);
   for (std::size_t r = 0; r < G.sides(); ++r) {
     for (std::uint64_t k = G.rowStart[r]; k < G.rowStart[r + 1]; ++k)
-      if (G.column[k] >= r) {
+      if (G.column[k] == r) {
+        diagonal[r] = float(G.count[k]);
+      } else if (G.column[k] > r) {
         column.push_back(G.column[k]);
-        count.push_back(G.count[k]);
+        count.push_back(float(G.count[k]));
       }
     rowStart[r + 1] = column.size();
   }
@@ -40,32 +43,29 @@ FieldCoupling::HalfTransport::HalfTransport(const TransportMatrix& G) {
   while (chunkStart.size() <= chunks) chunkStart.push_back(G.sides());
 }
 
-void FieldCoupling::HalfTransport::multiply(const Field3& x, Field3& y, CutTransport::ChunkBuffers& buffers) const {
+void FieldCoupling::HalfTransport::multiply(const Field3& x, Field3& y, ProductBuffers& buffers) const {
   // Each chunk gathers its rows' upper half and scatters the lower half into
   // a buffer of its own; the buffers are added in chunk order, so the sums do
   // not depend on the threads.
   const std::size_t n = rowStart.size() - 1;
+  buffers.packOperand(x);
+  const std::vector<Packed>& packed = buffers.operand;
   tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-    Field3& lower = buffers[c];
-    lower.assign(n, glm::dvec3(0.0));
+    std::vector<Packed>& lower = buffers.chunk[c];
+    lower.assign(n, Packed{_mm_setzero_ps()});
     for (std::size_t r = chunkStart[c]; r < chunkStart[c + 1]; ++r) {
-      glm::dvec3 sum(0.0);
-      const glm::dvec3 xr = x[r];
+      const Packed xr = packed[r];
+      Packed sum{_mm_setzero_ps()};
+      multiplyAdd(sum, diagonal[r], xr);
       for (std::uint64_t k = rowStart[r]; k < rowStart[r + 1]; ++k) {
-        const std::uint32_t col = column[k];
-        const double g = double(count[k]);
-        sum += g * x[col];
-        if (col != r) lower[col] += g * xr;
+        multiplyAdd(sum, count[k], packed[column[k]]);
+        multiplyAdd(lower[column[k]], count[k], xr);
       }
-      lower[r] += sum;
+      lower[r].v = _mm_add_ps(lower[r].v, sum.v);
     }
   });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const tbb::blocked_range<std::size_t>& rows) {
-    for (std::size_t r = rows.begin(); r != rows.end(); ++r) {
-      glm::dvec3 sum(0.0);
-      for (std::size_t c = 0; c < chunks; ++c) sum += buffers[c][r];
-      y[r] = sum;
-    }
+    for (std::size_t r = rows.begin(); r != rows.end(); ++r) y[r] = buffers.chunkSum(r);
   });
 }
 
@@ -166,7 +166,7 @@ FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateS
   result.secondsDirect = since(start);
 
   start = Clock::now();
-  CutTransport::ChunkBuffers buffers;
+  ProductBuffers buffers;
   assemble(object, cut, result.lighting, system, buffers);
   solve(system, cut, settings, result, buffers);
   result.ledger = ledger(system);
@@ -205,7 +205,7 @@ void FieldCoupling::directLight(const DynamicObject& object, const FieldUpdateSe
 // Per side: C, rho, q (with the new direct light), the static U and, on the
 // object, U = q; and the residual's first part, Delta G U.
 void FieldCoupling::assemble(const DynamicObject& object, const CutTransport& cut, const ObjectLighting& lighting,
-                             System& s, CutTransport::ChunkBuffers& buffers) const {
+                             System& s, ProductBuffers& buffers) const {
   const LightField& field = statics_.field();
   const ElementMesh& cells = object.cells();
   s.S = field.transport.sides();
@@ -230,7 +230,10 @@ void FieldCoupling::assemble(const DynamicObject& object, const CutTransport& cu
       glm::dvec3 direct(0.0);
       for (std::uint32_t sample : corners) direct += lighting.directIrradiance[2 * sample + side] / 3.0;
       s.C[x] = glm::dvec3(cut.objectCrossings[c]);
-      s.rho[x] = material.reflectance;
+      // A closed object's inner sides see only each other and whatever
+      // static surface pokes inside: dark absorbers, so that the links
+      // between them can be left out (cut_rays.cpp).
+      s.rho[x] = object.closed() && side == Back ? glm::dvec3(0.0) : material.reflectance;
       s.emission[x] = side == Front ? material.emission : glm::dvec3(0.0);
       s.q[x] = s.emission[x] + s.rho[x] * direct / std::numbers::pi;
       s.U[x] = s.q[x];
@@ -254,7 +257,7 @@ void FieldCoupling::assemble(const DynamicObject& object, const CutTransport& cu
 // kept as the solve goes (each step adds alpha G' p), so that the new G' U
 // needs no product of its own.
 void FieldCoupling::solve(System& s, const CutTransport& cut, const FieldUpdateSettings& settings, FieldUpdate& result,
-                          CutTransport::ChunkBuffers& buffers) const {
+                          ProductBuffers& buffers) const {
   const std::size_t S = s.S, n = s.n;
   Field3 r(n, glm::dvec3(0.0)), z(n), p(n, glm::dvec3(0.0)), Gp(n), Mp(n);
   for (std::size_t x = 0; x < n; ++x) {
@@ -339,7 +342,7 @@ CoupledLedger FieldCoupling::ledger(const System& s) const {
 
 // The static sides' changes, as the renderer reads them.
 ElementChanges FieldCoupling::staticChanges(const System& s, const CutTransport& cut,
-                                            CutTransport::ChunkBuffers& buffers) const {
+                                            ProductBuffers& buffers) const {
   const std::size_t S = s.S;
   ElementChanges changes;
   changes.directIrradiance = s.directChange;

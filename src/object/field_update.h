@@ -80,15 +80,18 @@ public:
 private:
   // The static transport's upper half (it is symmetric): half the memory to
   // stream per product, the solve's main cost.
+  // Strictly above the diagonal, with the diagonal (a side's links to
+  // itself) apart, so that the inner loop has no test.
   struct HalfTransport {
-    static constexpr std::size_t chunks = CutTransport::chunks;
+    static constexpr std::size_t chunks = ProductBuffers::chunks;
     std::vector<std::uint64_t> rowStart;
-    std::vector<std::uint32_t> column, count;
+    std::vector<std::uint32_t> column;
+    std::vector<float> count, diagonal;  // segment counts, exact in a float
     std::vector<std::size_t> chunkStart; // chunks + 1 row bounds
     HalfTransport() = default;
     explicit HalfTransport(const TransportMatrix& G);
-    // y[0, n) = G x; `buffers` reused from call to call.
-    void multiply(const std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& y, CutTransport::ChunkBuffers& buffers) const;
+    // y[0, n) = G x, in single precision (object/packed_product.h).
+    void multiply(const std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& y, ProductBuffers& buffers) const;
   };
 
   // One placement's steps (field_update.cpp), over its system of sides.
@@ -96,11 +99,11 @@ private:
   void directLight(const DynamicObject& object, const FieldUpdateSettings& settings, ObjectLighting& lighting,
                    std::vector<glm::dvec3>& directChange) const;
   void assemble(const DynamicObject& object, const CutTransport& cut, const ObjectLighting& lighting, System& system,
-                CutTransport::ChunkBuffers& buffers) const;
+                ProductBuffers& buffers) const;
   void solve(System& system, const CutTransport& cut, const FieldUpdateSettings& settings, FieldUpdate& result,
-             CutTransport::ChunkBuffers& buffers) const;
+             ProductBuffers& buffers) const;
   CoupledLedger ledger(const System& system) const;
-  ElementChanges staticChanges(const System& system, const CutTransport& cut, CutTransport::ChunkBuffers& buffers) const;
+  ElementChanges staticChanges(const System& system, const CutTransport& cut, ProductBuffers& buffers) const;
   void objectLighting(const System& system, const CutTransport& cut, const DynamicObject& object,
                       ObjectLighting& lighting) const;
 

@@ -76,12 +76,23 @@ void MoveObject(benchmark::State& state, ObjectShadingMode shadingMode, ObjectSh
   under.scale = 100.0;
   under.translation = {278.0, 440.0, 280.0};
   DynamicObject object = cube ? DynamicObject(makeCube(), "cube", under) : DynamicObject(makeSphere(3), "sphere", sphereAt(x));
+  double cut = 0.0, direct = 0.0, solve = 0.0;
   for (auto _ : state) {
     x = x < 420.0 ? x + 5.0 : 300.0;
     if (cube) under.translation.x = x - 22.0;
     object.moveTo(cube ? under : sphereAt(x));
-    benchmark::DoNotOptimize(placeObjectInField(coupling, object, shadingSettings, shadowSettings));
+    const ObjectPlacement placement = placeObjectInField(coupling, object, shadingSettings, shadowSettings);
+    if (placement.update) {
+      cut += placement.update->secondsCut;
+      direct += placement.update->secondsDirect;
+      solve += placement.update->secondsSolve;
+    }
+    benchmark::DoNotOptimize(placement);
   }
+  // The field mode's split, in ms per move.
+  if (cut > 0.0)
+    for (const auto& [name, seconds] : {std::pair{"cut_ms", cut}, {"direct_ms", direct}, {"solve_ms", solve}})
+      state.counters[name] = benchmark::Counter(1e3 * seconds, benchmark::Counter::kAvgIterations);
 }
 
 } // namespace

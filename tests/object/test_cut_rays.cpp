@@ -41,8 +41,11 @@ CornellCase& cornell() {
 
 // Every side's couplings plus escapes equal its crossings after the cut (the
 // change is symmetric by its form, a link changing both G_ab and G_ba): the
-// ledger's identity with the object in place.
-void expectConsistent(const LightField& field, const CutTransport& cut, std::size_t cells) {
+// ledger's identity with the object in place. The inner sides of a closed
+// object are dark (field_update makes them absorb all), so the links between
+// two of them are left out: those rows fall short of their crossings.
+void expectConsistent(const LightField& field, const CutTransport& cut, const DynamicObject& object) {
+  const std::size_t cells = object.cells().size();
   const TransportMatrix& G = field.transport;
   ASSERT_EQ(cut.objectSides, 2 * cells);
   ASSERT_EQ(cut.links.size(), field.subfields.size());
@@ -60,7 +63,10 @@ void expectConsistent(const LightField& field, const CutTransport& cut, std::siz
     const long long escapes = (x < G.sides() ? G.escapes[x] : 0) + cut.escapeChange[x];
     const long long crossings = x < G.sides() ? G.crossings[x / 2] : cut.objectCrossings[(x - G.sides()) / 2];
     ASSERT_GE(escapes, 0) << "side " << x;
-    ASSERT_EQ(row + escapes, crossings) << "side " << x;
+    if (x >= G.sides() && object.closed() && (x - G.sides()) % 2 == Back)
+      ASSERT_LE(row + escapes, crossings) << "side " << x;
+    else
+      ASSERT_EQ(row + escapes, crossings) << "side " << x;
   }
 }
 
@@ -74,7 +80,11 @@ TEST(CutRays, SphereInTheCornellBoxKeepsEveryRowBalanced) {
   // A closed object is crossed an even number of times by every ray: twice
   // by each ray through a sphere.
   EXPECT_EQ(cut.objectHits, 2 * cut.cutRays);
-  expectConsistent(c.field, cut, sphere.cells().size());
+  expectConsistent(c.field, cut, sphere);
+  // Nothing static inside it: no link reaches its dark inner sides.
+  for (const auto& pair : cut.links)
+    for (const CutTransport::Link& link : pair)
+      for (std::uint32_t x : {link.a, link.b}) ASSERT_FALSE(x >= cut.staticSides && (x - cut.staticSides) % 2 == Back);
 }
 
 TEST(CutRays, CubeRestingOnTheFloorAndHalfInAWallStayConsistent) {
@@ -84,8 +94,33 @@ TEST(CutRays, CubeRestingOnTheFloorAndHalfInAWallStayConsistent) {
     const DynamicObject cube(*builtinShape("cube"), "cube", at(position, 100));
     const CutTransport cut = cutTransport(c.scene, c.field, cube);
     EXPECT_EQ(cut.objectHits % 2, 0u);
-    expectConsistent(c.field, cut, cube.cells().size());
+    expectConsistent(c.field, cut, cube);
   }
+}
+
+TEST(CutRays, AnOpenBoxKeepsTheLinksInsideIt) {
+  // A cube without its top is open: light gets in, so its inner sides take
+  // part, and every ray through both walls links them.
+  CornellCase& c = cornell();
+  Scene box = makeCube();
+  Scene open = box;
+  open.triangles.clear();
+  open.triangleMaterial.clear();
+  for (std::size_t t = 0; t < box.triangleCount(); ++t)
+    if (box.normal(t).y < 0.5) {
+      open.triangles.push_back(box.triangles[t]);
+      open.triangleMaterial.push_back(box.triangleMaterial[t]);
+    }
+  const DynamicObject object(open, "open box", at({278, 200, 280}, 100));
+  ASSERT_FALSE(object.closed());
+  const CutTransport cut = cutTransport(c.scene, c.field, object);
+  std::size_t inner = 0;
+  for (const auto& pair : cut.links)
+    for (const CutTransport::Link& link : pair)
+      inner += link.a >= cut.staticSides && (link.a - cut.staticSides) % 2 == Back &&
+               (link.b - cut.staticSides) % 2 == Back;
+  EXPECT_GT(inner, 1000u);
+  expectConsistent(c.field, cut, object);
 }
 
 TEST(CutRays, ObjectCrossingsFollowItsProjectedArea) {

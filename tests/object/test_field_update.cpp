@@ -139,11 +139,16 @@ TEST(FieldUpdate, TheLedgerBalancesWithTheObjectInPlace) {
     const FieldUpdate update = s.coupling->place(sphere);
     const CoupledLedger& l = update.ledger;
     EXPECT_LT(l.imbalance(), 1e-6) << "at " << position.x;
-    // The object takes light and absorbs part of it: 1 - rho of the sphere (0.8) ...
+    // The object takes light and absorbs part of it: 1 - rho of the sphere
+    // (0.8) in the room; poking through the ceiling or a wall, its dark
+    // inside also takes all that the static surface inside it sends ...
+    const bool free = position.y + 80 < 548 && position.x - 80 > 0;
     for (int c = 0; c < 3; ++c) {
       EXPECT_GT(l.absorbedByObject[c], 0.0);
-      EXPECT_NEAR(l.absorbedByObject[c] / l.interceptedByObject[c], 1.0 - sphere.mesh().material(0).reflectance[c],
-                  0.02);
+      const double share = l.absorbedByObject[c] / l.interceptedByObject[c];
+      const double rho = sphere.mesh().material(0).reflectance[c];
+      if (free) EXPECT_NEAR(share, 1.0 - rho, 0.02);
+      else EXPECT_GT(share, 1.0 - rho + 1e-3);
     }
     // ... and the solve stops where it was asked to.
     EXPECT_LE(update.residual, FieldUpdateSettings{}.tolerance);
