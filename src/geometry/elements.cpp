@@ -49,8 +49,10 @@ ElementMesh::ElementMesh(const Scene& scene, double elementSize) : elementSize_(
 std::uint32_t ElementMesh::elementAt(std::size_t triangle, double u, double v) const {
   const std::uint32_t m = subdivision_[triangle];
   const double x = std::clamp(u, 0.0, 1.0) * m, y = std::clamp(v, 0.0, 1.0) * m;
-  auto b = std::uint32_t(std::min(std::floor(y), double(m - 1)));
-  auto a = std::uint32_t(std::min(std::floor(x), double(m - 1 - b)));
+  // x, y >= 0: truncation is the floor, without a call into libm (this runs
+  // per traced crossing and per object hit).
+  const auto b = std::min(std::uint32_t(y), m - 1);
+  const auto a = std::min(std::uint32_t(x), m - 1 - b);
   const bool down = (x - a) + (y - b) > 1.0 && a + b + 2 <= m;
   return firstElement_[triangle] + localIndex(m, a, b, down);
 }

@@ -115,17 +115,17 @@ void rasterise(int n, const glm::dvec3& w, const Projected* projected, const Obj
   const double facing = glm::dot(triangle.normal, w);
   const Side plus = facing >= 0.0 ? Front : Back;
   const Side minus = -facing >= 0.0 ? Front : Back;
-  const bool owns[3] = {ownsEdge(corner[1].q, corner[2].q), ownsEdge(corner[2].q, corner[0].q),
-                        ownsEdge(corner[0].q, corner[1].q)};
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i) {
       const glm::dvec2 p(i, j);
       // Edge k is the one opposite corner k; its function is corner k's weight.
       const double e[3] = {edgeFunction(corner[1].q, corner[2].q, p), edgeFunction(corner[2].q, corner[0].q, p),
                            edgeFunction(corner[0].q, corner[1].q, p)};
-      bool inside = true;
-      for (int k = 0; k < 3 && inside; ++k) inside = e[k] > 0.0 || (e[k] == 0.0 && owns[k]);
-      if (!inside) continue;
+      if (e[0] < 0.0 || e[1] < 0.0 || e[2] < 0.0) continue;
+      // On an edge (rare): the tie rule decides.
+      if ((e[0] == 0.0 && !ownsEdge(corner[1].q, corner[2].q)) || (e[1] == 0.0 && !ownsEdge(corner[2].q, corner[0].q)) ||
+          (e[2] == 0.0 && !ownsEdge(corner[0].q, corner[1].q)))
+        continue;
       const double depth = (e[0] * corner[0].depth + e[1] * corner[1].depth + e[2] * corner[2].depth) / area;
       std::uint32_t cell = triangle.firstCell;
       if (triangle.subdivided) {
@@ -182,11 +182,12 @@ public:
   void cut(const Subfield& subfield, Scratch& scratch, Tally& tally, std::vector<Link>& couplings) const {
     groupByRay(scratch);
     const std::vector<ObjectHit>& hits = scratch.hits;
+    const RayOrigins rays(subfield.grid);
     Links links;
     for (std::size_t begin = 0; begin < hits.size();) {
       std::size_t end = begin;
       while (end < hits.size() && hits[end].ray == hits[begin].ray) ++end;
-      cutRay(subfield, hits.data() + begin, hits.data() + end, tally, links);
+      cutRay(subfield, rays, hits.data() + begin, hits.data() + end, tally, links);
       begin = end;
     }
     couplings = std::move(links.removed);
@@ -228,12 +229,19 @@ private:
     }
   }
 
-  void cutRay(const Subfield& subfield, const ObjectHit* first, const ObjectHit* last, Tally& tally,
-              Links& couplings) const {
+  // Ray (i, j) of a grid starts at first + i stepI + j stepJ.
+  struct RayOrigins {
+    glm::dvec3 first, stepI, stepJ;
+    explicit RayOrigins(const SubfieldGrid& grid)
+        : first(grid.rayOrigin(0, 0)), stepI(grid.spacing() * grid.u), stepJ(grid.spacing() * grid.v) {}
+  };
+
+  void cutRay(const Subfield& subfield, const RayOrigins& rays, const ObjectHit* first, const ObjectHit* last,
+              Tally& tally, Links& couplings) const {
     const SubfieldGrid& grid = subfield.grid;
     const std::uint32_t ray = first->ray;
-    const int n = grid.resolution;
-    const glm::dvec3 origin = grid.rayOrigin(int(ray % std::uint32_t(n)), int(ray / std::uint32_t(n)));
+    const auto n = std::uint32_t(grid.resolution);
+    const glm::dvec3 origin = rays.first + double(ray % n) * rays.stepI + double(ray / n) * rays.stepJ;
     const std::uint32_t begin = subfield.rayStart[ray], end = subfield.rayStart[ray + 1];
     // The side of static crossing k that faces +w, and the one facing -w.
     // (transport.cpp's rule: the front faces d when normal . d >= 0).

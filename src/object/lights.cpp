@@ -145,8 +145,7 @@ glm::dvec3 EmitterLights::change(const EmbreeScene& staticOccluders, const Dynam
   const double objectEpsilon = rayOffset * object.radius();
   for (std::size_t l = 0; l < lights_.size(); ++l) {
     const Light& light = lights_[l];
-    const glm::dvec3 exact = light.exact.unoccludedIrradiance(x, n);
-    if (exact == glm::dvec3(0.0) || samples <= 0) continue;
+    if (samples <= 0) continue;
     double blocked = 0.0;
     const double total = forEachShadowRay(light, x, n, samples, hashMix(seed, l), [&](const ShadowRay& ray) {
       if (segmentMeetsSphere(x, ray.end, object.centre(), object.radius()) &&
@@ -154,7 +153,8 @@ glm::dvec3 EmitterLights::change(const EmbreeScene& staticOccluders, const Dynam
           !staticOccluders.occluded(ray.origin, ray.direction, 0.0, ray.length))
         blocked += ray.weight;
     });
-    if (total > 0.0) sum -= exact * (blocked / total);
+    // The exact light (the costly part) only where the object takes some.
+    if (blocked > 0.0 && total > 0.0) sum -= light.exact.unoccludedIrradiance(x, n) * (blocked / total);
   }
   return sum;
 }
