@@ -14,6 +14,8 @@ set(VLF_VTK_COMPONENTS
   Python WrappingPythonCore
   CACHE INTERNAL "The VTK components vlf uses")
 find_package(VTK 9.1 REQUIRED COMPONENTS ${VLF_VTK_COMPONENTS})
+# EGL: vtkLightFieldOffscreenWindow's context without an X server (libegl-dev).
+find_package(OpenGL REQUIRED COMPONENTS EGL)
 
 # The modules are shared libraries so that the Python modules and the vlf
 # command share one copy of each class. Each links its own private copy of the

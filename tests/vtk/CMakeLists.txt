@@ -19,6 +19,11 @@ vlf_vtk_test(test_vtk_viewer VLF::ViewsLightField VLF::IOLightField
 vtk_module_autoinit(TARGETS test_vtk_viewer MODULES
   VTK::InteractionStyle VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingUI)
 
+vlf_vtk_test(test_vtk_offscreen_window VLF::ViewsLightField
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingContextOpenGL2 VTK::RenderingUI VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS test_vtk_offscreen_window MODULES
+  VTK::InteractionStyle VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingUI)
+
 vlf_vtk_test(test_vtk_dynamic_object VLF::FiltersLightField VLF::IOLightField)
 
 vlf_vtk_test(test_vtk_object_view VLF::ViewsLightField VLF::IOLightField VTK::IOImage
