@@ -1,42 +1,28 @@
 #include "bench_plot.h"
 
-#include "util/error.h"
+#include "chart_png.h"
 #include "scene_vtk.h"
 
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
-#include <vtkContextScene.h>
-#include <vtkContextView.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkPlotPoints.h>
-#include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 namespace vlf::cli {
 
 void writeLogLogPlot(const std::vector<PlotSeries>& series, const std::string& title, const std::string& xTitle,
                      const std::string& yTitle, const std::filesystem::path& path) {
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
-    throw InputError(path.string() + ": drawing the plot needs an X display (DISPLAY is not set); `./vlf bench` "
-                                     "starts Xvfb itself, or run under xvfb-run");
   VtkMessages messages;
-  vtkNew<vtkContextView> view;
-  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
-  view->GetRenderWindow()->SetOffScreenRendering(1);
-  view->GetRenderWindow()->SetSize(900, 640);
   vtkNew<vtkChartXY> chart;
-  view->GetScene()->AddItem(chart);
   chart->SetTitle(title);
   chart->GetTitleProperties()->SetFontSize(16);
   chart->SetShowLegend(true);
@@ -83,9 +69,7 @@ void writeLogLogPlot(const std::vector<PlotSeries>& series, const std::string& t
       points->SetMarkerSize(s.line ? 6.0f : 12.0f);
     }
   }
-  view->GetRenderWindow()->Render();
-  messages.check(path.string());
-  writeWindowPng(view->GetRenderWindow(), path, messages);
+  writeChartPng(chart, 900, 640, path, messages);
 }
 
 } // namespace vlf::cli

@@ -1,6 +1,6 @@
 #pragma once
 // The bench's picture: error against time on log-log axes, drawn with VTK's
-// charts off screen (an X display is needed: Debian's VTK renders through GLX).
+// charts off screen (writeChartPng).
 #include <filesystem>
 #include <string>
 #include <vector>

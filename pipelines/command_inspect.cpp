@@ -3,6 +3,7 @@
 #include "io/atomic_file.h"
 #include "commands.h"
 #include "util/error.h"
+#include "chart_png.h"
 #include "scene_vtk.h"
 #include "vtkLightFieldDataObject.h"
 #include "vtkLightFieldEnergy.h"
@@ -13,8 +14,6 @@
 #include "vtkLightFieldToneMap.h"
 #include "vtkVLFSceneConversion.h"
 
-#include <vtkContextScene.h>
-#include <vtkContextView.h>
 #include <vtkDelimitedTextWriter.h>
 #include <vtkImageData.h>
 #include <vtkDataArray.h>
@@ -23,15 +22,12 @@
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
-#include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -89,19 +85,9 @@ void writeImagePng(vtkImageData* image, const char* array, double exposure, bool
 }
 
 void writeEnergyChartPng(vtkTable* energy, const std::string& path, VtkMessages& messages) {
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
-    throw InputError(path + ": drawing the chart needs an X display (DISPLAY is not set); run under xvfb-run, "
-                            "or write the table as .csv");
-  vtkNew<vtkContextView> view;
   vtkNew<vtkLightFieldEnergyChart> chart;
   chart->SetEnergyTable(energy);
-  view->GetScene()->AddItem(chart);
-  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
-  view->GetRenderWindow()->SetOffScreenRendering(1);
-  view->GetRenderWindow()->SetSize(900, 600);
-  view->GetRenderWindow()->Render();
-  writeWindowPng(view->GetRenderWindow(), path, messages);
+  writeChartPng(chart, 900, 600, path, messages);
 }
 
 } // namespace

@@ -15,6 +15,7 @@
 #include "vtkLightFieldBuilder.h"
 #include "vtkLightFieldDynamicObject.h"
 #include "vtkLightFieldObjectView.h"
+#include "vtkLightFieldOffscreenWindow.h"
 #include "vtkLightFieldReader.h"
 #include "vtkLightFieldToneMap.h"
 #include "vtkLightFieldViewer.h"
@@ -37,7 +38,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -49,13 +49,12 @@ namespace vlf::cli {
 
 namespace {
 
-// Rendering needs an X server even off screen (Debian's VTK is built for GLX
-// only): without one VTK aborts the process, so say so first.
+// The interactive window opens on an X display (frames off screen need none:
+// vtkLightFieldOffscreenWindow); without one VTK would abort, so say so first.
 void requireDisplay() {
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
-    throw InputError("no X display (DISPLAY is not set): VTK renders through X even off screen; "
-                     "run under xvfb-run -a -s \"-screen 0 1280x1024x24\"");
+  if (!vtkLightFieldOffscreenWindow::HasDisplay())
+    throw InputError("no X display (DISPLAY is not set): the interactive window needs one; "
+                     "--offscreen -o FILE.png and --animate draw without it");
 }
 
 // One keyframe of --animate; what a keyframe leaves out is the --object-* placement.
@@ -195,7 +194,7 @@ void addViewCommand(CLI::App& app) {
       if (error) throw InputError("-o " + o->output + ": cannot create the folder (" + error.message() + ")");
       checkWritable(folder / "energy.csv");
     }
-    requireDisplay();
+    if (!o->offscreen && !animating) requireDisplay();
 
     VtkMessages messages;
     const Scene scene = loadSceneFile(o->scene);

@@ -9,9 +9,11 @@ circle in front of the tall block with vtkLightFieldDynamicObject: each frame
 re-executes only that filter, which shades the ball from the field and casts
 its shadow and bounce on the box. Renders, off screen, the box with the
 object's influence and the ball in its own radiance, both through the PNG tone
-map. Writes OUTPUT_FOLDER/frame_0000.png ... and OUTPUT_FOLDER/energy.csv (one
-row per frame: the object's energy and the work done), each file complete or
-not at all.
+map; with no X display (DISPLAY unset) the viewer's window draws through EGL,
+so no X server is needed. Writes OUTPUT_FOLDER/frame_0000.png ... and
+OUTPUT_FOLDER/energy.csv (one row per frame: the object's energy and the work
+done), each file complete or not at all; when the window cannot draw, nothing
+(exit status 1).
 """
 import argparse
 import math
@@ -19,6 +21,8 @@ import os
 import sys
 
 import vlfvtk
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkWindowToImageFilter
@@ -67,7 +71,6 @@ def write_atomically(path, write):
 
 def main():
     arguments, width, height = parse_arguments()
-    os.makedirs(arguments.output, exist_ok=True)
 
     reader = vlfvtk.vtkVLFSceneReader()
     reader.SetFileName(SCENE)
@@ -95,6 +98,15 @@ def main():
     window = viewer.GetRenderWindow()
     window.SetOffScreenRendering(1)
     window.SetSize(width, height)
+    # The window's errors (no OpenGL context, say) end the script before a
+    # frame is written rather than leave pictures of nothing.
+    errors = []
+
+    @calldata_type(VTK_STRING)
+    def keep_error(caller, event, message):
+        errors.append(message.strip().split("): ", 1)[-1])
+
+    window.AddObserver("ErrorEvent", keep_error)
     camera = viewer.GetRenderer().GetActiveCamera()
     camera.SetPosition(278.0, 273.0, -800.0)
     camera.SetFocalPoint(278.0, 273.0, 0.0)
@@ -133,6 +145,9 @@ def main():
                  PATH_CENTRE[2])
         dynamic.SetTranslation(point)
         viewer.Render()
+        if errors:
+            sys.exit(f"cannot draw the frames: {errors[0]}")
+        os.makedirs(arguments.output, exist_ok=True)
         grab.Modified()
         write_atomically(os.path.join(arguments.output, f"frame_{frame:04d}.png"), write_png)
         energy = dynamic.GetEnergy()

@@ -491,15 +491,20 @@ TEST_F(Cli, ViewOutputUnderARegularFile) {
                 {output.string(), "not a folder"}, /*outputCanExist=*/false);
 }
 
-// The camera is checked once the scene is loaded, which `vlf view` does only
-// with an X display: these need one (./vlf test runs the suite under Xvfb).
+// The interactive window needs an X display; the frame off screen does not.
+TEST_F(Cli, ViewWindowWithoutADisplay) {
+  // Whatever display the test was started on: the refusal is what is tested.
+  unsetenv("DISPLAY");
+  const Outcome outcome = run({"view", kCornellBox.string()});
+  EXPECT_TRUE(outcome.exited && outcome.status == 2) << outcome;
+  EXPECT_NE(outcome.err.find("DISPLAY"), std::string::npos) << outcome;
+  EXPECT_NE(outcome.err.find("--offscreen"), std::string::npos) << outcome;
+}
+
+// The camera is checked once the scene is loaded (off screen, so with or
+// without an X display).
 class CliView : public Cli {
 protected:
-  void SetUp() override {
-    Cli::SetUp();
-    const char* display = std::getenv("DISPLAY");
-    if (!display || !*display) GTEST_SKIP() << "vlf view checks the camera only with an X display: run under xvfb-run";
-  }
   void expectViewRefused(std::vector<std::string> camera, const std::vector<std::string>& expected) const {
     const fs::path output = file("view.png");
     std::vector<std::string> args{"view", kCornellBox.string(), "--offscreen", "-o", output.string()};

@@ -18,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -77,6 +78,23 @@ glm::dvec3 meanColour(vtkImageData* image, double x0 = 0.0, double x1 = 1.0)
     }
   }
   return sum / double(count);
+}
+
+// How many pixels are within `levels` of `colour` in every channel.
+int pixelsNear(vtkImageData* image, const glm::dvec3& colour, double levels)
+{
+  vtkDataArray* pixels = image->GetPointData()->GetScalars();
+  int count = 0;
+  for (vtkIdType p = 0; p < pixels->GetNumberOfTuples(); ++p)
+  {
+    bool near = true;
+    for (int c = 0; c < 3; ++c)
+    {
+      near = near && std::abs(pixels->GetComponent(p, c) - colour[c]) <= levels;
+    }
+    count += near;
+  }
+  return count;
 }
 
 class Commands : public ::testing::Test
@@ -219,7 +237,17 @@ TEST_F(Commands, InspectWritesTheEnergyAsChartAndAsTable)
   const fs::path png = folder / "energy.png", csv = folder / "energy.csv";
   Outcome run = runVlf(inspect("--energy -o " + png.string()));
   ASSERT_EQ(run.status, 0) << run.output;
-  EXPECT_EQ(readPng(png)->GetDimensions()[0], 900);
+  const vtkSmartPointer<vtkImageData> chart = readPng(png);
+  EXPECT_EQ(chart->GetDimensions()[0], 900);
+  // Drawn, not blank: mostly the white background, and the curves in their
+  // colours (emitted, escaped, residual) across the chart, each over far more
+  // pixels than its sample in the legend (measured: 670 to 1200 pixels each,
+  // 80% of the picture white).
+  EXPECT_GT(pixelsNear(chart, { 255, 255, 255 }, 0), chart->GetNumberOfPoints() / 2);
+  for (const glm::dvec3& curve : { glm::dvec3(230, 160, 30), glm::dvec3(60, 130, 200), glm::dvec3(40, 160, 70) })
+  {
+    EXPECT_GT(pixelsNear(chart, curve, 40), 300) << curve.r << "," << curve.g << "," << curve.b;
+  }
 
   run = runVlf(inspect("--energy -o " + csv.string()));
   ASSERT_EQ(run.status, 0) << run.output;

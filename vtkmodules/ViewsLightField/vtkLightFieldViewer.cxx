@@ -11,6 +11,7 @@
 #include "vtkLightFieldEnergy.h"
 #include "vtkLightFieldEnergyChart.h"
 #include "vtkLightFieldInteractorStyle.h"
+#include "vtkLightFieldOffscreenWindow.h"
 #include "vtkLightFieldProbe.h"
 #include "vtkLightFieldToneMap.h"
 #include "vtkMath.h"
@@ -55,6 +56,7 @@ constexpr double probeOffset = 1e-3;
 }
 
 vtkLightFieldViewer::vtkLightFieldViewer()
+  : RenderWindow(vtkSmartPointer<vtkRenderWindow>::Take(vtkLightFieldOffscreenWindow::NewRenderWindow()))
 {
   this->ToneMap->SetOutputArrayName("srgb");
   showColoursAsTheyAre(this->Mapper, this->Actor, "srgb");
@@ -239,7 +241,7 @@ void vtkLightFieldViewer::ShowEnergy()
     this->EnergyRenderer = vtkSmartPointer<vtkRenderer>::New();
     this->EnergyRenderer->AddActor(this->EnergyActor);
     this->EnergyRenderer->SetBackground(1.0, 1.0, 1.0);
-    this->EnergyWindow = vtkSmartPointer<vtkRenderWindow>::New();
+    this->EnergyWindow = vtkSmartPointer<vtkRenderWindow>::Take(vtkLightFieldOffscreenWindow::NewRenderWindow());
     this->EnergyWindow->AddRenderer(this->EnergyRenderer);
     this->EnergyWindow->SetSize(720, 480);
     this->EnergyWindow->SetWindowName("vlf view: energy ledger");
@@ -282,7 +284,7 @@ void vtkLightFieldViewer::ProbeAt(double x, double y, double z)
     this->ProbeRenderer->AddActor(this->ProbeActor);
     this->ProbeRenderer->AddViewProp(this->ProbeLabel);
     this->ProbeRenderer->SetBackground(0.15, 0.15, 0.15);
-    this->ProbeWindow = vtkSmartPointer<vtkRenderWindow>::New();
+    this->ProbeWindow = vtkSmartPointer<vtkRenderWindow>::Take(vtkLightFieldOffscreenWindow::NewRenderWindow());
     this->ProbeWindow->AddRenderer(this->ProbeRenderer);
     this->ProbeWindow->SetSize(480, 480);
     this->ProbeWindow->SetWindowName("vlf view: radiance arriving from each direction");

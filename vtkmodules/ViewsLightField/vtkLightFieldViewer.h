@@ -14,7 +14,9 @@
  * sphere seen from the direction the main camera looks in, so turning the
  * scene turns the sphere. They take no input of their own: with VTK 9.1, a
  * second vtkXRenderWindowInteractor makes the event loop crash when it ends.
- * When the main window renders off screen, so do they.
+ * When the main window renders off screen, so do they. Every window is
+ * vtkLightFieldOffscreenWindow::NewRenderWindow()'s: without an X display they
+ * draw off screen through EGL.
  */
 #ifndef vtkLightFieldViewer_h
 #define vtkLightFieldViewer_h
@@ -136,7 +138,7 @@ private:
   vtkNew<vtkPolyDataMapper> Mapper;
   vtkNew<vtkActor> Actor;
   vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRenderWindow> RenderWindow;
+  vtkSmartPointer<vtkRenderWindow> RenderWindow;
   vtkNew<vtkTextActor> Status;
   vtkNew<vtkCallbackCommand> OnRendered;
   vtkNew<vtkCallbackCommand> OnFrame;
