@@ -38,6 +38,10 @@ find_package(GTest REQUIRED)
 find_package(benchmark CONFIG REQUIRED)
 
 enable_testing()
+# Test properties for what must work with no X server: DISPLAY removed, so
+# that VTK draws through EGL (vtkLightFieldOffscreenWindow) whether or not
+# ctest itself runs on a display. Only the tests labelled `window` need X.
+set(VLF_WITHOUT_X ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 add_subdirectory(src)
 if(VLF_WITH_VTK)
   add_subdirectory(vtkmodules)

@@ -7,12 +7,12 @@ if(TARGET vlf)
   target_compile_definitions(test_cli PRIVATE
     VLF_EXECUTABLE="$<TARGET_FILE:vlf>" VLF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   add_dependencies(test_cli vlf)
-  gtest_discover_tests(test_cli PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(test_cli PROPERTIES LABELS cli ${VLF_WITHOUT_X} DISCOVERY_TIMEOUT 60)
 endif()
 
 # `vlf bench --quick` end to end (label bench): the table, the plots and the
-# summary are written and hold together. Minutes of work; draws with VTK, so
-# it needs the X server that ./vlf test provides.
+# summary are written and hold together. Minutes of work; its plots are drawn
+# with VTK without an X server.
 if(TARGET vlf)
   add_executable(test_bench_quick test_bench_quick.cpp)
   target_link_libraries(test_bench_quick PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
@@ -20,5 +20,5 @@ if(TARGET vlf)
     VLF_BENCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench-quick")
   add_dependencies(test_bench_quick vlf)
   add_test(NAME bench_quick COMMAND test_bench_quick)
-  set_tests_properties(bench_quick PROPERTIES LABELS bench TIMEOUT 1200)
+  set_tests_properties(bench_quick PROPERTIES LABELS bench ${VLF_WITHOUT_X} TIMEOUT 1200)
 endif()

@@ -1,7 +1,9 @@
 # Image regression tests (label regression): regression_compare renders fixed
 # views through the built vlf at draft quality and compares them in linear
 # space with data/baselines/*.exr; the vtk entry compares the VTK window with
-# the CPU render of the same view. Renders go to build/tests/regression/out.
+# the CPU render of the same view. All draw with no X server (VLF_WITHOUT_X),
+# but regression_window (label window), which compares VTK's X window with
+# the EGL one and needs an X display. Renders go to build/tests/regression/out.
 # Baselines change only on purpose:
 #   cmake --build BUILD --target regression_update_baselines
 # (then look at the PNGs next to them in the output folder and commit).
@@ -20,12 +22,14 @@ if(TARGET vlf)
     list(APPEND update_commands
       COMMAND regression_compare run ${case} --vlf $<TARGET_FILE:vlf> --out ${out} --update)
   endforeach()
-  # vlf view needs an X server: ctest under xvfb-run (./vlf test does it).
   add_test(NAME regression_vtk_window COMMAND regression_compare vtk --vlf $<TARGET_FILE:vlf> --out ${out})
-  set_tests_properties(regression_vtk_window PROPERTIES LABELS "regression;vtk" TIMEOUT 120 SKIP_RETURN_CODE 77)
+  set_tests_properties(regression_vtk_window PROPERTIES LABELS "regression;vtk" ${VLF_WITHOUT_X} TIMEOUT 120)
   foreach(case ${cases})
-    set_tests_properties(regression_${case} PROPERTIES LABELS regression TIMEOUT 120)
+    set_tests_properties(regression_${case} PROPERTIES LABELS regression ${VLF_WITHOUT_X} TIMEOUT 120)
   endforeach()
+  # Skipped without an X display: ./vlf test runs `ctest -L window` under xvfb-run.
+  add_test(NAME regression_window COMMAND regression_compare window --vlf $<TARGET_FILE:vlf> --out ${out})
+  set_tests_properties(regression_window PROPERTIES LABELS window TIMEOUT 120 SKIP_RETURN_CODE 77)
 
   add_custom_target(regression_update_baselines ${update_commands}
     DEPENDS regression_compare vlf

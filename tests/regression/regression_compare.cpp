@@ -8,6 +8,10 @@
 //       the Cornell box through `vlf view --offscreen` and `vlf render
 //       --shading elements --png`, same field, camera, size and exposure:
 //       the two 8-bit sRGB images agree.
+//   regression_compare window --vlf VLF --out DIR
+//       with an X display (label window): the Cornell box's `vlf view
+//       --offscreen` frame and `vlf inspect --energy` chart drawn in VTK's
+//       own X window and through EGL (DISPLAY removed) are the same pixels.
 //   regression_compare exr BASELINE.exr IMAGE.exr [--diff D.png]   compare two files
 //   regression_compare list                                         the case names
 //
@@ -82,24 +86,29 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Runs argv[0] with argv, inheriting stdout and stderr; its exit status.
-int runProgram(const std::vector<std::string>& argv) {
+// Runs argv[0] with argv, inheriting stdout and stderr, in `environment`
+// (NAME=VALUE entries; this process's own when empty); its exit status.
+int runProgram(const std::vector<std::string>& argv, const std::vector<std::string>& environment = {}) {
   std::cout << "$";
   for (const std::string& a : argv) std::cout << " " << a;
   std::cout << std::endl;
   std::vector<char*> pointers;
   for (const std::string& a : argv) pointers.push_back(const_cast<char*>(a.c_str()));
   pointers.push_back(nullptr);
+  std::vector<char*> variables;
+  for (const std::string& v : environment) variables.push_back(const_cast<char*>(v.c_str()));
+  variables.push_back(nullptr);
   pid_t pid = 0;
-  if (const int error = posix_spawn(&pid, pointers[0], nullptr, nullptr, pointers.data(), environ))
+  if (const int error = posix_spawn(&pid, pointers[0], nullptr, nullptr, pointers.data(),
+                                    environment.empty() ? environ : variables.data()))
     throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(error));
   int status = 0;
   if (waitpid(pid, &status, 0) < 0) throw std::runtime_error("waitpid: " + std::string(std::strerror(errno)));
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
-void mustRun(const std::vector<std::string>& argv) {
-  const int status = runProgram(argv);
+void mustRun(const std::vector<std::string>& argv, const std::vector<std::string>& environment = {}) {
+  const int status = runProgram(argv, environment);
   if (status != 0) throw std::runtime_error(argv[0] + " " + argv[1] + " failed with status " + std::to_string(status));
 }
 
@@ -238,6 +247,38 @@ bool compareSrgb(const fs::path& aPath, const fs::path& bPath, const fs::path& d
   return pass;
 }
 
+// Pixel for pixel; prints how many differ and by how much.
+bool compareIdentical(const fs::path& aPath, const fs::path& bPath, const fs::path& diffPath) {
+  const Rgb8 a = readPng(aPath), b = readPng(bPath);
+  if (a.width != b.width || a.height != b.height) {
+    std::cout << "FAIL: " << aPath.string() << " is " << a.width << "x" << a.height << ", " << bPath.string()
+              << " " << b.width << "x" << b.height << "\n";
+    return false;
+  }
+  Rgb8 diff{a.width, a.height, std::vector<unsigned char>(a.bytes.size(), 0)};
+  std::size_t differing = 0;
+  int largest = 0;
+  for (std::size_t i = 0; i < a.bytes.size(); i += 3) {
+    int pixelLargest = 0;
+    for (int c = 0; c < 3; ++c) {
+      const int d = std::abs(int(a.bytes[i + c]) - int(b.bytes[i + c]));
+      diff.bytes[i + c] = (unsigned char)std::min(255, 8 * d);
+      pixelLargest = std::max(pixelLargest, d);
+    }
+    differing += pixelLargest > 0;
+    largest = std::max(largest, pixelLargest);
+  }
+  const bool pass = differing == 0;
+  std::printf("%s: %s vs %s: %zu of %zu pixels differ, by at most %d levels\n", pass ? "PASS" : "FAIL",
+              aPath.string().c_str(), bPath.string().c_str(), differing, a.bytes.size() / 3, largest);
+  std::fflush(stdout);
+  if (!pass) {
+    writePng8(diff, diffPath);
+    std::cout << "difference image (x8): " << diffPath.string() << "\n";
+  }
+  return pass;
+}
+
 // ---- commands ---------------------------------------------------------------
 
 struct Arguments {
@@ -303,10 +344,6 @@ int runCase(const Arguments& a) {
 
 int runVtk(const Arguments& a) {
   requireRunOptions(a);
-  if (const char* display = std::getenv("DISPLAY"); !display || !*display) {
-    std::cout << "SKIP: no X display; vlf view renders through X even off screen (run ctest under xvfb-run)\n";
-    return 77; // ctest SKIP_RETURN_CODE
-  }
   const fs::path data = VLF_DATA_DIR, out = a.out;
   const std::string scene = (data / "scenes/cornell-box.obj").string(), field = (out / "cornell-draft.vdb").string();
   const std::vector<std::string> view = {"--eye", "278,273,-800", "--at", "278,273,0", "--up", "0,1,0",
@@ -324,6 +361,49 @@ int runVtk(const Arguments& a) {
   return compareSrgb(out / "vtk-cpu.png", out / "vtk-window.png", out / "vtk-diff.png") ? 0 : 1;
 }
 
+// This process's environment for a child drawing on Mesa's llvmpipe (so that
+// a GPU's X server is not compared with a software EGL context), with or
+// without the X display.
+std::vector<std::string> softwareEnvironment(bool withDisplay) {
+  std::vector<std::string> environment;
+  for (char** v = environ; *v; ++v) {
+    const std::string entry = *v;
+    if (entry.starts_with("LIBGL_ALWAYS_SOFTWARE=") || (!withDisplay && entry.starts_with("DISPLAY="))) continue;
+    environment.push_back(entry);
+  }
+  environment.push_back("LIBGL_ALWAYS_SOFTWARE=1");
+  return environment;
+}
+
+// The view and the chart drawn by VTK's X window (the DISPLAY given) and by
+// the EGL window (DISPLAY removed): the same pixels.
+int runWindow(const Arguments& a) {
+  requireRunOptions(a);
+  if (const char* display = std::getenv("DISPLAY"); !display || !*display) {
+    std::cout << "SKIP: no X display to compare the EGL window with (ctest -L window under xvfb-run)\n";
+    return 77; // ctest SKIP_RETURN_CODE
+  }
+  const fs::path data = VLF_DATA_DIR, out = a.out;
+  const std::string scene = (data / "scenes/cornell-box.obj").string(), field = (out / "window-cornell.vdb").string();
+  mustRun({a.vlf, "build", scene, "--quality", "draft", "-o", field});
+  for (const std::string way : {"x", "egl"}) {
+    const std::vector<std::string> environment = softwareEnvironment(way == "x");
+    mustRun({a.vlf, "view", scene, "--field", field, "--eye", "278,273,-800", "--at", "278,273,0", "--up", "0,1,0",
+             "--fov", "39.3077", "--size", "256x256", "--offscreen", "-o",
+             (out / ("window-view-" + way + ".png")).string()},
+            environment);
+    mustRun({a.vlf, "inspect", field, "--scene", scene, "--energy", "-o",
+             (out / ("window-chart-" + way + ".png")).string()},
+            environment);
+  }
+  bool pass = true;
+  for (const std::string picture : {"view", "chart"})
+    pass = compareIdentical(out / ("window-" + picture + "-x.png"), out / ("window-" + picture + "-egl.png"),
+                            out / ("window-" + picture + "-diff.png")) &&
+           pass;
+  return pass ? 0 : 1;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -332,6 +412,7 @@ int main(int argc, char** argv) {
     const Arguments a = parse(argc, argv);
     if (command == "run") return runCase(a);
     if (command == "vtk") return runVtk(a);
+    if (command == "window") return runWindow(a);
     if (command == "list") {
       for (const Case& c : cases()) std::cout << c.name << "\n";
       return 0;
@@ -343,11 +424,12 @@ int main(int argc, char** argv) {
                  ? 0
                  : 1;
     }
-    throw UsageError("expected a command: run CASE, vtk, exr, list");
+    throw UsageError("expected a command: run CASE, vtk, window, exr, list");
   } catch (const UsageError& e) {
     std::cerr << "regression_compare: " << e.what() << "\n"
               << "usage: regression_compare run CASE --vlf VLF --out DIR [--update] [--threads N]\n"
                  "       regression_compare vtk --vlf VLF --out DIR\n"
+                 "       regression_compare window --vlf VLF --out DIR\n"
                  "       regression_compare exr BASELINE.exr IMAGE.exr [--diff D.png]\n"
                  "       regression_compare list\n";
     return 2;

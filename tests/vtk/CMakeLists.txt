@@ -1,7 +1,7 @@
 # Tests of the VTK layer (label vtk): the filters and the viewer in-process,
-# the commands and the Python example through the vlf executable. The
-# viewer, the commands and the example render, so ctest must run under an X
-# server (`./vlf test` uses xvfb-run).
+# the commands and the Python example through the vlf executable. They render
+# off screen with DISPLAY removed (VLF_WITHOUT_X), so through EGL
+# (vtkLightFieldOffscreenWindow) and with no X server.
 include(GoogleTest)
 
 function(vlf_vtk_test name)
@@ -9,7 +9,7 @@ function(vlf_vtk_test name)
   target_link_libraries(${name} PRIVATE ${ARGN} vlfcore GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE VLF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-  gtest_discover_tests(${name} PROPERTIES LABELS vtk DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS vtk ${VLF_WITHOUT_X} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 vlf_vtk_test(test_vtk_filters VLF::FiltersLightField VLF::IOLightField VTK::IOXML)
@@ -43,5 +43,5 @@ add_test(NAME vtk_python_animate_object
   COMMAND $<TARGET_FILE:vlf> python ${PROJECT_SOURCE_DIR}/pipelines/python/animate_object.py ${animation} --frames 6)
 add_test(NAME vtk_python_check_animation
   COMMAND $<TARGET_FILE:vlf> python ${CMAKE_CURRENT_SOURCE_DIR}/check_animation.py ${animation} 6)
-set_tests_properties(vtk_python_animate_object PROPERTIES LABELS vtk FIXTURES_SETUP vlf_animation)
+set_tests_properties(vtk_python_animate_object PROPERTIES LABELS vtk ${VLF_WITHOUT_X} FIXTURES_SETUP vlf_animation)
 set_tests_properties(vtk_python_check_animation PROPERTIES LABELS vtk FIXTURES_REQUIRED vlf_animation)

@@ -1,6 +1,6 @@
 // `vlf view`, `vlf inspect` and `vlf python` as a user runs them: exit
-// status, messages and the files they write. Rendering needs an X server
-// (ctest runs under xvfb-run through ./vlf test).
+// status, messages and the files they write. ctest runs them with no X
+// display, so that they draw through EGL.
 #include "vtkVLFSceneConversion.h"
 
 #include "vtkDataArray.h"

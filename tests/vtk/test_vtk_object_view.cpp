@@ -1,6 +1,7 @@
 // The dynamic object in the viewer, driven through an interactor as a user
 // would: the box widget dragged, the mode keys pressed; and `vlf view
-// --object --animate`. Renders off screen (X server needed).
+// --object --animate`. Renders off screen (with no X display under ctest:
+// through EGL).
 #include "vtkLightFieldBuilder.h"
 #include "vtkLightFieldDynamicObject.h"
 #include "vtkLightFieldEnergyChart.h"

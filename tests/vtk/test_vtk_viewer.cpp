@@ -1,5 +1,6 @@
 // The viewer's keys, driven through an interactor as a user's key presses
-// are: exposure, energy chart and probe. Renders off screen (X server needed).
+// are: exposure, energy chart and probe. Renders off screen (with no X
+// display under ctest: through EGL).
 #include "vtkLightFieldBuilder.h"
 #include "vtkLightFieldEnergyChart.h"
 #include "vtkLightFieldProbe.h"
