@@ -17,11 +17,13 @@
 //
 // Metric (linear radiance, per channel): the image is cut into 8x8 blocks and
 // each block's mean compared with the baseline's.
-//   relative mean error = sum |m - m0| / sum m0 over all blocks and channels  < 2%
-//   max block error     = max |m - m0| / max(m0, 5% of the baseline mean)     < 10%
+//   relative mean error = sum |m - m0| / sum m0 over all blocks and channels  < 0.25%
+//   max block error     = max |m - m0| / max(m0, 5% of the baseline mean)     < 1%
 // Renders are deterministic (fixed seeds, independent of the thread count), so
 // these bounds only have to absorb float differences across machines and
-// compilers, plus the half-float rounding of the stored baselines (< 0.05%).
+// compilers, plus the half-float rounding of the stored baselines (< 0.05%):
+// measured 0.003% and 0.014% on this machine, so a change of a quarter of a
+// percent of the image, or of 1% of one block, is caught.
 // On failure the difference image DIR/CASE-diff.png is written (white: 10%
 // of the baseline mean) and the metric printed. Exit status 0 pass, 1 fail,
 // 2 usage or I/O error.
@@ -52,8 +54,8 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int blockSize = 8;
-constexpr double meanTolerance = 0.02;  // relative mean error of the block means
-constexpr double blockTolerance = 0.10; // largest relative error of one block mean
+constexpr double meanTolerance = 0.0025; // relative mean error of the block means
+constexpr double blockTolerance = 0.01;  // largest relative error of one block mean
 constexpr double blockFloor = 0.05;     // dark blocks: error relative to this fraction of the image mean
 constexpr double furnaceValue = 2.0, furnaceTolerance = 0.005;
 constexpr double srgbTolerance = 6.0;   // mean |difference| per channel, 8-bit levels
