@@ -313,18 +313,30 @@ TEST(ViewCommand, AnimateWritesFramesThatDifferAndAnEnergyRowEach)
     frames.push_back(readPng(folder / "frames" / name));
   }
   EXPECT_FALSE(fs::exists(folder / "frames" / "frame_0003.png"));
+  // What changes from frame to frame is the object and its surroundings: a
+  // part of the picture, which follows the object's path (200 mm across the
+  // box in world x over the two steps; the changed region's centre moves 10 pixels a step at this size).
+  double centroid[2] = { 0.0, 0.0 };
   for (int f = 0; f + 1 < 3; ++f)
   {
     vtkDataArray* a = frames[f]->GetPointData()->GetScalars();
     vtkDataArray* b = frames[f + 1]->GetPointData()->GetScalars();
     ASSERT_EQ(a->GetNumberOfTuples(), b->GetNumberOfTuples());
     int changed = 0;
+    double sumX = 0.0;
+    const int width = frames[f]->GetDimensions()[0];
     for (vtkIdType p = 0; p < a->GetNumberOfTuples(); ++p)
     {
-      changed += a->GetComponent(p, 0) != b->GetComponent(p, 0) || a->GetComponent(p, 1) != b->GetComponent(p, 1);
+      const bool differs =
+        a->GetComponent(p, 0) != b->GetComponent(p, 0) || a->GetComponent(p, 1) != b->GetComponent(p, 1);
+      changed += differs;
+      sumX += differs ? double(p % width) : 0.0;
     }
-    EXPECT_GT(changed, 50) << "frames " << f << " and " << f + 1;
+    ASSERT_GT(changed, 50) << "frames " << f << " and " << f + 1;
+    EXPECT_LT(changed, a->GetNumberOfTuples() / 2) << "frames " << f << " and " << f + 1;
+    centroid[f] = sumX / changed;
   }
+  EXPECT_GT(std::abs(centroid[1] - centroid[0]), 5.0) << centroid[0] << " then " << centroid[1];
   std::ifstream table(folder / "frames" / "energy.csv");
   std::string header, row;
   std::getline(table, header);
