@@ -33,8 +33,8 @@ void addScriptCommand(CLI::App& app, const std::string& name, const std::string&
 
 void addScriptCommands(CLI::App& app) {
   addScriptCommand(app, "test",
-                   "vlf test [--sanitize] [CTEST ARGS...]: build, then run the test suite through ctest (rendering "
-                   "tests under Xvfb without a display); --sanitize: the unit tests built with ASan + UBSan in "
+                   "vlf test [--sanitize] [CTEST ARGS...]: build, then run the test suite through ctest (only the "
+                   "window tests start Xvfb); --sanitize: the unit tests built with ASan + UBSan in "
                    "build-sanitize/");
   addScriptCommand(app, "fuzz",
                    "vlf fuzz TARGET SECONDS: run a libFuzzer target (clang) on one parser for SECONDS, in "

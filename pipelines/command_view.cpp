@@ -15,6 +15,7 @@
 #include "vtkLightFieldBuilder.h"
 #include "vtkLightFieldDynamicObject.h"
 #include "vtkLightFieldObjectView.h"
+#include "vtkLightFieldOffscreenWindow.h"
 #include "vtkLightFieldReader.h"
 #include "vtkLightFieldToneMap.h"
 #include "vtkLightFieldViewer.h"
@@ -40,7 +41,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -51,13 +51,12 @@ namespace vlf::cli {
 
 namespace {
 
-// Rendering needs an X server even off screen (Debian's VTK is built for GLX
-// only): without one VTK aborts the process, so say so first.
+// The interactive window opens on an X display (frames off screen need none:
+// vtkLightFieldOffscreenWindow); without one VTK would abort, so say so first.
 void requireDisplay() {
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
-    throw InputError("no X display (DISPLAY is not set): VTK renders through X even off screen; "
-                     "run under xvfb-run -a -s \"-screen 0 1280x1024x24\"");
+  if (!vtkLightFieldOffscreenWindow::HasDisplay())
+    throw InputError("no X display (DISPLAY is not set): the interactive window needs one; "
+                     "--offscreen -o FILE.png and --animate draw without it");
 }
 
 // One keyframe of --animate; what a keyframe leaves out is the --object-* placement.
@@ -185,7 +184,7 @@ void addViewCommand(CLI::App& app) {
     if (!o->saveCamera.empty()) checkWritable(o->saveCamera);
     const Scene scene = loadSceneFile(o->scene);
     const Camera camera = o->camera.resolve(scene);
-    requireDisplay();
+    if (!o->offscreen && !animating) requireDisplay();
 
     VtkMessages messages;
 

@@ -7,7 +7,7 @@ if(TARGET vlf)
   target_compile_definitions(test_cli PRIVATE
     VLF_EXECUTABLE="$<TARGET_FILE:vlf>" VLF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   add_dependencies(test_cli vlf)
-  gtest_discover_tests(test_cli PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(test_cli PROPERTIES LABELS cli ${VLF_WITHOUT_X} DISCOVERY_TIMEOUT 60)
 endif()
 
 # The commands through the ./vlf script, from a temporary folder with relative
@@ -18,7 +18,7 @@ if(TARGET vlf)
   target_compile_definitions(test_working_folder PRIVATE VLF_SCRIPT="${PROJECT_SOURCE_DIR}/vlf"
     VLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VLF_BUILD_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(test_working_folder vlf)
-  gtest_discover_tests(test_working_folder PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(test_working_folder PROPERTIES LABELS cli ${VLF_WITHOUT_X} DISCOVERY_TIMEOUT 60)
 endif()
 
 # The ./vlf script's package and build stamps, on a copy of it in a small
@@ -26,12 +26,12 @@ endif()
 add_executable(test_vlf_script test_vlf_script.cpp)
 target_link_libraries(test_vlf_script PRIVATE GTest::gtest_main)
 target_compile_definitions(test_vlf_script PRIVATE VLF_SCRIPT="${PROJECT_SOURCE_DIR}/vlf")
-gtest_discover_tests(test_vlf_script PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_vlf_script PROPERTIES LABELS cli ${VLF_WITHOUT_X} DISCOVERY_TIMEOUT 60)
 
 # `vlf bench --quick` end to end (label bench), from a temporary folder with
 # relative paths: the table, the plots and the summary are written there and
-# hold together, the source tree is unchanged. Minutes of work; draws with
-# VTK, so it needs the X server that ./vlf test provides.
+# hold together, the source tree is unchanged. Minutes of work; its plots are
+# drawn with VTK without an X server.
 if(TARGET vlf)
   add_executable(test_bench_quick test_bench_quick.cpp)
   target_link_libraries(test_bench_quick PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
@@ -39,5 +39,5 @@ if(TARGET vlf)
     VLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VLF_BUILD_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(test_bench_quick vlf)
   add_test(NAME bench_quick COMMAND test_bench_quick)
-  set_tests_properties(bench_quick PROPERTIES LABELS bench TIMEOUT 1200)
+  set_tests_properties(bench_quick PROPERTIES LABELS bench ${VLF_WITHOUT_X} TIMEOUT 1200)
 endif()

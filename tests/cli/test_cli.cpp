@@ -493,6 +493,16 @@ TEST_F(Cli, ViewOutputUnderARegularFile) {
                 {output.string(), "not a folder"}, /*outputCanExist=*/false);
 }
 
+// The interactive window needs an X display; the frame off screen does not.
+TEST_F(Cli, ViewWindowWithoutADisplay) {
+  // Whatever display the test was started on: the refusal is what is tested.
+  unsetenv("DISPLAY");
+  const Outcome outcome = run({"view", kCornellBox.string()});
+  EXPECT_TRUE(outcome.exited && outcome.status == 2) << outcome;
+  EXPECT_NE(outcome.err.find("DISPLAY"), std::string::npos) << outcome;
+  EXPECT_NE(outcome.err.find("--offscreen"), std::string::npos) << outcome;
+}
+
 // The camera is checked once the scene is loaded, before anything needs a display.
 class CliView : public Cli {
 protected:
