@@ -207,14 +207,18 @@ void writePng8(const Rgb8& rgb, const fs::path& path) {
     throw std::runtime_error("cannot write " + path.string() + ": " + image.message);
 }
 
+// Whether two pictures have one size; prints the sizes if not.
+bool sameSize(const Rgb8& a, const Rgb8& b, const fs::path& aPath, const fs::path& bPath) {
+  if (a.width == b.width && a.height == b.height) return true;
+  std::cout << "FAIL: " << aPath.string() << " is " << a.width << "x" << a.height << ", " << bPath.string() << " "
+            << b.width << "x" << b.height << "\n";
+  return false;
+}
+
 // Mean |a - b| per channel over the pixels non-black in both; prints it.
 bool compareSrgb(const fs::path& aPath, const fs::path& bPath, const fs::path& diffPath) {
   const Rgb8 a = readPng(aPath), b = readPng(bPath);
-  if (a.width != b.width || a.height != b.height) {
-    std::cout << "FAIL: " << aPath.string() << " is " << a.width << "x" << a.height << ", " << bPath.string()
-              << " " << b.width << "x" << b.height << "\n";
-    return false;
-  }
+  if (!sameSize(a, b, aPath, bPath)) return false;
   Rgb8 diff{a.width, a.height, std::vector<unsigned char>(a.bytes.size(), 0)};
   double sum[3] = {0, 0, 0};
   int largest = 0;
@@ -252,11 +256,7 @@ bool compareSrgb(const fs::path& aPath, const fs::path& bPath, const fs::path& d
 // Pixel for pixel; prints how many differ and by how much.
 bool compareIdentical(const fs::path& aPath, const fs::path& bPath, const fs::path& diffPath) {
   const Rgb8 a = readPng(aPath), b = readPng(bPath);
-  if (a.width != b.width || a.height != b.height) {
-    std::cout << "FAIL: " << aPath.string() << " is " << a.width << "x" << a.height << ", " << bPath.string()
-              << " " << b.width << "x" << b.height << "\n";
-    return false;
-  }
+  if (!sameSize(a, b, aPath, bPath)) return false;
   Rgb8 diff{a.width, a.height, std::vector<unsigned char>(a.bytes.size(), 0)};
   std::size_t differing = 0;
   int largest = 0;
