@@ -30,7 +30,7 @@ FieldGather::FieldGather(const Scene& scene, const LightField& field)
 
 bool FieldGather::upstream(std::size_t pair, std::size_t cell, const glm::dvec3& x, bool forward,
                            const Reading& reading, glm::dvec3& radiance) const {
-  const Subfield& s = field_.subfields[pair];
+  const Subfield& s = (*field_.subfields)[pair];
   const SubfieldGrid& g = s.grid;
   const glm::dvec3 toX = x - g.rayOrigin(int(cell % g.resolution), int(cell / g.resolution));
   // A ray parallel to the plane meets it nowhere; its weight, the cosine, is nil.
@@ -65,7 +65,7 @@ glm::dvec3 FieldGather::incoming(const glm::dvec3& x, std::size_t direction) con
 glm::dvec3 FieldGather::incoming(const glm::dvec3& x, std::size_t direction, const Reading& reading) const {
   const std::size_t pair = pairOf_[direction];
   const bool forward = forward_[direction];
-  const SubfieldGrid& g = field_.subfields[pair].grid;
+  const SubfieldGrid& g = (*field_.subfields)[pair].grid;
   // Bilinear over the four rays around x; a ray that sees nothing upstream
   // contributes the black background.
   const glm::dvec2 cell = g.cellPosition(x) - 0.5;

@@ -73,7 +73,7 @@ void gatherUncrossedElements(const Scene& scene, LightField& field, bool directS
   Radiosity& solution = field.solution;
   // The gather reads only crossed elements, so the writes do not race with it.
   tbb::parallel_for(std::size_t(0), field.elements.size(), [&](std::size_t e) {
-    if (field.transport.crossings[e] > 0) return;
+    if (field.transport->crossings[e] > 0) return;
     const glm::dvec3 centroid = field.elements.centroid(scene, e);
     const glm::dvec3 n = scene.normal(field.elements.parent(e));
     for (Side side : {Front, Back}) {
@@ -241,16 +241,16 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
 
   start = Clock::now();
   const std::size_t pairs = field.directions.pairCount();
-  field.subfields.resize(pairs);
+  std::vector<Subfield> subfields(pairs);
   {
     Progress progress("tracing subfields", pairs * std::size_t(parameters.resolution) * parameters.resolution, "rays",
                       options.quiet, options.observer);
     tbb::parallel_for(std::size_t(0), pairs, [&](std::size_t p) {
-      field.subfields[p] = traceSubfield(embree, scene, field.elements, subfieldGrid(scene, field.directions, p, parameters.resolution));
-      progress.advance(field.subfields[p].grid.cellCount());
+      subfields[p] = traceSubfield(embree, scene, field.elements, subfieldGrid(scene, field.directions, p, parameters.resolution));
+      progress.advance(subfields[p].grid.cellCount());
     });
   }
-  for (const Subfield& s : field.subfields) {
+  for (const Subfield& s : subfields) {
     stats.rays += s.tracedRays;
     stats.skippedCells += s.skippedCells;
     stats.crossings += s.crossings.size();
@@ -258,8 +258,9 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
   stats.secondsTrace = since(start);
 
   start = Clock::now();
-  field.transport = assembleTransport(scene, field.elements, field.subfields, fluxPerRay(scene, field.directions, parameters.resolution));
-  stats.couplings = field.transport.nonZeros();
+  field.transport = assembleTransport(scene, field.elements, subfields, fluxPerRay(scene, field.directions, parameters.resolution));
+  field.subfields = std::move(subfields);
+  stats.couplings = field.transport->nonZeros();
   stats.secondsTransport = since(start);
 
   std::optional<DirectLight> direct;
@@ -271,7 +272,7 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
   }
 
   start = Clock::now();
-  field.solution = propagate(scene, field.elements, field.transport, {parameters.tolerance, parameters.maxIterations},
+  field.solution = propagate(scene, field.elements, *field.transport, {parameters.tolerance, parameters.maxIterations},
                              direct ? &*direct : nullptr);
   gatherUncrossedElements(scene, field, direct.has_value());
   stats.iterations = field.solution.iterations;

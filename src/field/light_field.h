@@ -9,6 +9,7 @@
 #include "geometry/scene.h"
 #include "field/subfield.h"
 #include "field/transport.h"
+#include "util/deferred.h"
 
 #include <nlohmann/json.hpp>
 
@@ -61,8 +62,13 @@ struct LightField {
   std::uint64_t sceneHash = 0;
   DirectionSet directions{1};
   ElementMesh elements;
-  std::vector<Subfield> subfields; // subfields[p] belongs to directions.pairDirection(p)
-  TransportMatrix transport;
+  // (*subfields)[p] belongs to directions.pairDirection(p). A built field
+  // has both at once; a loaded one decodes its subfields from the file and
+  // assembles its transport from them on first use (rendering needs neither,
+  // the object in the field both), so either can throw InputError naming the
+  // file then.
+  Deferred<std::vector<Subfield>> subfields;
+  Deferred<TransportMatrix> transport;
   Radiosity solution;
   BuildStats stats;
 

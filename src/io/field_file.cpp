@@ -37,11 +37,12 @@ namespace {
 namespace fs = std::filesystem;
 using openvdb::Coord;
 
-constexpr int kFormatVersion = 1;
+constexpr int kFormatVersion = 2;
 const std::string kSolutionGrids[3] = {"radiance", "irradiance", "direct_irradiance"};
 
 using PairLeaf = openvdb::Int32Tree::LeafNodeType;
-using SolutionLeaf = openvdb::Vec3STree::LeafNodeType;
+using SolutionGrid = openvdb::Vec3DGrid;
+using SolutionLeaf = SolutionGrid::TreeType::LeafNodeType;
 constexpr int kNoElement = -1; // background of the pair grids
 
 void initialiseOpenVdb() {
@@ -142,8 +143,8 @@ void checkSavable(const LightField& field, const Scene& scene) {
   if (field.sceneHash != scene.hash()) invalid("the field was built for another scene");
   if (field.directions.size() != DirectionSet::withCount(field.parameters.directions).size())
     invalid("the direction set does not match the parameters");
-  if (field.subfields.size() != field.directions.pairCount()) invalid("one subfield per direction pair is needed");
-  for (const Subfield& s : field.subfields)
+  if (field.subfields->size() != field.directions.pairCount()) invalid("one subfield per direction pair is needed");
+  for (const Subfield& s : *field.subfields)
     if (s.grid.resolution != field.parameters.resolution || s.rayStart.size() != s.grid.cellCount() + 1 ||
         s.rayStart.back() != s.crossings.size())
       invalid("a subfield does not match the resolution or its own ray offsets");
@@ -199,7 +200,7 @@ void fillCrossings(openvdb::Int32Tree& tree, const Subfield& subfield) {
 }
 
 openvdb::GridBase::Ptr pairGrid(const LightField& field, std::size_t pair) {
-  const Subfield& subfield = field.subfields[pair];
+  const Subfield& subfield = (*field.subfields)[pair];
   const SubfieldGrid& g = subfield.grid;
   const std::size_t direction = field.directions.pairDirection(pair);
   auto grid = openvdb::Int32Grid::create(kNoElement);
@@ -223,18 +224,16 @@ openvdb::GridBase::Ptr pairGrid(const LightField& field, std::size_t pair) {
   return grid;
 }
 
+// Element side x at voxel (x / 64, x / 8 % 8, x % 8): leaf x / 512 holds 512
+// sides at offsets x % 512, every voxel of it in use.
+Coord solutionVoxel(std::size_t side) { return Coord(int(side >> 6), int((side >> 3) & 7), int(side & 7)); }
+
 openvdb::GridBase::Ptr solutionGrid(const std::string& name, const std::vector<glm::dvec3>& perSide, bool halfFloat) {
-  auto grid = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
-  const int elements = int(perSide.size() / 2);
-  constexpr int dim = int(SolutionLeaf::DIM);
-  for (int first = 0; first < elements; first += dim) {
-    auto leaf = std::make_unique<SolutionLeaf>(Coord(first, 0, 0), openvdb::Vec3s(0.0f), false);
-    for (int e = first; e < std::min(first + dim, elements); ++e)
-      for (int side : {0, 1}) {
-        const glm::dvec3& value = perSide[2 * std::size_t(e) + side];
-        leaf->setValueOn(SolutionLeaf::coordToOffset(Coord(e, side, 0)),
-                         openvdb::Vec3s(float(value.x), float(value.y), float(value.z)));
-      }
+  auto grid = SolutionGrid::create(openvdb::Vec3d(0.0));
+  for (std::size_t first = 0; first < perSide.size(); first += SolutionLeaf::SIZE) {
+    auto leaf = std::make_unique<SolutionLeaf>(solutionVoxel(first), openvdb::Vec3d(0.0), false);
+    for (std::size_t x = first; x < std::min(first + SolutionLeaf::SIZE, perSide.size()); ++x)
+      leaf->setValueOn(x - first, toVdb(perSide[x]));
     grid->tree().addLeaf(leaf.release());
   }
   grid->setName(name);
@@ -253,6 +252,7 @@ openvdb::MetaMap fileMetadata(const LightField& field, const Scene& scene) {
   meta.insertMeta("vlf_element_size", openvdb::DoubleMetadata(p.elementSize));
   meta.insertMeta("vlf_tolerance", openvdb::DoubleMetadata(p.tolerance));
   meta.insertMeta("vlf_max_iterations", openvdb::Int32Metadata(p.maxIterations));
+  meta.insertMeta("vlf_direct_samples", openvdb::Int32Metadata(p.directSamples));
   meta.insertMeta("vlf_elements", openvdb::Int64Metadata(std::int64_t(field.elements.size())));
   meta.insertMeta("vlf_element_mesh_checksum",
                   openvdb::StringMetadata(hex(elementMeshChecksum(scene, field.elements))));
@@ -532,7 +532,7 @@ PairGridInfo pairInfo(const openvdb::GridBase& grid, std::size_t pair, const Dir
 }
 
 struct OpenedField {
-  std::unique_ptr<PinnedFile> pinned;
+  std::shared_ptr<const PinnedFile> pinned; // shared with the deferred decoding of the subfields
   std::unique_ptr<openvdb::io::File> file;
   FieldFileInfo info;
 };
@@ -541,7 +541,7 @@ struct OpenedField {
 // voxels, checked against each other (not against a scene).
 OpenedField openField(const fs::path& path) {
   initialiseOpenVdb();
-  OpenedField opened{std::make_unique<PinnedFile>(path), nullptr, {}};
+  OpenedField opened{std::make_shared<const PinnedFile>(path), nullptr, {}};
   checkIntact(*opened.pinned);
   // OpenVDB trusts every size it reads: a file made on purpose, with a valid
   // checksum, is stopped here before it does.
@@ -558,6 +558,7 @@ OpenedField openField(const fs::path& path) {
   p.elementSize = meta.get<double>("vlf_element_size");
   p.tolerance = meta.get<double>("vlf_tolerance");
   p.maxIterations = meta.get<std::int32_t>("vlf_max_iterations");
+  p.directSamples = meta.get<std::int32_t>("vlf_direct_samples");
   try {
     p.validate();
   } catch (const InputError& e) {
@@ -596,8 +597,8 @@ OpenedField openField(const fs::path& path) {
   for (std::size_t pair = 0; pair < directions.pairCount(); ++pair)
     info.pairs.push_back(pairInfo(grid(pairGridName(pair)), pair, directions, p, path));
   for (const std::string& name : kSolutionGrids)
-    if (!grid(name).isType<openvdb::Vec3SGrid>())
-      refuse(path, "inconsistent: grid " + name + " is a " + grid(name).type() + ", not a Vec3S grid");
+    if (!grid(name).isType<SolutionGrid>())
+      refuse(path, "inconsistent: grid " + name + " is a " + grid(name).type() + ", not a Vec3D grid");
   const openvdb::GridBase& radiance = grid(kSolutionGrids[0]);
   info.halfFloat = radiance.saveFloatAsHalf();
   if (const auto compression = radiance.getMetadata<openvdb::StringMetadata>(openvdb::GridBase::META_FILE_COMPRESSION))
@@ -671,29 +672,45 @@ Subfield subfieldFromGrid(const openvdb::Int32Grid& grid, const PairGridInfo& st
 std::vector<glm::dvec3> solutionFromGrid(const openvdb::GridBase::Ptr& base, std::size_t elements,
                                          const fs::path& path) {
   const std::string name = base->getName();
-  const auto grid = openvdb::gridPtrCast<openvdb::Vec3SGrid>(base);
-  if (!grid) refuse(path, "inconsistent: grid " + name + " is not a Vec3S grid");
-  const openvdb::Vec3STree& tree = grid->tree();
+  const auto grid = openvdb::gridPtrCast<SolutionGrid>(base);
+  if (!grid) refuse(path, "inconsistent: grid " + name + " is not a Vec3D grid");
+  const SolutionGrid::TreeType& tree = grid->tree();
   if (tree.activeTileCount() != 0) refuse(path, "inconsistent: grid " + name + " has active tiles");
-  std::vector<openvdb::Vec3s> values(2 * elements);
+  std::vector<glm::dvec3> perSide(2 * elements);
   std::size_t seen = 0;
   for (auto leaf = tree.cbeginLeaf(); leaf; ++leaf)
     for (auto voxel = leaf->cbeginValueOn(); voxel; ++voxel) {
       const Coord c = voxel.getCoord();
-      if (c.x() < 0 || std::size_t(c.x()) >= elements || c.y() < 0 || c.y() > 1 || c.z() != 0)
+      const bool onTheLattice = c.x() >= 0 && c.y() >= 0 && c.y() < 8 && c.z() >= 0 && c.z() < 8;
+      const std::size_t side = onTheLattice ? (std::size_t(c.x()) << 6) + std::size_t(c.y() << 3) + std::size_t(c.z()) : 0;
+      if (!onTheLattice || side >= perSide.size())
         refuse(path, "inconsistent: grid " + name + " has a value at (" + std::to_string(c.x()) + ", " +
                          std::to_string(c.y()) + ", " + std::to_string(c.z()) + "), not an element side of the " +
                          std::to_string(elements) + " elements");
-      values[2 * std::size_t(c.x()) + c.y()] = *voxel;
+      perSide[side] = toGlm(*voxel);
       ++seen;
     }
   // Voxels are unique and all in range, so the count proves every side is there.
-  if (seen != values.size())
+  if (seen != perSide.size())
     refuse(path, "inconsistent: grid " + name + " has " + std::to_string(seen) + " values for " +
-                     std::to_string(values.size()) + " element sides");
-  std::vector<glm::dvec3> perSide(values.size());
-  for (std::size_t x = 0; x < values.size(); ++x) perSide[x] = glm::dvec3(values[x].x(), values[x].y(), values[x].z());
+                     std::to_string(perSide.size()) + " element sides");
   return perSide;
+}
+
+// The pair grids, in parallel: io::File reads through one stream, so one per thread.
+std::vector<Subfield> decodeSubfields(const PinnedFile& pinned, const std::vector<PairGridInfo>& pairs,
+                                      std::size_t elements) {
+  std::vector<Subfield> subfields(pairs.size());
+  tbb::enumerable_thread_specific<std::unique_ptr<openvdb::io::File>> readers;
+  tbb::parallel_for(std::size_t(0), pairs.size(), [&](std::size_t pair) {
+    std::unique_ptr<openvdb::io::File>& reader = readers.local();
+    if (!reader) reader = pinned.openVdb();
+    const PairGridInfo& stored = pairs[pair];
+    const auto grid = openvdb::gridPtrCast<openvdb::Int32Grid>(reader->readGrid(stored.name));
+    if (!grid) refuse(pinned.path(), "inconsistent: grid " + stored.name + " is not an Int32 grid");
+    subfields[pair] = subfieldFromGrid(*grid, stored, elements, pinned.path());
+  });
+  return subfields;
 }
 
 // The layout io::File::write produces (random access through grid offsets),
@@ -745,7 +762,7 @@ void saveLightField(const LightField& field, const Scene& scene, const fs::path&
                     const FieldFileOptions& options) {
   checkSavable(field, scene);
   initialiseOpenVdb();
-  const std::size_t pairs = field.subfields.size();
+  const std::size_t pairs = field.subfields->size();
   openvdb::GridCPtrVec grids(pairs + std::size(kSolutionGrids));
   tbb::parallel_for(std::size_t(0), pairs, [&](std::size_t pair) { grids[pair] = pairGrid(field, pair); });
   const std::vector<glm::dvec3>* solution[3] = {&field.solution.radiance, &field.solution.irradiance,
@@ -785,18 +802,6 @@ LightField loadLightField(const fs::path& path, const Scene& scene) {
     for (std::size_t pair = 0; pair < pairs; ++pair)
       checkWindow(info.pairs[pair], subfieldGrid(scene, field.directions, pair, info.parameters.resolution), path);
 
-    // io::File reads through one stream: one per thread for the pair grids.
-    field.subfields.resize(pairs);
-    tbb::enumerable_thread_specific<std::unique_ptr<openvdb::io::File>> readers;
-    tbb::parallel_for(std::size_t(0), pairs, [&](std::size_t pair) {
-      std::unique_ptr<openvdb::io::File>& reader = readers.local();
-      if (!reader) reader = opened.pinned->openVdb();
-      const PairGridInfo& stored = info.pairs[pair];
-      const auto grid = openvdb::gridPtrCast<openvdb::Int32Grid>(reader->readGrid(stored.name));
-      if (!grid) refuse(path, "inconsistent: grid " + stored.name + " is not an Int32 grid");
-      field.subfields[pair] = subfieldFromGrid(*grid, stored, field.elements.size(), path);
-    });
-
     Radiosity& solution = field.solution;
     std::vector<glm::dvec3>* values[3] = {&solution.radiance, &solution.irradiance, &solution.directIrradiance};
     for (std::size_t s = 0; s < std::size(kSolutionGrids); ++s)
@@ -805,8 +810,17 @@ LightField loadLightField(const fs::path& path, const Scene& scene) {
     solution.iterations = info.iterations;
     solution.converged = info.converged;
     field.stats = info.stats;
-    field.transport = assembleTransport(scene, field.elements, field.subfields,
-                                        fluxPerRay(scene, field.directions, info.parameters.resolution));
+
+    // Decoded when first needed, from the bytes verified above (the file stays open until then).
+    field.subfields = Deferred<std::vector<Subfield>>::later(
+        [pinned = opened.pinned, pairs = info.pairs, elements = field.elements.size()] {
+          return reporting(pinned->path(), [&] { return decodeSubfields(*pinned, pairs, elements); });
+        });
+    field.transport = Deferred<TransportMatrix>::later(
+        [scene, elements = field.elements, subfields = field.subfields,
+         flux = fluxPerRay(scene, field.directions, info.parameters.resolution)] {
+          return assembleTransport(scene, elements, *subfields, flux);
+        });
     return field;
   });
 }

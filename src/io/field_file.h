@@ -1,5 +1,5 @@
 #pragma once
-// A light field on disk: an OpenVDB file (format version 1).
+// A light field on disk: an OpenVDB file (format version 2).
 //
 // Grids, in this order:
 //   pair_00000 .. pair_NNNNN  one Int32Grid per antipodal direction pair p, in
@@ -8,9 +8,12 @@
 //       background is -1 and only real crossings are active. k counts
 //       crossings, it is not a depth: the file keeps the order of the
 //       elements along a ray, not where they are.
-//   radiance, irradiance, direct_irradiance  Vec3SGrids (16-bit halves on
-//       disk with FieldFileOptions::halfFloat) with voxel (element, side, 0)
-//       holding the solution for that element side, side 0 front, 1 back.
+//   radiance, irradiance, direct_irradiance  Vec3DGrids, the solution per
+//       element side x = 2 * element + side (side 0 front, 1 back) at voxel
+//       (x / 64, x / 8 % 8, x % 8): leaf x / 512 holds sides 512 at a time,
+//       every voxel in use, so that reading them is a few blocks. Doubles, as
+//       the build holds them, so that a loaded field renders bit for bit as
+//       the built one; 16-bit halves on disk with FieldFileOptions::halfFloat.
 // The element mesh is not stored: ElementMesh(scene, elementSize) rebuilds it
 // exactly, so only the scene hash (that it is the same scene) and a checksum
 // of the subdivision (that this vlf subdivides as the writer did) are kept.
@@ -27,7 +30,8 @@
 // resolution, spacing, solid_angle, traced_rays, skipped_cells. The solution
 // grids keep OpenVDB's identity transform: their index space is not a place.
 // File metadata: format_version, scene_hash (hex), the build parameters
-// (directions, resolution, element_size, tolerance, max_iterations),
+// (directions, resolution, element_size, tolerance, max_iterations,
+// direct_samples: whether the field carries the emitters' first bounce),
 // elements, element_mesh_checksum, iterations, converged, build_stats and
 // ledger (JSON text), and file_checksum: 64 bits over every byte of the file,
 // its own 16 hex digits taken as '0's. The checksum is verified before
@@ -60,11 +64,14 @@ struct FieldFileOptions {
 void saveLightField(const LightField& field, const Scene& scene, const std::filesystem::path& path,
                     const FieldFileOptions& options = {});
 
-// The field as saved, without tracing or propagating: the element mesh and the
-// transport are rebuilt from the scene and the subfields; the solution is the
-// stored one (float or half precision). InputError naming the file for a
-// missing, unreadable, foreign, out-of-version, damaged or inconsistent file
-// or when it was built for another scene.
+// The field as saved, without tracing or propagating: the element mesh is
+// rebuilt from the scene, the solution is the stored one. What rendering does
+// not need is left in the file until first used (LightField::subfields,
+// transport): the pair grids are decoded then, in parallel, and the transport
+// assembled from them. InputError naming the file for a missing, unreadable,
+// foreign, out-of-version, damaged or inconsistent file (the checksum and the
+// structure walk cover every byte at once; the pair grids' own consistency is
+// checked when they are decoded) or when it was built for another scene.
 LightField loadLightField(const std::filesystem::path& path, const Scene& scene);
 
 struct PairGridInfo {

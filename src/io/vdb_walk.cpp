@@ -50,7 +50,7 @@ struct ValueKind {
   std::size_t halfBytes; // in blocks of a grid saved as half floats (0: never half)
 };
 constexpr ValueKind kInt32{4, 0};
-constexpr ValueKind kVec3s{12, 6};
+constexpr ValueKind kVec3d{24, 6};
 
 // Tree_<value>_5_4_3: root, internal nodes of 32^3 and 16^3, leaves of 8^3.
 constexpr int kLog2Dims[3] = {5, 4, 3};
@@ -398,9 +398,9 @@ private:
       constexpr std::string_view kHalfSuffix = "_HalfFloat";
       const bool half = type.ends_with(kHalfSuffix);
       const std::string_view valueType = half ? type.substr(0, type.size() - kHalfSuffix.size()) : type;
-      const ValueKind* kind = valueType == "Tree_int32_5_4_3" ? &kInt32 : valueType == "Tree_vec3s_5_4_3" ? &kVec3s : nullptr;
+      const ValueKind* kind = valueType == "Tree_int32_5_4_3" ? &kInt32 : valueType == "Tree_vec3d_5_4_3" ? &kVec3d : nullptr;
       if (!kind || (half && kind->halfBytes == 0))
-        fail(what + " has type " + std::string(type) + ", vlf writes Int32 and Vec3S grids");
+        fail(what + " has type " + std::string(type) + ", vlf writes Int32 and Vec3D grids");
       if (!string("the instance parent of " + what, kLongestName).empty())
         fail(what + " is an instance of another grid, vlf writes none");
       const auto gridAt = read<std::int64_t>("the grid position of " + what);

@@ -8,7 +8,7 @@
 // reader through everything io::File::open and readGrid will read (header,
 // file metadata, grid descriptors, each grid's metadata, transform, tree
 // topology and leaf buffers) and checks each length, count, offset and bool
-// against the bytes left and against what vlf writes: Int32 and Vec3S grids
+// against the bytes left and against what vlf writes: Int32 and Vec3D grids
 // with 5-4-3 trees, vlf's metadata types, affine and uniform scale maps, Blosc,
 // zip or no compression. Compressed blocks are not decoded, only their size
 // prefixes (and Blosc's own header) are bounded by the node's value count.

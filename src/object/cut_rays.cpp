@@ -221,7 +221,7 @@ private:
       for (; hit != last && hit->depth < gapEnd; ++hit) {
         link(previous, hit->towardsMinus, +1, tally, couplings);
         previous = hit->towardsPlus;
-        ++tally.crossings[(hit->towardsPlus - std::uint32_t(field_.transport.sides())) / 2];
+        ++tally.crossings[(hit->towardsPlus - std::uint32_t(field_.transport->sides())) / 2];
         ++tally.hits;
       }
       link(previous, downstream, +1, tally, couplings);
@@ -257,7 +257,7 @@ void CutTransport::addProduct(const std::vector<glm::dvec3>& x, std::vector<glm:
 CutTransport cutTransport(const Scene& scene, const LightField& field, const DynamicObject& object) {
   CutTransport cut;
   const ElementMesh& cells = object.cells();
-  cut.staticSides = field.transport.sides();
+  cut.staticSides = field.transport->sides();
   cut.objectSides = 2 * cells.size();
 
   const Scene& mesh = object.mesh();
@@ -274,10 +274,10 @@ CutTransport cutTransport(const Scene& scene, const LightField& field, const Dyn
   tbb::combinable<Tally> tallies([&] {
     return Tally{std::vector<std::int32_t>(cut.sides(), 0), std::vector<std::uint32_t>(cells.size(), 0)};
   });
-  cut.links.resize(field.subfields.size());
+  cut.links.resize(field.subfields->size());
   const double reach = object.radius();
-  tbb::parallel_for(std::size_t(0), field.subfields.size(), [&](std::size_t p) {
-    const Subfield& subfield = field.subfields[p];
+  tbb::parallel_for(std::size_t(0), field.subfields->size(), [&](std::size_t p) {
+    const Subfield& subfield = (*field.subfields)[p];
     const SubfieldGrid& grid = subfield.grid;
     // The object's bounding circle on the grid: nothing outside the window.
     const glm::dvec2 centre = grid.cellPosition(object.centre()) - 0.5;

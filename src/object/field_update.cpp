@@ -119,7 +119,7 @@ nlohmann::json fieldUpdateJson(const FieldUpdate& update) {
 FieldCoupling::FieldCoupling(const ObjectShading& statics) : statics_(statics) {
   const LightField& field = statics.field();
   const Scene& scene = statics.staticScene();
-  const std::size_t n = field.transport.sides();
+  const std::size_t n = field.transport->sides();
   directApart_ = field.parameters.directSamples > 0;
   U_.resize(n);
   reflectance_.resize(n);
@@ -129,13 +129,13 @@ FieldCoupling::FieldCoupling(const ObjectShading& statics) : statics_(statics) {
   for (std::size_t x = 0; x < n; ++x) {
     emission_[x] = sideEmission(scene, field.elements, x);
     reflectance_[x] = sideReflectance(scene, field.elements, x);
-    crossings_[x] = field.transport.crossings[x / 2];
+    crossings_[x] = field.transport->crossings[x / 2];
     // The field's unknown as propagate() solved it.
     U_[x] = directApart_ ? field.solution.radiance[x] - emission_[x] : field.solution.radiance[x];
     q_[x] = directApart_ ? reflectance_[x] * field.solution.directIrradiance[x] / std::numbers::pi : emission_[x];
   }
-  multiplyTransport(field.transport, U_, GU_);
-  half_ = HalfTransport(field.transport);
+  multiplyTransport(*field.transport, U_, GU_);
+  half_ = HalfTransport(*field.transport);
   emittedPower_ = Emitters(scene).emittedPower();
 }
 
@@ -181,7 +181,7 @@ void FieldCoupling::directLight(const DynamicObject& object, const FieldUpdateSe
   const std::size_t samples = object.sampleCount();
   lighting.mode = ObjectShadingMode::Full;
   lighting.directIrradiance.assign(2 * samples, glm::dvec3(0.0));
-  directChange.assign(statics_.field().transport.sides(), glm::dvec3(0.0));
+  directChange.assign(statics_.field().transport->sides(), glm::dvec3(0.0));
   if (!directApart_) return; // the field carries the emitters' light, and the object's shadow with it
   const DynamicObject* selfOccluder = object.convex() ? nullptr : &object;
   tbb::parallel_for(std::size_t(0), samples, [&](std::size_t s) {
@@ -208,7 +208,7 @@ void FieldCoupling::assemble(const DynamicObject& object, const CutTransport& cu
                              System& s, CutTransport::ChunkBuffers& buffers) const {
   const LightField& field = statics_.field();
   const ElementMesh& cells = object.cells();
-  s.S = field.transport.sides();
+  s.S = field.transport->sides();
   s.n = cut.sides();
   const std::size_t S = s.S, n = s.n;
   for (Field3* v : {&s.C, &s.rho, &s.q, &s.U, &s.emission, &s.directReceived, &s.diagonal, &s.cutU, &s.escapes})
@@ -242,7 +242,7 @@ void FieldCoupling::assemble(const DynamicObject& object, const CutTransport& cu
   for (std::size_t x = 0; x < n; ++x) {
     for (int k = 0; k < 3; ++k)
       if (s.rho[x][k] > 0.0 && s.C[x][k] > 0.0) s.diagonal[x][k] = s.C[x][k] / s.rho[x][k];
-    const auto& G = field.transport;
+    const auto& G = *field.transport;
     s.escapes[x] = glm::dvec3(double(x < S ? G.escapes[x] : 0u) + double(cut.escapeChange[x]));
   }
   cut.addProduct(s.U, s.cutU, buffers);
@@ -310,7 +310,7 @@ void FieldCoupling::solve(System& s, const CutTransport& cut, const FieldUpdateS
 // The ledger over every side (propagation.cpp's account(), with the object).
 CoupledLedger FieldCoupling::ledger(const System& s) const {
   const std::size_t S = s.S, n = s.n;
-  const double flux = statics_.field().transport.fluxPerRay;
+  const double flux = statics_.field().transport->fluxPerRay;
   CoupledLedger ledger;
   auto absorbedAt = [&](std::size_t x) { return (1.0 - s.rho[x]) * (s.coupledGU[x] + s.directReceived[x]); };
   ledger.absorbedByScene = flux * sumOver(S, absorbedAt);

@@ -42,7 +42,7 @@ ObjectGather::ObjectGather(const Scene& scene, const LightField& field)
 
 bool ObjectGather::upstream(std::size_t pair, std::size_t cell, const glm::dvec3& x, bool forward,
                             std::uint32_t& side, double& distance) const {
-  const Subfield& s = field_.subfields[pair];
+  const Subfield& s = (*field_.subfields)[pair];
   const SubfieldGrid& g = s.grid;
   const glm::dvec3 origin = g.rayOrigin(int(cell % g.resolution), int(cell / g.resolution));
   const double depth = glm::dot(x - origin, g.w);
@@ -87,7 +87,7 @@ ObjectGather::Sources ObjectGather::sources(const glm::dvec3& x, std::size_t dir
                                             const std::optional<glm::dvec3>& surfaceNormal) const {
   const std::size_t pair = pairOf_[direction];
   const bool forward = forward_[direction];
-  const SubfieldGrid& g = field_.subfields[pair].grid;
+  const SubfieldGrid& g = (*field_.subfields)[pair].grid;
   // Bilinear over the four rays around x, as FieldGather::incoming; rays off
   // the grid, or behind the surface x lies on, are left out and the others'
   // weights renormalised.

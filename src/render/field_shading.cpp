@@ -192,7 +192,7 @@ glm::dvec3 FieldShading::lookupRadiance(const SurfacePoint& point, const glm::dv
   double weightSum = 0.0;
   for (const DirectionSet::Weight& direction : field_.directions.interpolation(toEye)) {
     if (direction.weight <= 0.0) continue;
-    const Subfield& subfield = field_.subfields[pairOf_[direction.index]];
+    const Subfield& subfield = (*field_.subfields)[pairOf_[direction.index]];
     const SubfieldGrid& grid = subfield.grid;
     // Depth along +w from the window plane, the same for every ray of the grid.
     const double depth = glm::dot(point.position - grid.centre, grid.w) + grid.radius;

@@ -25,7 +25,7 @@ LightField build(const Scene& scene, std::size_t directions, int resolution, dou
 double furnaceError(const LightField& field, double expected) {
   double worst = 0.0;
   for (std::uint32_t e = 0; e < field.elements.size(); ++e) {
-    if (field.transport.crossings[e] == 0) continue;
+    if (field.transport->crossings[e] == 0) continue;
     for (int c = 0; c < 3; ++c)
       worst = std::max(worst, std::abs(field.radiance(e, Front)[c] - expected) / expected);
   }

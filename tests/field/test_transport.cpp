@@ -24,7 +24,7 @@ LightField smallField(const Scene& scene, double elementSize) {
 TEST(Transport, IsSymmetricAndEveryCrossingIsAccountedFor) {
   const Scene scene = scenes::squareEmitterOverFloor(0.5, 0.7, 1.0, 1.0);
   const LightField field = smallField(scene, 0.3);
-  const TransportMatrix& T = field.transport;
+  const TransportMatrix& T = *field.transport;
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> entries;
   for (std::size_t x = 0; x < T.sides(); ++x)
     for (std::uint64_t k = T.rowStart[x]; k < T.rowStart[x + 1]; ++k) entries[{std::uint32_t(x), T.column[k]}] = T.count[k];
@@ -45,7 +45,7 @@ TEST(Transport, IsSymmetricAndEveryCrossingIsAccountedFor) {
 TEST(Transport, AClosedBoxLosesNothingInside) {
   const Scene box = scenes::furnaceBox(0.5, 1.0);
   const LightField field = smallField(box, 0.4);
-  const TransportMatrix& T = field.transport;
+  const TransportMatrix& T = *field.transport;
   for (std::size_t x = 0; x < T.sides(); ++x) {
     if (x % 2 == Front) {
       // Inner sides see only other inner sides.

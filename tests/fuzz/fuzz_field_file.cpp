@@ -18,18 +18,21 @@ namespace {
 
 using namespace vlf;
 
+// Decodes the subfields and assembles the transport, which a loaded field
+// defers until first use.
 void checkField(const LightField& field) {
-  if (field.subfields.size() != field.directions.pairCount()) fuzz::broken("not one subfield per direction pair");
+  if (field.subfields->size() != field.directions.pairCount()) fuzz::broken("not one subfield per direction pair");
   const std::size_t sides = 2 * field.elements.size();
   if (field.solution.radiance.size() != sides || field.solution.irradiance.size() != sides ||
       field.solution.directIrradiance.size() != sides)
     fuzz::broken("the solution does not have one value per element side");
-  for (const Subfield& s : field.subfields) {
+  for (const Subfield& s : *field.subfields) {
     if (s.rayStart.size() != s.grid.cellCount() + 1 || s.rayStart.back() != s.crossings.size())
       fuzz::broken("a subfield's ray offsets do not match its crossings");
     for (std::uint32_t element : s.crossings)
       if (element >= field.elements.size()) fuzz::broken("a crossing names a missing element");
   }
+  if (field.transport->sides() != sides) fuzz::broken("the transport does not have one row per element side");
 }
 
 } // namespace

@@ -47,7 +47,7 @@ TEST(FuzzSeeds, FieldSeedsLoad) {
     try {
       const LightField field = loadLightField(entry.path(), scene);
       EXPECT_GT(field.elements.size(), 0u);
-      EXPECT_EQ(field.subfields.size(), field.directions.pairCount());
+      EXPECT_EQ(field.subfields->size(), field.directions.pairCount());
     } catch (const InputError& e) {
       ADD_FAILURE() << "a stale seed (rebuild with tests/fuzz/make_field_seeds.sh): " << e.what();
     }

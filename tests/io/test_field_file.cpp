@@ -1,8 +1,14 @@
 #include "io/field_file.h"
 
-#include "util/error.h"
+#include "fuzz/field_fuzz.h"
+#include "geometry/embree_scene.h"
 #include "geometry/obj_loader.h"
+#include "geometry/shapes.h"
+#include "object/object_view.h"
+#include "render/field_shading.h"
+#include "render/renderer.h"
 #include "scenes_for_tests.h"
+#include "util/error.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -110,9 +116,9 @@ void expectSameTransport(const TransportMatrix& a, const TransportMatrix& b) {
 }
 
 void expectSameSubfields(const LightField& a, const LightField& b) {
-  ASSERT_EQ(a.subfields.size(), b.subfields.size());
-  for (std::size_t p = 0; p < a.subfields.size(); ++p) {
-    const Subfield &x = a.subfields[p], &y = b.subfields[p];
+  ASSERT_EQ(a.subfields->size(), b.subfields->size());
+  for (std::size_t p = 0; p < a.subfields->size(); ++p) {
+    const Subfield &x = (*a.subfields)[p], &y = (*b.subfields)[p];
     EXPECT_EQ(x.grid.u, y.grid.u) << p;
     EXPECT_EQ(x.grid.v, y.grid.v) << p;
     EXPECT_EQ(x.grid.w, y.grid.w) << p;
@@ -124,6 +130,46 @@ void expectSameSubfields(const LightField& a, const LightField& b) {
     EXPECT_EQ(x.tracedRays, y.tracedRays) << p;
     EXPECT_EQ(x.skippedCells, y.skippedCells) << p;
   }
+}
+
+// The bytes of the first leaf of pair_00000 in a file saved uncompressed, as
+// OpenVDB writes them (LeafNode::writeBuffers with active values only): the
+// value mask, layout 0 (no inactive values), then the element of each active
+// voxel in offset order. Leaves run x-major over the 8 x 8 tiles of rays, and
+// k is the crossing's order along its ray.
+std::string firstLeafOfTheFirstPair(const Subfield& subfield) {
+  const int n = subfield.grid.resolution;
+  auto count = [&](int i, int j) {
+    const std::size_t ray = std::size_t(j) * n + i;
+    return int(subfield.rayStart[ray + 1] - subfield.rayStart[ray]);
+  };
+  for (int ti = 0; ti < n; ti += 8)
+    for (int tj = 0; tj < n; tj += 8) {
+      std::string mask(64, '\0'), values;
+      for (int offset = 0; offset < 512; ++offset) {
+        const int i = ti + (offset >> 6), j = tj + ((offset >> 3) & 7), k = offset & 7;
+        if (i >= n || j >= n || k >= count(i, j)) continue;
+        mask[std::size_t(offset / 8)] = char(mask[std::size_t(offset / 8)] | (1 << (offset % 8)));
+        const auto element = std::int32_t(subfield.crossings[subfield.rayStart[std::size_t(j) * n + i] + k]);
+        values.append(reinterpret_cast<const char*>(&element), 4);
+      }
+      if (!values.empty()) return mask + '\0' + values;
+    }
+  return "";
+}
+
+Image renderField(const LightField& field, FieldShading::Mode mode) {
+  const EmbreeScene embree(cornellBox());
+  const FieldShading shading(cornellBox(), field);
+  RenderOptions options;
+  options.mode = mode;
+  options.quiet = true;
+  return render(cornellBox(), embree, shading, cornellBoxCamera(40, 40), options);
+}
+
+void expectSameImage(const Image& a, const Image& b) {
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  for (std::size_t p = 0; p < a.pixels.size(); ++p) ASSERT_EQ(a.pixels[p], b.pixels[p]) << "pixel " << p;
 }
 
 void expectSameLedger(const std::vector<LedgerEntry>& a, const std::vector<LedgerEntry>& b) {
@@ -144,16 +190,7 @@ void expectSameParameters(const FieldParameters& a, const FieldParameters& b) {
   EXPECT_EQ(a.elementSize, b.elementSize);
   EXPECT_EQ(a.tolerance, b.tolerance);
   EXPECT_EQ(a.maxIterations, b.maxIterations);
-}
-
-// Stored as the float nearest each double. Checked without a double -> float
-// -> double round trip, which GCC 12.2 at -O2 drops for vectorised pairs.
-::testing::AssertionResult isNearestFloat(const glm::dvec3& loaded, const glm::dvec3& original) {
-  for (int c = 0; c < 3; ++c)
-    if (float(loaded[c]) != float(original[c]) ||
-        std::abs(loaded[c] - original[c]) > std::ldexp(std::abs(original[c]), -24))
-      return ::testing::AssertionFailure() << "channel " << c << ": " << loaded[c] << " for " << original[c];
-  return ::testing::AssertionSuccess();
+  EXPECT_EQ(a.directSamples, b.directSamples);
 }
 
 // Within half a half-precision step: 11 significant bits, or 2^-25 absolute
@@ -176,18 +213,32 @@ TEST_F(FieldFile, RoundTripRestoresTheFieldWithoutRebuildingIt) {
   EXPECT_EQ(loaded.directions.size(), field.directions.size());
   EXPECT_EQ(loaded.elements.size(), field.elements.size());
   expectSameSubfields(loaded, field);
-  expectSameTransport(loaded.transport, field.transport);
+  expectSameTransport(*loaded.transport, *field.transport);
   expectSameLedger(loaded.solution.ledger, field.solution.ledger);
   EXPECT_EQ(loaded.solution.iterations, field.solution.iterations);
   EXPECT_EQ(loaded.solution.converged, field.solution.converged);
   EXPECT_EQ(loaded.stats.toJson(), field.stats.toJson());
 
-  ASSERT_EQ(loaded.solution.radiance.size(), field.solution.radiance.size());
-  for (std::size_t x = 0; x < field.solution.radiance.size(); ++x) {
-    ASSERT_TRUE(isNearestFloat(loaded.solution.radiance[x], field.solution.radiance[x])) << x;
-    ASSERT_TRUE(isNearestFloat(loaded.solution.irradiance[x], field.solution.irradiance[x])) << x;
-    ASSERT_TRUE(isNearestFloat(loaded.solution.directIrradiance[x], field.solution.directIrradiance[x])) << x;
-  }
+  // What rendering reads, bit for bit.
+  EXPECT_EQ(loaded.solution.radiance, field.solution.radiance);
+  EXPECT_EQ(loaded.solution.irradiance, field.solution.irradiance);
+  EXPECT_EQ(loaded.solution.directIrradiance, field.solution.directIrradiance);
+}
+
+// Whether the field carries the emitters' first bounce decides what the
+// object in it solves for (object/field_update.h), so the file keeps it.
+TEST_F(FieldFile, KeepsWhetherTheDirectLightWasSampledApart) {
+  FieldParameters p = FieldParameters::preset(Quality::Draft, cornellBox());
+  p.directions = 48;
+  p.resolution = 16;
+  p.directSamples = 0;
+  BuildOptions quiet;
+  quiet.quiet = true;
+  const LightField carried = buildLightField(cornellBox(), p, quiet);
+  const fs::path path = file("carried.vdb");
+  saveLightField(carried, cornellBox(), path);
+  EXPECT_EQ(readFieldFileInfo(path).parameters.directSamples, 0);
+  expectSameParameters(loadLightField(path, cornellBox()).parameters, p);
 }
 
 TEST_F(FieldFile, HalfFloatsKeepTheSolutionToHalfPrecisionInASmallerFile) {
@@ -204,17 +255,16 @@ TEST_F(FieldFile, HalfFloatsKeepTheSolutionToHalfPrecisionInASmallerFile) {
     ASSERT_TRUE(isNearestHalf(loaded.solution.directIrradiance[x], field.solution.directIrradiance[x])) << x;
   }
   EXPECT_TRUE(readFieldFileInfo(halfPath).halfFloat);
-  EXPECT_FALSE(readFieldFileInfo(saved("float.vdb")).halfFloat);
-  // Compared uncompressed: Blosc leaves buffers this small (a few values per
-  // leaf) as they are, so compressed sizes say little.
-  FieldFileOptions rawHalf, rawFloat;
+  EXPECT_FALSE(readFieldFileInfo(saved("double.vdb")).halfFloat);
+  // Compared uncompressed: what Blosc makes of the values depends on them.
+  FieldFileOptions rawHalf, rawDouble;
   rawHalf.halfFloat = true;
-  rawHalf.compress = rawFloat.compress = false;
+  rawHalf.compress = rawDouble.compress = false;
   const std::uintmax_t halfSize = fs::file_size(saved("raw-half.vdb", rawHalf));
-  const std::uintmax_t floatSize = fs::file_size(saved("raw-float.vdb", rawFloat));
-  // Three grids, two sides per element, three channels, two bytes saved each
+  const std::uintmax_t doubleSize = fs::file_size(saved("raw-double.vdb", rawDouble));
+  // Three grids, two sides per element, three channels, six bytes saved each
   // (less the few bytes by which OpenVDB's type names mark half grids).
-  EXPECT_NEAR(double(floatSize) - double(halfSize), double(3 * 2 * field.elements.size() * 3 * 2), 64.0);
+  EXPECT_NEAR(double(doubleSize) - double(halfSize), double(3 * 2 * field.elements.size() * 3 * 6), 64.0);
 }
 
 TEST_F(FieldFile, UncompressedFilesAreLargerAndLoadTheSame) {
@@ -231,7 +281,7 @@ TEST_F(FieldFile, UncompressedFilesAreLargerAndLoadTheSame) {
 TEST_F(FieldFile, InfoDescribesEveryGridWithoutReadingVoxels) {
   const LightField& field = builtField();
   const FieldFileInfo info = readFieldFileInfo(saved("field.vdb"));
-  EXPECT_EQ(info.formatVersion, 1);
+  EXPECT_EQ(info.formatVersion, 2);
   EXPECT_EQ(info.sceneHash, cornellBox().hash());
   expectSameParameters(info.parameters, field.parameters);
   EXPECT_EQ(info.elements, field.elements.size());
@@ -246,7 +296,7 @@ TEST_F(FieldFile, InfoDescribesEveryGridWithoutReadingVoxels) {
   ASSERT_EQ(info.pairs.size(), pairs);
   for (std::size_t p = 0; p < pairs; ++p) {
     const PairGridInfo& pair = info.pairs[p];
-    const SubfieldGrid& grid = field.subfields[p].grid;
+    const SubfieldGrid& grid = (*field.subfields)[p].grid;
     char name[32];
     std::snprintf(name, sizeof name, "pair_%05zu", p);
     EXPECT_EQ(pair.name, name);
@@ -262,8 +312,8 @@ TEST_F(FieldFile, InfoDescribesEveryGridWithoutReadingVoxels) {
     EXPECT_EQ(pair.grid.resolution, 32);
     EXPECT_EQ(pair.spacing, grid.spacing());
     EXPECT_DOUBLE_EQ(pair.solidAngle, 4.0 * std::numbers::pi / double(field.directions.size()));
-    EXPECT_EQ(pair.crossings, field.subfields[p].crossings.size());
-    EXPECT_EQ(pair.tracedRays, field.subfields[p].tracedRays);
+    EXPECT_EQ(pair.crossings, (*field.subfields)[p].crossings.size());
+    EXPECT_EQ(pair.tracedRays, (*field.subfields)[p].tracedRays);
 
     // Voxel (i, j, 0) sits on ray (i, j)'s entry point; k steps one spacing along w.
     for (const auto& [i, j, k] :
@@ -285,7 +335,7 @@ TEST_F(FieldFile, NeitherSavingNorLoadingDependsOnTheThreadCount) {
   const LightField a = withThreads(2, [&] { return loadLightField(file("one.vdb"), cornellBox()); });
   const LightField b = withThreads(1, [&] { return loadLightField(file("two.vdb"), cornellBox()); });
   expectSameSubfields(a, b);
-  expectSameTransport(a.transport, b.transport);
+  expectSameTransport(*a.transport, *b.transport);
   EXPECT_EQ(a.solution.radiance, b.solution.radiance);
 }
 
@@ -391,7 +441,7 @@ TEST_F(FieldFile, RefusesAnotherFormatVersion) {
   writeBytes(path, bytes);
   const std::string error = loadError(path);
   EXPECT_TRUE(contains(error, path.string()) &&
-              contains(error, "written by format version 7, this vlf reads version 1"))
+              contains(error, "written by format version 7, this vlf reads version 2"))
       << error;
 }
 
@@ -418,4 +468,75 @@ TEST_F(FieldFile, RefusesChangedParameters) {
   writeBytes(path, bytes);
   const std::string error = loadError(path);
   EXPECT_TRUE(contains(error, path.string()) && contains(error, "do not match its checksum")) << error;
+}
+
+TEST_F(FieldFile, LoadingLeavesTheSubfieldsAndTheTransportInTheFileUntilFirstUse) {
+  const LightField loaded = loadLightField(saved("field.vdb"), cornellBox());
+  EXPECT_EQ(loaded.subfields.ifMade(), nullptr);
+  EXPECT_EQ(loaded.transport.ifMade(), nullptr);
+  // Rendering needs neither.
+  renderField(loaded, FieldShading::Mode::Hybrid);
+  EXPECT_EQ(loaded.subfields.ifMade(), nullptr);
+  EXPECT_EQ(loaded.transport.ifMade(), nullptr);
+  // The transport is assembled from the subfields, which are decoded for it.
+  expectSameTransport(*loaded.transport, *builtField().transport);
+  EXPECT_NE(loaded.subfields.ifMade(), nullptr);
+  expectSameSubfields(loaded, builtField());
+}
+
+// What the checksum cannot stop (a file made on purpose, or by a faulty
+// vlf) is still refused, once the pair grids are decoded: here a crossing of
+// an element that does not exist, with the checksum made right.
+TEST_F(FieldFile, ACrossingOfAMissingElementIsRefusedWhenTheSubfieldsAreDecoded) {
+  FieldFileOptions raw;
+  raw.compress = false;
+  std::string bytes = readBytes(saved("raw.vdb", raw));
+  const std::string leaf = firstLeafOfTheFirstPair((*builtField().subfields)[0]);
+  ASSERT_FALSE(leaf.empty());
+  const std::size_t at = bytes.find(leaf);
+  ASSERT_NE(at, std::string::npos) << "the first leaf of pair_00000 is not where OpenVDB 10 writes it";
+  const std::int32_t missing = std::int32_t(builtField().elements.size()) + 5;
+  std::memcpy(bytes.data() + at + 65, &missing, 4);
+  const fs::path path = file("made.vdb");
+  writeBytes(path, *fuzz::resealed(bytes));
+
+  const LightField loaded = loadLightField(path, cornellBox());
+  try {
+    (void)loaded.subfields->size();
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string expected = "inconsistent: grid pair_00000 names element " + std::to_string(missing);
+    EXPECT_TRUE(contains(e.what(), path.string()) && contains(e.what(), expected)) << e.what();
+  }
+  EXPECT_THROW((void)loaded.transport->sides(), InputError);
+}
+
+// What rendering reads comes back bit for bit, so the pictures are the same
+// in every shading mode (lookup reads the subfields too).
+TEST_F(FieldFile, ARenderFromTheLoadedFieldIsTheRenderFromTheBuiltOne) {
+  const LightField loaded = loadLightField(saved("field.vdb"), cornellBox());
+  for (const FieldShading::Mode mode :
+       {FieldShading::Mode::Hybrid, FieldShading::Mode::Elements, FieldShading::Mode::Lookup}) {
+    SCOPED_TRACE(int(mode));
+    expectSameImage(renderField(loaded, mode), renderField(builtField(), mode));
+  }
+}
+
+// The object in the field reads the subfields and the transport, and the
+// build's direct-light setting (whether the field carries the emitters' first bounce).
+TEST_F(FieldFile, TheObjectInTheLoadedFieldIsTheObjectInTheBuiltOne) {
+  const LightField loaded = loadLightField(saved("field.vdb"), cornellBox());
+  ObjectTransform where;
+  where.scale = 80.0;
+  where.translation = {370.0, 80.0, 110.0};
+  const DynamicObject sphere(makeSphere(2), "sphere", where);
+  RenderOptions options;
+  options.quiet = true;
+  auto view = [&](const LightField& field) {
+    return renderObjectView(cornellBox(), field, cornellBoxCamera(32, 32), options, sphere, {}, {});
+  };
+  const ObjectView fromFile = view(loaded), fromBuild = view(builtField());
+  expectSameImage(fromFile.image, fromBuild.image);
+  ASSERT_TRUE(fromFile.placement.update && fromBuild.placement.update);
+  EXPECT_EQ(fieldUpdateJson(*fromFile.placement.update)["ledger"], fieldUpdateJson(*fromBuild.placement.update)["ledger"]);
 }

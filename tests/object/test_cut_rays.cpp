@@ -43,9 +43,9 @@ CornellCase& cornell() {
 // change is symmetric by its form, a link changing both G_ab and G_ba): the
 // ledger's identity with the object in place.
 void expectConsistent(const LightField& field, const CutTransport& cut, std::size_t cells) {
-  const TransportMatrix& G = field.transport;
+  const TransportMatrix& G = *field.transport;
   ASSERT_EQ(cut.objectSides, 2 * cells);
-  ASSERT_EQ(cut.links.size(), field.subfields.size());
+  ASSERT_EQ(cut.links.size(), field.subfields->size());
   std::vector<long long> rows(cut.sides(), 0);
   for (const auto& pair : cut.links)
     for (const CutTransport::Link& link : pair) {
@@ -97,8 +97,8 @@ TEST(CutRays, ObjectCrossingsFollowItsProjectedArea) {
   const CutTransport cut = cutTransport(c.scene, c.field, sphere);
   double area = 0.0;
   for (std::size_t t = 0; t < sphere.mesh().triangleCount(); ++t) area += sphere.mesh().area(t);
-  const SubfieldGrid& grid = c.field.subfields[0].grid;
-  const double expected = double(c.field.subfields.size()) * area / 4.0 / grid.cellArea();
+  const SubfieldGrid& grid = (*c.field.subfields)[0].grid;
+  const double expected = double(c.field.subfields->size()) * area / 4.0 / grid.cellArea();
   EXPECT_NEAR(double(cut.cutRays) / expected, 1.0, 0.03);
 }
 

@@ -129,7 +129,7 @@ glm::dvec3 floorProjectedRadiance(const Scene& scene, const LightField& field) {
   for (std::uint32_t e = 0; e < field.elements.size(); ++e) {
     const std::uint32_t t = field.elements.parent(e);
     if (t < floorFirstTriangle) continue;
-    const double C = field.transport.crossings[e];
+    const double C = field.transport->crossings[e];
     sum += C * field.radiance(e, upwardSide(scene, t));
     crossings += C;
   }
@@ -139,7 +139,7 @@ glm::dvec3 floorProjectedRadiance(const Scene& scene, const LightField& field) {
 double floorCrossings(const LightField& field) {
   double sum = 0.0;
   for (std::uint32_t e = 0; e < field.elements.size(); ++e)
-    if (field.elements.parent(e) >= floorFirstTriangle) sum += field.transport.crossings[e];
+    if (field.elements.parent(e) >= floorFirstTriangle) sum += field.transport->crossings[e];
   return sum;
 }
 

@@ -77,16 +77,22 @@ unsigned long vtkLightFieldDataObject::GetActualMemorySize()
   if (this->Field)
   {
     const vlf::LightField& field = *this->Field;
-    for (const vlf::Subfield& subfield : field.subfields)
+    // What is in memory: a loaded field's subfields and transport are made on first use.
+    if (const auto* subfields = field.subfields.ifMade())
     {
-      bytes += subfield.rayStart.size() * sizeof(std::uint32_t) +
-        subfield.crossings.size() * sizeof(std::uint32_t);
+      for (const vlf::Subfield& subfield : *subfields)
+      {
+        bytes += subfield.rayStart.size() * sizeof(std::uint32_t) +
+          subfield.crossings.size() * sizeof(std::uint32_t);
+      }
     }
-    const vlf::TransportMatrix& transport = field.transport;
-    bytes += transport.rowStart.size() * sizeof(std::uint64_t) +
-      (transport.column.size() + transport.count.size() + transport.crossings.size() +
-        transport.escapes.size()) *
-        sizeof(std::uint32_t);
+    if (const vlf::TransportMatrix* transport = field.transport.ifMade())
+    {
+      bytes += transport->rowStart.size() * sizeof(std::uint64_t) +
+        (transport->column.size() + transport->count.size() + transport->crossings.size() +
+          transport->escapes.size()) *
+          sizeof(std::uint32_t);
+    }
     bytes += (field.solution.radiance.size() + field.solution.irradiance.size() +
                field.solution.directIrradiance.size()) *
       sizeof(glm::dvec3);

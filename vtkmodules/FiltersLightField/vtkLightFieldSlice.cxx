@@ -83,7 +83,7 @@ int vtkLightFieldSlice::RequestData(
   }
 
   const vlf::FieldGather gather(scene, field);
-  const vlf::Subfield& subfield = field.subfields[gather.pairOf(direction)];
+  const vlf::Subfield& subfield = (*field.subfields)[gather.pairOf(direction)];
   const vlf::SubfieldGrid& grid = subfield.grid;
   // Crossings are stored sorted along +w; the reverse member of the pair
   // sees them the other way round, from the window at the far side.
