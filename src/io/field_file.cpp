@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_pipeline.h>
+#include <tbb/task_arena.h>
 
 #include <fcntl.h>
 #include <sys/mman.h>
@@ -27,6 +29,7 @@
 #include <memory>
 #include <new>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string_view>
 
@@ -95,25 +98,52 @@ constexpr std::size_t kChecksumDigits = 16;
 constexpr std::size_t kHeadBytes = std::size_t(1) << 20;
 static_assert(std::endian::native == std::endian::little, "the file checksum reads little-endian words");
 
-std::uint64_t fileChecksum(std::istream& in, std::size_t checksumAt) {
-  std::vector<char> buffer(std::size_t(1) << 20); // a multiple of 8: words never straddle reads
-  Checksum checksum;
-  std::uint64_t length = 0;
-  while (in.read(buffer.data(), std::streamsize(buffer.size())) || in.gcount() > 0) {
-    const std::size_t got = std::size_t(in.gcount());
-    for (std::size_t at = std::max<std::uint64_t>(checksumAt, length);
-         at < std::min<std::uint64_t>(checksumAt + kChecksumDigits, length + got); ++at)
-      buffer[at - length] = '0';
-    std::size_t at = 0;
-    for (; at + 8 <= got; at += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, buffer.data() + at, 8);
-      checksum.add(word);
+// The file checksum of bytes as they come, in pieces of any length: 8-byte
+// little-endian words from the file's start, the bytes after the last whole
+// word one by one, then the length. The writer feeds it what it writes (the
+// digits are '0's then), the reader the file with its digits read as '0's.
+class FileChecksum {
+public:
+  void add(std::string_view bytes) {
+    length_ += bytes.size();
+    if (pending_ > 0) {
+      const std::size_t take = std::min(sizeof partial_ - pending_, bytes.size());
+      std::memcpy(partial_ + pending_, bytes.data(), take);
+      pending_ += take;
+      bytes.remove_prefix(take);
+      if (pending_ < sizeof partial_) return;
+      checksum_.add(word(partial_));
+      pending_ = 0;
     }
-    for (; at < got; ++at) checksum.add(static_cast<unsigned char>(buffer[at]));
-    length += got;
+    std::size_t at = 0;
+    for (; at + 8 <= bytes.size(); at += 8) checksum_.add(word(bytes.data() + at));
+    std::memcpy(partial_, bytes.data() + at, bytes.size() - at);
+    pending_ = bytes.size() - at;
   }
-  checksum.add(length);
+  std::uint64_t value() const {
+    Checksum last = checksum_;
+    for (std::size_t i = 0; i < pending_; ++i) last.add(static_cast<unsigned char>(partial_[i]));
+    last.add(length_);
+    return last.value();
+  }
+
+private:
+  static std::uint64_t word(const char* bytes) {
+    std::uint64_t w;
+    std::memcpy(&w, bytes, 8);
+    return w;
+  }
+  Checksum checksum_;
+  char partial_[8] = {};
+  std::size_t pending_ = 0;
+  std::uint64_t length_ = 0;
+};
+
+std::uint64_t fileChecksum(std::string_view file, std::size_t digitsAt) {
+  FileChecksum checksum;
+  checksum.add(file.substr(0, digitsAt));
+  checksum.add(std::string(kChecksumDigits, '0'));
+  checksum.add(file.substr(digitsAt + kChecksumDigits));
   return checksum.value();
 }
 
@@ -410,7 +440,7 @@ public:
       refuse(path, "is a folder, not a field file");
     }
     pinned_ = "/proc/self/fd/" + std::to_string(fd_);
-    if (!stream()) {
+    if (!std::ifstream(pinned_, std::ios::binary)) {
       ::close(fd_);
       refuse(path, "cannot reopen it through " + pinned_ + " (is /proc mounted?)");
     }
@@ -420,23 +450,30 @@ public:
   PinnedFile& operator=(const PinnedFile&) = delete;
 
   const fs::path& path() const { return path_; }
-  // The walk of vdb_walk.h over the pinned bytes, mapped rather than read:
-  // it reads little of a large file.
-  void walkStructure() const {
-    struct stat status {};
-    if (fstat(fd_, &status) != 0) refuse(path_, std::string("cannot read (") + std::strerror(errno) + ")");
-    const std::size_t size = std::size_t(status.st_size);
-    if (size == 0) return walkVdbStructure({}, path_.string());
-    void* mapped = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd_, 0);
-    if (mapped == MAP_FAILED) refuse(path_, std::string("cannot map (") + std::strerror(errno) + ")");
-    const struct Unmap {
-      void* at;
-      std::size_t size;
-      ~Unmap() { munmap(at, size); }
-    } unmap{mapped, size};
-    walkVdbStructure(std::string_view(static_cast<const char*>(mapped), size), path_.string());
-  }
-  std::ifstream stream() const { return std::ifstream(pinned_, std::ios::binary); }
+
+  // The pinned bytes, mapped for the checks that read all of them (the
+  // checksum, the structure walk): no copy, as reading through a stream makes.
+  class Mapping {
+  public:
+    explicit Mapping(const PinnedFile& file) {
+      struct stat status {};
+      if (fstat(file.fd_, &status) != 0) refuse(file.path_, std::string("cannot read (") + std::strerror(errno) + ")");
+      size_ = std::size_t(status.st_size);
+      if (size_ == 0) return;
+      at_ = mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, file.fd_, 0);
+      if (at_ == MAP_FAILED) refuse(file.path_, std::string("cannot map (") + std::strerror(errno) + ")");
+    }
+    ~Mapping() {
+      if (size_ > 0) munmap(at_, size_);
+    }
+    Mapping(const Mapping&) = delete;
+    Mapping& operator=(const Mapping&) = delete;
+    std::string_view bytes() const { return size_ > 0 ? std::string_view(static_cast<const char*>(at_), size_) : ""; }
+
+  private:
+    void* at_ = nullptr;
+    std::size_t size_ = 0;
+  };
   std::unique_ptr<openvdb::io::File> openVdb() const {
     auto file = std::make_unique<openvdb::io::File>(pinned_);
     // Delayed loading would map the file and read voxels later, outside the
@@ -459,33 +496,28 @@ void checkFormatVersion(const fs::path& path, std::int32_t version) {
 
 // Refuses a foreign, out-of-version or damaged file before OpenVDB decodes
 // any of it: the version and the checksum are found in the bytes directly.
-void checkIntact(const PinnedFile& file) {
-  std::ifstream in = file.stream();
-  std::string head(kHeadBytes, '\0');
-  in.read(head.data(), std::streamsize(head.size()));
-  head.resize(std::size_t(in.gcount()));
+void checkIntact(const fs::path& path, std::string_view file) {
+  const std::string_view head = file.substr(0, kHeadBytes);
   const auto versionAt = metadataValueAt(head, kFormatVersionName, "int32", 4);
   const auto checksumAt = metadataValueAt(head, kFileChecksum, "string", kChecksumDigits);
   if (!versionAt) {
     // Decided from the bytes alone: OpenVDB's own metadata reader allocates
     // whatever length a damaged file claims (a fuzzer found 7 GB in 163 bytes).
     static const std::string vdbMagic("\x20\x42\x44\x56", 4); // OpenVDB's 0x56444220, little-endian
-    if (head.compare(0, vdbMagic.size(), vdbMagic) != 0) refuse(file.path(), "not a VDB file");
-    refuse(file.path(), "a VDB file, but not a vlf light field (it has no " + kFormatVersionName + " metadata)");
+    if (!head.starts_with(vdbMagic)) refuse(path, "not a VDB file");
+    refuse(path, "a VDB file, but not a vlf light field (it has no " + kFormatVersionName + " metadata)");
   }
   if (!checksumAt) {
     std::int32_t version = 0;
     std::memcpy(&version, head.data() + *versionAt, 4);
-    checkFormatVersion(file.path(), version);
-    refuse(file.path(), "damaged: it has no " + kFileChecksum + " metadata");
+    checkFormatVersion(path, version);
+    refuse(path, "damaged: it has no " + kFileChecksum + " metadata");
   }
   std::int32_t version = 0;
   std::memcpy(&version, head.data() + *versionAt, 4);
-  checkFormatVersion(file.path(), version);
-  in.clear();
-  in.seekg(0);
-  if (hex(fileChecksum(in, *checksumAt)) != head.substr(*checksumAt, kChecksumDigits))
-    refuse(file.path(), "damaged: its bytes do not match its checksum (changed or cut short since it was written)");
+  checkFormatVersion(path, version);
+  if (hex(fileChecksum(file, *checksumAt)) != head.substr(*checksumAt, kChecksumDigits))
+    refuse(path, "damaged: its bytes do not match its checksum (changed or cut short since it was written)");
 }
 
 glm::dmat4 indexToWorld(const openvdb::math::Transform& transform) {
@@ -542,10 +574,13 @@ struct OpenedField {
 OpenedField openField(const fs::path& path) {
   initialiseOpenVdb();
   OpenedField opened{std::make_shared<const PinnedFile>(path), nullptr, {}};
-  checkIntact(*opened.pinned);
-  // OpenVDB trusts every size it reads: a file made on purpose, with a valid
-  // checksum, is stopped here before it does.
-  opened.pinned->walkStructure();
+  {
+    const PinnedFile::Mapping mapped(*opened.pinned);
+    checkIntact(path, mapped.bytes());
+    // OpenVDB trusts every size it reads: a file made on purpose, with a valid
+    // checksum, is stopped here before it does.
+    walkVdbStructure(mapped.bytes(), path.string());
+  }
   opened.file = opened.pinned->openVdb();
   FieldFileInfo& info = opened.info;
   const openvdb::MetaMap::Ptr fileMeta = opened.file->getMetadata();
@@ -713,48 +748,97 @@ std::vector<Subfield> decodeSubfields(const PinnedFile& pinned, const std::vecto
   return subfields;
 }
 
-// The layout io::File::write produces (random access through grid offsets),
-// but into a stream of ours: io::File ignores write errors, so a full disk
-// would leave a short file.
-class SeekableWriter : public openvdb::io::Archive {
+// Archive::write's layout (io::File::write's, random access through grid
+// offsets), a part at a time: the grids encoded in parallel, each into its own
+// buffer as if it began the file, then moved to where it lands.
+class GridEncoder : public openvdb::io::Archive {
 public:
-  void writeSeekable(std::ostream& out, const openvdb::GridCPtrVec& grids, const openvdb::MetaMap& meta) const {
-    Archive::write(out, grids, /*seekable=*/true, meta);
+  explicit GridEncoder(bool compress) { setCompression(compressionFlags(compress)); }
+
+  // OpenVDB's header, the file metadata and the grid count.
+  std::string head(const openvdb::MetaMap& meta, std::int32_t grids) const {
+    Stream stream(*this);
+    writeHeader(stream.out, /*seekable=*/true);
+    meta.writeMeta(stream.out);
+    stream.out.write(reinterpret_cast<const char*>(&grids), sizeof grids);
+    return std::move(stream.out).str();
   }
+
+  struct Encoded {
+    std::string bytes;
+    std::size_t positionsAt = 0; // of the descriptor's grid, block and end positions
+    // The positions are absolute: those of a grid that starts the file, until moved.
+    void moveTo(std::uint64_t at) {
+      for (int k = 0; k < 3; ++k) {
+        std::int64_t position;
+        std::memcpy(&position, bytes.data() + positionsAt + 8 * k, 8);
+        position += std::int64_t(at);
+        std::memcpy(bytes.data() + positionsAt + 8 * k, &position, 8);
+      }
+    }
+  };
+
+  // The grid's descriptor and the grid (Archive::writeGrid).
+  Encoded grid(const openvdb::GridBase::ConstPtr& grid) const {
+    Stream stream(*this);
+    openvdb::io::GridDescriptor descriptor(grid->getName(), grid->type(), grid->saveFloatAsHalf());
+    writeGrid(descriptor, grid, stream.out, /*seekable=*/true);
+    Encoded encoded{std::move(stream.out).str(), std::size_t(descriptor.getGridPos()) - 3 * sizeof(std::int64_t)};
+    const std::int64_t expected[3] = {descriptor.getGridPos(), descriptor.getBlockPos(), descriptor.getEndPos()};
+    if (std::size_t(descriptor.getEndPos()) != encoded.bytes.size() ||
+        std::memcmp(encoded.bytes.data() + encoded.positionsAt, expected, sizeof expected) != 0)
+      throw std::logic_error("saveLightField: OpenVDB did not write grid " + grid->getName() + "'s positions where expected");
+    return encoded;
+  }
+
+private:
+  // A stream in memory with the state Archive::write gives its stream, which
+  // OpenVDB reaches through a pointer to `metadata`: so both live together.
+  struct Stream {
+    explicit Stream(const GridEncoder& encoder) {
+      openvdb::io::setStreamMetadataPtr(out, metadata, /*transfer=*/false);
+      openvdb::io::setDataCompression(out, encoder.compression());
+      openvdb::io::setWriteGridStatsMetadata(out, encoder.isGridStatsMetadataEnabled());
+    }
+    openvdb::io::StreamMetadata::Ptr metadata = std::make_shared<openvdb::io::StreamMetadata>();
+    std::ostringstream out{std::ios::binary};
+  };
 };
 
-void writeField(const fs::path& file, const fs::path& target, const openvdb::GridCPtrVec& grids,
-                const openvdb::MetaMap& meta, bool compress) {
-  auto cannotWrite = [&](const std::string& why) { throw InputError("cannot write " + target.string() + ": " + why); };
-  {
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) cannotWrite(std::strerror(errno));
-    SeekableWriter writer;
-    writer.setCompression(compressionFlags(compress));
-    try {
-      writer.writeSeekable(out, grids, meta);
-    } catch (const openvdb::Exception& e) {
-      cannotWrite(e.what());
-    }
-    out.close();
-    if (!out) cannotWrite("writing failed (is the disk full?)");
+// The file as it is written, part after part, each fed to the checksum on
+// the way (no second pass), every write checked: io::File ignores write
+// errors, so a full disk would leave a short file.
+class FieldWriter {
+public:
+  FieldWriter(const fs::path& file, const fs::path& target)
+      : target_(target), out_(file, std::ios::binary | std::ios::trunc) {
+    if (!out_) cannotWrite(std::strerror(errno));
   }
-  // Written with '0's in place of the checksum, which is computed that way.
-  std::fstream io(file, std::ios::binary | std::ios::in | std::ios::out);
-  std::string head(kHeadBytes, '\0');
-  io.read(head.data(), std::streamsize(head.size()));
-  head.resize(std::size_t(io.gcount()));
-  const std::optional<std::size_t> checksumAt = metadataValueAt(head, kFileChecksum, "string", kChecksumDigits);
-  if (!checksumAt) throw std::logic_error("saveLightField: OpenVDB did not write " + kFileChecksum + " where expected");
-  io.clear();
-  io.seekg(0);
-  const std::string checksum = hex(fileChecksum(io, *checksumAt));
-  io.clear();
-  io.seekp(std::streamoff(*checksumAt));
-  io.write(checksum.data(), std::streamsize(checksum.size()));
-  io.close();
-  if (!io) cannotWrite("writing the checksum failed");
-}
+  std::uint64_t position() const { return position_; }
+  void append(std::string_view bytes) {
+    out_.write(bytes.data(), std::streamsize(bytes.size()));
+    if (!out_) cannotWrite("writing failed (is the disk full?)");
+    checksum_.add(bytes);
+    position_ += bytes.size();
+  }
+  // The checksum's digits, written as '0's at `digitsAt`.
+  void finish(std::size_t digitsAt) {
+    const std::string digits = hex(checksum_.value());
+    out_.seekp(std::streamoff(digitsAt));
+    out_.write(digits.data(), std::streamsize(digits.size()));
+    out_.close();
+    if (!out_) cannotWrite("writing the checksum failed");
+  }
+
+private:
+  [[noreturn]] void cannotWrite(const std::string& why) const {
+    throw InputError("cannot write " + target_.string() + ": " + why);
+  }
+  fs::path target_;
+  std::ofstream out_;
+  FileChecksum checksum_;
+  std::uint64_t position_ = 0;
+};
 
 } // namespace
 
@@ -762,16 +846,39 @@ void saveLightField(const LightField& field, const Scene& scene, const fs::path&
                     const FieldFileOptions& options) {
   checkSavable(field, scene);
   initialiseOpenVdb();
-  const std::size_t pairs = field.subfields->size();
-  openvdb::GridCPtrVec grids(pairs + std::size(kSolutionGrids));
-  tbb::parallel_for(std::size_t(0), pairs, [&](std::size_t pair) { grids[pair] = pairGrid(field, pair); });
+  const std::size_t pairs = field.subfields->size(), grids = pairs + std::size(kSolutionGrids);
   const std::vector<glm::dvec3>* solution[3] = {&field.solution.radiance, &field.solution.irradiance,
                                                 &field.solution.directIrradiance};
-  for (std::size_t s = 0; s < std::size(kSolutionGrids); ++s)
-    grids[pairs + s] = solutionGrid(kSolutionGrids[s], *solution[s], options.halfFloat);
-
+  const GridEncoder encoder(options.compress);
   AtomicFile out(path);
-  writeField(out.temporary(), path, grids, fileMetadata(field, scene), options.compress);
+  FieldWriter writer(out.temporary(), path);
+  const std::string head = encoder.head(fileMetadata(field, scene), std::int32_t(grids));
+  const std::optional<std::size_t> digitsAt = metadataValueAt(head, kFileChecksum, "string", kChecksumDigits);
+  if (!digitsAt) throw std::logic_error("saveLightField: OpenVDB did not write " + kFileChecksum + " where expected");
+  writer.append(head);
+  // Grids made and encoded in parallel, written in order as they come: a few
+  // in memory at a time rather than every one.
+  std::size_t next = 0;
+  tbb::parallel_pipeline(
+      std::size_t(2 * tbb::this_task_arena::max_concurrency()),
+      tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
+                                          [&](tbb::flow_control& control) {
+                                            if (next == grids) control.stop();
+                                            return next++;
+                                          }) &
+          tbb::make_filter<std::size_t, GridEncoder::Encoded>(
+              tbb::filter_mode::parallel,
+              [&](std::size_t g) {
+                return encoder.grid(g < pairs ? pairGrid(field, g)
+                                              : solutionGrid(kSolutionGrids[g - pairs], *solution[g - pairs],
+                                                             options.halfFloat));
+              }) &
+          tbb::make_filter<GridEncoder::Encoded, void>(tbb::filter_mode::serial_in_order,
+                                                      [&](GridEncoder::Encoded encoded) {
+                                                        encoded.moveTo(writer.position());
+                                                        writer.append(encoded.bytes);
+                                                      }));
+  writer.finish(*digitsAt);
   out.commit();
 }
 

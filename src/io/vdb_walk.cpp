@@ -2,7 +2,6 @@
 
 #include "util/error.h"
 
-#include <array>
 #include <algorithm>
 #include <bit>
 #include <cctype>
@@ -56,7 +55,42 @@ constexpr ValueKind kVec3d{24, 6};
 constexpr int kLog2Dims[3] = {5, 4, 3};
 constexpr std::int32_t kRootChildSpan = 1 << (5 + 4 + 3);
 
-using LeafMask = std::array<std::uint64_t, 8>;
+// What is being read, for a message: its pieces are joined only when
+// something is wrong, so that walking a node allocates nothing (a large
+// field has hundreds of thousands of leaves).
+class What {
+public:
+  What(const char* text) : text_(text) {}
+  What(const std::string& text) : text_(text) {} // which outlives the What
+  What(std::string_view prefix, const What& of) : text_(prefix), of_(&of) {}
+  What(std::string_view prefix, std::uint64_t number, std::string_view middle, const What& of)
+      : text_(prefix), middle_(middle), number_(number), of_(&of) {}
+
+  std::string str() const {
+    std::string text(text_);
+    if (number_) text += std::to_string(*number_);
+    text += middle_;
+    if (of_) text += of_->str();
+    return text;
+  }
+
+private:
+  std::string_view text_, middle_;
+  std::optional<std::uint64_t> number_;
+  const What* of_ = nullptr;
+};
+
+std::uint64_t word(std::string_view bytes, std::size_t index) {
+  std::uint64_t value;
+  std::memcpy(&value, bytes.data() + 8 * index, 8);
+  return value;
+}
+
+std::uint64_t bitsSet(std::string_view mask) {
+  std::uint64_t count = 0;
+  for (std::size_t w = 0; w < mask.size() / 8; ++w) count += std::uint64_t(std::popcount(word(mask, w)));
+  return count;
+}
 
 class Walker {
 public:
@@ -78,39 +112,39 @@ private:
     throw InputError(fileName_ + ": inconsistent: " + problem + " (at byte " + std::to_string(at_) + ")");
   }
   std::size_t left() const { return file_.size() - at_; }
-  void need(std::uint64_t bytes, const std::string& what) const {
+  void need(std::uint64_t bytes, const What& what) const {
     if (bytes > left())
-      fail(what + " needs " + std::to_string(bytes) + " bytes, but only " + std::to_string(left()) + " are left");
+      fail(what.str() + " needs " + std::to_string(bytes) + " bytes, but only " + std::to_string(left()) + " are left");
   }
-  void skip(std::uint64_t bytes, const std::string& what) {
+  void skip(std::uint64_t bytes, const What& what) {
     need(bytes, what);
     at_ += std::size_t(bytes);
   }
-  template <typename T> T read(const std::string& what) {
+  template <typename T> T read(const What& what) {
     need(sizeof(T), what);
     T value;
     std::memcpy(&value, file_.data() + at_, sizeof(T));
     at_ += sizeof(T);
     return value;
   }
-  bool boolean(const std::string& what) {
+  bool boolean(const What& what) {
     const auto byte = read<std::uint8_t>(what);
-    if (byte > 1) fail(what + " is the byte " + std::to_string(byte) + ", not a bool (0 or 1)");
+    if (byte > 1) fail(what.str() + " is the byte " + std::to_string(byte) + ", not a bool (0 or 1)");
     return byte == 1;
   }
   // OpenVDB's strings: [u32 length][bytes].
-  std::string_view string(const std::string& what, std::size_t longest) {
-    const auto length = read<std::uint32_t>("the length of " + what);
+  std::string_view string(const What& what, std::size_t longest) {
+    const auto length = read<std::uint32_t>(What("the length of ", what));
     if (length > longest)
-      fail(what + " is " + std::to_string(length) + " bytes long, vlf writes at most " + std::to_string(longest));
+      fail(what.str() + " is " + std::to_string(length) + " bytes long, vlf writes at most " + std::to_string(longest));
     need(length, what);
     const std::string_view text = file_.substr(at_, length);
     at_ += length;
     return text;
   }
-  double finite(const std::string& what) {
+  double finite(const What& what) {
     const auto value = read<double>(what);
-    if (!std::isfinite(value)) fail(what + " is not a finite number");
+    if (!std::isfinite(value)) fail(what.str() + " is not a finite number");
     return value;
   }
 
@@ -197,32 +231,32 @@ private:
 
   // A Blosc block of `bytes` that must decode to `expected` bytes: Blosc
   // trusts its own header (sizes in bytes 4-7 and 12-15) over the caller's.
-  void bloscBlock(std::uint64_t bytes, std::uint64_t expected, const std::string& what) {
+  void bloscBlock(std::uint64_t bytes, std::uint64_t expected, const What& what) {
     if (bytes < kBloscHeaderBytes || bytes > expected + kBloscHeaderBytes)
-      fail(what + " is a Blosc block of " + std::to_string(bytes) + " bytes, but holds " + std::to_string(expected) +
+      fail(what.str() + " is a Blosc block of " + std::to_string(bytes) + " bytes, but holds " + std::to_string(expected) +
            " (at most " + std::to_string(expected + kBloscHeaderBytes) + " compressed)");
     need(bytes, what);
     std::uint32_t decoded, compressed;
     std::memcpy(&decoded, file_.data() + at_ + 4, 4);
     std::memcpy(&compressed, file_.data() + at_ + 12, 4);
     if (decoded != expected || compressed != bytes)
-      fail(what + ": its Blosc header says " + std::to_string(compressed) + " bytes decoding to " +
+      fail(what.str() + ": its Blosc header says " + std::to_string(compressed) + " bytes decoding to " +
            std::to_string(decoded) + ", not " + std::to_string(bytes) + " to " + std::to_string(expected));
     at_ += std::size_t(bytes);
   }
 
   // io::readData's block: [i64 size] then compressed bytes, or -size raw
   // bytes when not positive, which OpenVDB reads before checking the size.
-  void block(std::uint64_t expected, std::uint32_t compression, const std::string& what) {
+  void block(std::uint64_t expected, std::uint32_t compression, const What& what) {
     if (!(compression & (kCompressBlosc | kCompressZip))) {
       skip(expected, what);
       return;
     }
-    const auto size = read<std::int64_t>("the size of " + what);
+    const auto size = read<std::int64_t>(What("the size of ", what));
     if (size <= 0) {
       const std::uint64_t raw = std::uint64_t(0) - std::uint64_t(size); // -size, without overflow at its minimum
       if (raw != expected)
-        fail(what + " is stored uncompressed as " + std::to_string(raw) + " bytes, but holds " +
+        fail(what.str() + " is stored uncompressed as " + std::to_string(raw) + " bytes, but holds " +
              std::to_string(expected));
       skip(expected, what);
     } else if (compression & kCompressBlosc) {
@@ -231,44 +265,42 @@ private:
       // zlib's compressBound: what compress2 may take at most.
       const std::uint64_t bound = expected + (expected >> 12) + (expected >> 14) + (expected >> 25) + 13;
       if (std::uint64_t(size) > bound)
-        fail(what + " is a zip block of " + std::to_string(size) + " bytes, but holds " + std::to_string(expected) +
+        fail(what.str() + " is a zip block of " + std::to_string(size) + " bytes, but holds " + std::to_string(expected) +
              " (at most " + std::to_string(bound) + " compressed)");
       skip(std::uint64_t(size), what);
     }
   }
 
-  // io::readCompressedValues for a node whose value mask is `mask` (words).
-  void compressedValues(const std::vector<std::uint64_t>& mask, const ValueKind& kind, bool half,
-                        std::uint32_t compression, const std::string& what) {
-    const auto layout = read<std::uint8_t>("the value layout of " + what);
+  // io::readCompressedValues for a node whose value mask is `mask` (its bytes in the file).
+  void compressedValues(std::string_view mask, const ValueKind& kind, bool half, std::uint32_t compression,
+                        const What& what) {
+    const auto layout = read<std::uint8_t>(What("the value layout of ", what));
     if (layout > std::uint8_t(BlockLayout::allValues))
-      fail(what + " has value layout " + std::to_string(layout) + ", OpenVDB writes 0 to 6");
+      fail(what.str() + " has value layout " + std::to_string(layout) + ", OpenVDB writes 0 to 6");
     const auto has = [&](std::initializer_list<BlockLayout> layouts) {
       for (BlockLayout l : layouts)
         if (layout == std::uint8_t(l)) return true;
       return false;
     };
     using enum BlockLayout;
-    if (has({noMaskAndOneInactiveValue, maskAndOneInactiveValue})) skip(kind.bytes, "the inactive value of " + what);
-    if (has({maskAndTwoInactiveValues})) skip(2 * kind.bytes, "the inactive values of " + what);
+    if (has({noMaskAndOneInactiveValue, maskAndOneInactiveValue}))
+      skip(kind.bytes, What("the inactive value of ", what));
+    if (has({maskAndTwoInactiveValues})) skip(2 * kind.bytes, What("the inactive values of ", what));
     if (has({maskAndNoInactiveValues, maskAndOneInactiveValue, maskAndTwoInactiveValues}))
-      skip(mask.size() * sizeof(std::uint64_t), "the selection mask of " + what);
-    std::uint64_t count = mask.size() * 64;
-    if ((compression & kCompressActiveMask) && layout != std::uint8_t(allValues)) {
-      count = 0;
-      for (std::uint64_t word : mask) count += std::uint64_t(std::popcount(word));
-    }
+      skip(mask.size(), What("the selection mask of ", what));
+    const std::uint64_t count =
+        (compression & kCompressActiveMask) && layout != std::uint8_t(allValues) ? bitsSet(mask) : mask.size() * 8;
     // io::HalfReader reads no block at all, not even its size, for no values.
     if (half && count == 0) return;
-    block(count * (half ? kind.halfBytes : kind.bytes), compression, "the values of " + what);
+    block(count * (half ? kind.halfBytes : kind.bytes), compression, What("the values of ", what));
   }
 
-  std::vector<std::uint64_t> nodeMask(int log2Dim, const std::string& what) {
-    const std::size_t words = (std::size_t(1) << (3 * log2Dim)) / 64;
-    need(words * sizeof(std::uint64_t), what);
-    std::vector<std::uint64_t> mask(words);
-    std::memcpy(mask.data(), file_.data() + at_, words * sizeof(std::uint64_t));
-    at_ += words * sizeof(std::uint64_t);
+  // A node's mask: its bytes in the file.
+  std::string_view nodeMask(int log2Dim, const What& what) {
+    const std::size_t bytes = (std::size_t(1) << (3 * log2Dim)) / 8;
+    need(bytes, what);
+    const std::string_view mask = file_.substr(at_, bytes);
+    at_ += bytes;
     return mask;
   }
 
@@ -276,23 +308,20 @@ private:
     ValueKind kind;
     bool half;
     std::uint32_t compression;
-    std::vector<LeafMask> leafMasks; // in the order their buffers follow
+    std::vector<std::string_view> leafMasks; // in the order their buffers follow
   };
 
   // InternalNode::readTopology (level 0: 32^3, 1: 16^3), LeafNode::readTopology (level 2).
-  void nodeTopology(Tree& tree, int level, const std::string& what) {
+  void nodeTopology(Tree& tree, int level, const What& what) {
     if (level == 2) {
-      const std::vector<std::uint64_t> mask = nodeMask(kLog2Dims[2], "the value mask of a leaf of " + what);
-      LeafMask& leaf = tree.leafMasks.emplace_back();
-      std::copy(mask.begin(), mask.end(), leaf.begin());
+      tree.leafMasks.push_back(nodeMask(kLog2Dims[2], What("the value mask of a leaf of ", what)));
       return;
     }
-    const std::vector<std::uint64_t> children = nodeMask(kLog2Dims[level], "the child mask of a node of " + what);
-    const std::vector<std::uint64_t> values = nodeMask(kLog2Dims[level], "the value mask of a node of " + what);
-    compressedValues(values, tree.kind, tree.half, tree.compression, "a node of " + what);
-    std::uint64_t childCount = 0;
-    for (std::uint64_t word : children) childCount += std::uint64_t(std::popcount(word));
-    if (childCount == 0) fail("a node of " + what + " has no children, vlf's trees have none such");
+    const std::string_view children = nodeMask(kLog2Dims[level], What("the child mask of a node of ", what));
+    const std::string_view values = nodeMask(kLog2Dims[level], What("the value mask of a node of ", what));
+    compressedValues(values, tree.kind, tree.half, tree.compression, What("a node of ", what));
+    const std::uint64_t childCount = bitsSet(children);
+    if (childCount == 0) fail("a node of " + what.str() + " has no children, vlf's trees have none such");
     for (std::uint64_t child = 0; child < childCount; ++child) nodeTopology(tree, level + 1, what);
   }
 
@@ -338,12 +367,11 @@ private:
   }
 
   // LeafNode::readBuffers: [value mask again][compressed values], leaf by leaf.
-  void buffers(const Tree& tree, const std::string& what) {
+  void buffers(const Tree& tree, const What& what) {
     for (std::size_t leaf = 0; leaf < tree.leafMasks.size(); ++leaf) {
-      const std::string item = "leaf " + std::to_string(leaf) + " of " + what;
-      const std::vector<std::uint64_t> mask = nodeMask(kLog2Dims[2], "the value mask of " + item);
-      if (!std::equal(mask.begin(), mask.end(), tree.leafMasks[leaf].begin()))
-        fail("the value mask of " + item + " differs from its topology's");
+      const What item("leaf ", leaf, " of ", what);
+      const std::string_view mask = nodeMask(kLog2Dims[2], What("the value mask of ", item));
+      if (mask != tree.leafMasks[leaf]) fail("the value mask of " + item.str() + " differs from its topology's");
       compressedValues(mask, tree.kind, tree.half, tree.compression, item);
     }
   }
