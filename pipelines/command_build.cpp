@@ -6,6 +6,8 @@
 #include "summary.h"
 #include "io/text_file.h"
 
+#include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -34,12 +36,16 @@ void addBuildCommand(CLI::App& app) {
     const Scene scene = loadSceneFile(o->scene);
     const FieldParameters parameters = o->field.resolve(scene);
     const LightField field = buildLightField(scene, parameters, o->field.buildOptions());
+    const auto saving = std::chrono::steady_clock::now();
     saveLightField(field, scene, o->output, {o->half, !o->uncompressed});
+    const double saveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - saving).count();
     printFieldSummary(field, std::cout);
     if (!o->report.empty()) {
       const nlohmann::json report = {{"scene", o->scene}, {"scene_hash", field.sceneHash},
                                      {"parameters", parameters.toJson()}, {"stats", field.stats.toJson()},
-                                     {"ledger", ledgerJson(field.solution.ledger)}};
+                                     {"ledger", ledgerJson(field.solution.ledger)},
+                                     {"field_file", {{"save_seconds", saveSeconds},
+                                                     {"bytes", std::filesystem::file_size(o->output)}}}};
       writeTextFile(o->report, report.dump(2) + "\n");
     }
     std::cout << "wrote " << o->output << "\n";

@@ -12,6 +12,8 @@
 #include "io/text_file.h"
 #include "summary.h"
 
+#include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -74,9 +76,11 @@ void addRenderCommand(CLI::App& app) {
                            " loads one already built");
 
     const Scene scene = loadSceneFile(o->scene);
+    const auto loading = std::chrono::steady_clock::now();
     const LightField field = o->field.empty()
                                  ? buildLightField(scene, o->build.resolve(scene), o->build.buildOptions())
                                  : loadLightField(o->field, scene);
+    const double loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loading).count();
     if (o->field.empty()) printFieldSummary(field, std::cout);
 
     const RenderedView view = renderView(scene, field, camera, options, object, o->object);
@@ -92,8 +96,12 @@ void addRenderCommand(CLI::App& app) {
       std::cout << "object: " << o->object.object << ", shading " << o->object.shading << ", shadows "
                 << o->object.shadows << ", " << view.objectSeconds * 1e3 << " ms per move\n";
     if (!o->report.empty()) {
-      const nlohmann::json report = {{"scene", o->scene}, {"render_seconds", seconds},
-                                     {"field", field.stats.toJson()}, {"object", view.objectReport}};
+      nlohmann::json report = {{"scene", o->scene}, {"render_seconds", seconds},
+                               {"field", field.stats.toJson()}, {"object", view.objectReport}};
+      // What reading --field took; its subfields and transport, when the object
+      // needs them, are read in its seconds_static_setup.
+      if (!o->field.empty())
+        report["field_file"] = {{"load_seconds", loadSeconds}, {"bytes", std::filesystem::file_size(o->field)}};
       writeTextFile(o->report, report.dump(2) + "\n");
     }
     std::cout << "wrote " << o->output << (o->png.empty() ? "" : " and " + o->png) << "\n";

@@ -3,7 +3,7 @@
 # left or clobbered. Label cli. vlf exists only in builds with VLF_WITH_VTK.
 if(TARGET vlf)
   add_executable(test_cli test_cli.cpp)
-  target_link_libraries(test_cli PRIVATE GTest::gtest_main)
+  target_link_libraries(test_cli PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(test_cli PRIVATE
     VLF_EXECUTABLE="$<TARGET_FILE:vlf>" VLF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   add_dependencies(test_cli vlf)

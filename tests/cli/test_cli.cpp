@@ -4,6 +4,7 @@
 // alone: no file where there was none, the same bytes where there was one, no
 // temporary beside it. SIGTERM during a build must leave the same state.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <csignal>
@@ -454,6 +455,44 @@ TEST_F(CliRender, FieldOfAnotherScene) {
   expectRefused(render(exr_, {{"--field", field.string()}, {"--directions", ""}, {"--resolution", ""},
                               {"--element-size", ""}}),
                 exr_, {field.string(), "another scene"});
+}
+
+// A damaged field is refused before anything is rendered, whether or not
+// the render would read the damaged part.
+TEST_F(CliRender, DamagedFieldFile) {
+  const fs::path field = file("field.vdb");
+  const Outcome built = run(build(kCornellBox, field, kTinyField));
+  ASSERT_TRUE(built.exited && built.status == 0) << built;
+  const std::string bytes = readBytes(field);
+  std::string flipped = bytes;
+  flipped[bytes.size() * 3 / 4] = char(flipped[bytes.size() * 3 / 4] ^ 0x10);
+  const fs::path damaged = writeFile("damaged.vdb", flipped), truncated = writeFile("truncated.vdb", bytes.substr(0, bytes.size() - 100));
+  for (const fs::path& bad : {damaged, truncated})
+    expectRefused(render(exr_, {{"--field", bad.string()}, {"--directions", ""}, {"--resolution", ""}, {"--element-size", ""}}),
+                  exr_, {bad.string(), "do not match its checksum"});
+}
+
+// --report gives what saving and loading the field file took, and its size.
+TEST_F(CliRender, BuildAndRenderReportTheFieldFile) {
+  const fs::path field = file("field.vdb"), built = file("build.json"), rendered = file("render.json");
+  std::vector<std::string> options = kTinyField;
+  options.insert(options.end(), {"--report", built.string()});
+  const Outcome build_ = run(build(kCornellBox, field, options));
+  ASSERT_TRUE(build_.exited && build_.status == 0) << build_;
+  const Outcome render_ = run(render(exr_, {{"--field", field.string()}, {"--directions", ""}, {"--resolution", ""},
+                                            {"--element-size", ""}, {"--report", rendered.string()}}));
+  ASSERT_TRUE(render_.exited && render_.status == 0) << render_;
+  const nlohmann::json saving = nlohmann::json::parse(readBytes(built)).at("field_file");
+  const nlohmann::json loading = nlohmann::json::parse(readBytes(rendered)).at("field_file");
+  EXPECT_EQ(saving.at("bytes").get<std::uintmax_t>(), fs::file_size(field));
+  EXPECT_EQ(loading.at("bytes").get<std::uintmax_t>(), fs::file_size(field));
+  EXPECT_GT(saving.at("save_seconds").get<double>(), 0.0);
+  EXPECT_GT(loading.at("load_seconds").get<double>(), 0.0);
+  // A field built in the same process was not read from a file.
+  const fs::path inProcess = file("in-process.json");
+  const Outcome direct = run(render(exr_, {{"--report", inProcess.string()}}));
+  ASSERT_TRUE(direct.exited && direct.status == 0) << direct;
+  EXPECT_FALSE(nlohmann::json::parse(readBytes(inProcess)).contains("field_file"));
 }
 
 TEST_F(CliRender, RendersWithGoodValues) {
