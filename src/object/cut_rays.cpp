@@ -265,7 +265,7 @@ private:
         if (!(closedObject_ && insideObject(previous) && insideObject(hit->towardsMinus)))
           link(previous, hit->towardsMinus, +1, tally, couplings);
         previous = hit->towardsPlus;
-        ++tally.crossings[(hit->towardsPlus - std::uint32_t(field_.transport.sides())) / 2];
+        ++tally.crossings[(hit->towardsPlus - std::uint32_t(field_.transport->sides())) / 2];
         ++tally.hits;
       }
       link(previous, downstream, +1, tally, couplings);
@@ -276,7 +276,7 @@ private:
   // (DynamicObject::sides) and emit none: the link would carry zero both
   // ways, so it is left out of the products.
   bool insideObject(std::uint32_t side) const {
-    const std::uint32_t staticSides = std::uint32_t(field_.transport.sides());
+    const std::uint32_t staticSides = std::uint32_t(field_.transport->sides());
     return side != background && side >= staticSides && (side - staticSides) % 2 == Back;
   }
 
@@ -311,7 +311,7 @@ void CutTransport::addProduct(const std::vector<glm::dvec3>& x, std::vector<glm:
 CutTransport cutTransport(const Scene& scene, const LightField& field, const DynamicObject& object) {
   CutTransport cut;
   const ElementMesh& cells = object.cells();
-  cut.staticSides = field.transport.sides();
+  cut.staticSides = field.transport->sides();
   cut.objectSides = 2 * cells.size();
 
   const Scene& mesh = object.mesh();
@@ -328,14 +328,14 @@ CutTransport cutTransport(const Scene& scene, const LightField& field, const Dyn
   tbb::combinable<Tally> tallies([&] {
     return Tally{std::vector<std::int32_t>(cut.sides(), 0), std::vector<std::uint32_t>(cells.size(), 0)};
   });
-  cut.links.resize(field.subfields.size());
+  cut.links.resize(field.subfields->size());
   std::vector<ObjectTriangle> triangles(mesh.triangleCount());
   for (std::uint32_t t = 0; t < mesh.triangleCount(); ++t)
     triangles[t] = {mesh.triangles[t], object.triangleNormal(t), cells.firstElement(t), cells.subdivision(t) > 1};
   tbb::enumerable_thread_specific<Scratch> scratches;
   const double reach = object.radius();
-  tbb::parallel_for(std::size_t(0), field.subfields.size(), [&](std::size_t p) {
-    const Subfield& subfield = field.subfields[p];
+  tbb::parallel_for(std::size_t(0), field.subfields->size(), [&](std::size_t p) {
+    const Subfield& subfield = (*field.subfields)[p];
     const SubfieldGrid& grid = subfield.grid;
     // The object's bounding circle on the grid: nothing outside the window.
     const glm::dvec2 centre = grid.cellPosition(object.centre()) - 0.5;

@@ -46,9 +46,9 @@ CornellCase& cornell() {
 // two of them are left out: those rows fall short of their crossings.
 void expectConsistent(const LightField& field, const CutTransport& cut, const DynamicObject& object) {
   const std::size_t cells = object.cells().size();
-  const TransportMatrix& G = field.transport;
+  const TransportMatrix& G = *field.transport;
   ASSERT_EQ(cut.objectSides, 2 * cells);
-  ASSERT_EQ(cut.links.size(), field.subfields.size());
+  ASSERT_EQ(cut.links.size(), field.subfields->size());
   std::vector<long long> rows(cut.sides(), 0);
   for (const auto& pair : cut.links)
     for (const CutTransport::Link& link : pair) {
@@ -132,8 +132,8 @@ TEST(CutRays, ObjectCrossingsFollowItsProjectedArea) {
   const CutTransport cut = cutTransport(c.scene, c.field, sphere);
   double area = 0.0;
   for (std::size_t t = 0; t < sphere.mesh().triangleCount(); ++t) area += sphere.mesh().area(t);
-  const SubfieldGrid& grid = c.field.subfields[0].grid;
-  const double expected = double(c.field.subfields.size()) * area / 4.0 / grid.cellArea();
+  const SubfieldGrid& grid = (*c.field.subfields)[0].grid;
+  const double expected = double(c.field.subfields->size()) * area / 4.0 / grid.cellArea();
   EXPECT_NEAR(double(cut.cutRays) / expected, 1.0, 0.03);
 }
 
