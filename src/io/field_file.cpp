@@ -655,27 +655,45 @@ void checkWindow(const PairGridInfo& stored, const SubfieldGrid& expected, const
            "inconsistent: the frame or window of grid " + stored.name + " is not that of its direction in this scene");
 }
 
+// Leaf by leaf, ray by ray: voxel (i, j, k) is offset (i & 7) << 6 | (j & 7)
+// << 3 | (k & 7) of the leaf at (i & ~7, j & ~7, k & ~7), so the 8 voxels of a
+// ray in a leaf are one byte of its value mask (byte j & 7 of word i & 7).
 Subfield subfieldFromGrid(const openvdb::Int32Grid& grid, const PairGridInfo& stored, std::size_t elements,
                           const fs::path& path) {
   const int n = stored.grid.resolution;
   const std::string& name = stored.name;
   const openvdb::Int32Tree& tree = grid.tree();
   if (tree.activeTileCount() != 0) refuse(path, "inconsistent: grid " + name + " has active tiles, not only crossings");
-
-  // Bucket the voxels by ray: count them and check that each ray's k run from
-  // 0 without gaps, then place each id at rayStart + k.
-  std::vector<std::uint32_t> count(stored.grid.cellCount(), 0), depth(stored.grid.cellCount(), 0);
-  for (auto leaf = tree.cbeginLeaf(); leaf; ++leaf)
-    for (auto voxel = leaf->cbeginValueOn(); voxel; ++voxel) {
-      const Coord c = voxel.getCoord();
-      if (c.x() < 0 || c.x() >= n || c.y() < 0 || c.y() >= n || c.z() < 0)
-        refuse(path, "inconsistent: grid " + name + " has a crossing at (" + std::to_string(c.x()) + ", " +
-                         std::to_string(c.y()) + ", " + std::to_string(c.z()) + "), outside its " + std::to_string(n) +
-                         " x " + std::to_string(n) + " rays");
-      const std::size_t ray = std::size_t(c.y()) * n + c.x();
-      ++count[ray];
-      depth[ray] = std::max(depth[ray], std::uint32_t(c.z()) + 1);
+  std::vector<const PairLeaf*> leaves;
+  leaves.reserve(tree.leafCount());
+  tree.getNodes(leaves);
+  // visit(ray, first k, the ray's voxels in the leaf as bits k - first, the offset of its k = first)
+  auto raysOf = [&](const PairLeaf& leaf, auto&& visit) {
+    const Coord origin = leaf.origin();
+    const auto& mask = leaf.getValueMask();
+    for (int x = 0; x < 8; ++x) {
+      const std::uint64_t word = mask.getWord<std::uint64_t>(openvdb::Index(x));
+      for (int y = 0; y < 8; ++y) {
+        const auto bits = std::uint8_t(word >> (8 * y));
+        if (bits == 0) continue;
+        const int i = origin.x() + x, j = origin.y() + y;
+        if (i < 0 || i >= n || j < 0 || j >= n || origin.z() < 0)
+          refuse(path, "inconsistent: grid " + name + " has a crossing at (" + std::to_string(i) + ", " +
+                           std::to_string(j) + ", " + std::to_string(origin.z() + std::countr_zero(bits)) +
+                           "), outside its " + std::to_string(n) + " x " + std::to_string(n) + " rays");
+        visit(std::size_t(j) * n + i, std::uint32_t(origin.z()), bits, openvdb::Index(x << 6 | y << 3));
+      }
     }
+  };
+
+  // Count each ray's voxels and check that its k run from 0 without gaps,
+  // then place each id at rayStart + k.
+  std::vector<std::uint32_t> count(stored.grid.cellCount(), 0), depth(stored.grid.cellCount(), 0);
+  for (const PairLeaf* leaf : leaves)
+    raysOf(*leaf, [&](std::size_t ray, std::uint32_t first, std::uint8_t bits, openvdb::Index) {
+      count[ray] += std::uint32_t(std::popcount(bits));
+      depth[ray] = std::max(depth[ray], first + std::uint32_t(std::bit_width(bits)));
+    });
   Subfield subfield;
   subfield.grid = stored.grid;
   subfield.tracedRays = stored.tracedRays;
@@ -692,15 +710,18 @@ Subfield subfieldFromGrid(const openvdb::Int32Grid& grid, const PairGridInfo& st
     subfield.rayStart[ray + 1] = std::uint32_t(total);
   }
   subfield.crossings.resize(total);
-  for (auto leaf = tree.cbeginLeaf(); leaf; ++leaf)
-    for (auto voxel = leaf->cbeginValueOn(); voxel; ++voxel) {
-      const Coord c = voxel.getCoord();
-      const std::int32_t element = *voxel;
-      if (element < 0 || std::size_t(element) >= elements)
-        refuse(path, "inconsistent: grid " + name + " names element " + std::to_string(element) +
-                         ", but the mesh has " + std::to_string(elements));
-      subfield.crossings[subfield.rayStart[std::size_t(c.y()) * n + c.x()] + c.z()] = std::uint32_t(element);
-    }
+  for (const PairLeaf* leaf : leaves)
+    raysOf(*leaf, [&, values = leaf->buffer().data()](std::size_t ray, std::uint32_t first, std::uint8_t bits,
+                                                      openvdb::Index offset) {
+      // No gaps: bits are 0 .. popcount - 1.
+      for (int k = 0; k < std::popcount(bits); ++k) {
+        const std::int32_t element = values[offset + openvdb::Index(k)];
+        if (element < 0 || std::size_t(element) >= elements)
+          refuse(path, "inconsistent: grid " + name + " names element " + std::to_string(element) +
+                           ", but the mesh has " + std::to_string(elements));
+        subfield.crossings[subfield.rayStart[ray] + first + std::uint32_t(k)] = std::uint32_t(element);
+      }
+    });
   return subfield;
 }
 
