@@ -1,9 +1,9 @@
 #include "io/field_file.h"
 
-#include "fuzz/field_fuzz.h"
 #include "geometry/embree_scene.h"
 #include "geometry/obj_loader.h"
 #include "geometry/shapes.h"
+#include "io/made_field_file.h"
 #include "object/object_view.h"
 #include "render/field_shading.h"
 #include "render/renderer.h"
@@ -22,6 +22,7 @@
 #include <fstream>
 #include <iterator>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <unistd.h>
 
@@ -130,32 +131,6 @@ void expectSameSubfields(const LightField& a, const LightField& b) {
     EXPECT_EQ(x.tracedRays, y.tracedRays) << p;
     EXPECT_EQ(x.skippedCells, y.skippedCells) << p;
   }
-}
-
-// The bytes of the first leaf of pair_00000 in a file saved uncompressed, as
-// OpenVDB writes them (LeafNode::writeBuffers with active values only): the
-// value mask, layout 0 (no inactive values), then the element of each active
-// voxel in offset order. Leaves run x-major over the 8 x 8 tiles of rays, and
-// k is the crossing's order along its ray.
-std::string firstLeafOfTheFirstPair(const Subfield& subfield) {
-  const int n = subfield.grid.resolution;
-  auto count = [&](int i, int j) {
-    const std::size_t ray = std::size_t(j) * n + i;
-    return int(subfield.rayStart[ray + 1] - subfield.rayStart[ray]);
-  };
-  for (int ti = 0; ti < n; ti += 8)
-    for (int tj = 0; tj < n; tj += 8) {
-      std::string mask(64, '\0'), values;
-      for (int offset = 0; offset < 512; ++offset) {
-        const int i = ti + (offset >> 6), j = tj + ((offset >> 3) & 7), k = offset & 7;
-        if (i >= n || j >= n || k >= count(i, j)) continue;
-        mask[std::size_t(offset / 8)] = char(mask[std::size_t(offset / 8)] | (1 << (offset % 8)));
-        const auto element = std::int32_t(subfield.crossings[subfield.rayStart[std::size_t(j) * n + i] + k]);
-        values.append(reinterpret_cast<const char*>(&element), 4);
-      }
-      if (!values.empty()) return mask + '\0' + values;
-    }
-  return "";
 }
 
 Image renderField(const LightField& field, FieldShading::Mode mode) {
@@ -490,15 +465,11 @@ TEST_F(FieldFile, LoadingLeavesTheSubfieldsAndTheTransportInTheFileUntilFirstUse
 TEST_F(FieldFile, ACrossingOfAMissingElementIsRefusedWhenTheSubfieldsAreDecoded) {
   FieldFileOptions raw;
   raw.compress = false;
-  std::string bytes = readBytes(saved("raw.vdb", raw));
-  const std::string leaf = firstLeafOfTheFirstPair((*builtField().subfields)[0]);
-  ASSERT_FALSE(leaf.empty());
-  const std::size_t at = bytes.find(leaf);
-  ASSERT_NE(at, std::string::npos) << "the first leaf of pair_00000 is not where OpenVDB 10 writes it";
   const std::int32_t missing = std::int32_t(builtField().elements.size()) + 5;
-  std::memcpy(bytes.data() + at + 65, &missing, 4);
+  const std::optional<std::string> made = tests::withACrossingOf(missing, readBytes(saved("raw.vdb", raw)), builtField());
+  ASSERT_TRUE(made) << "the first leaf of pair_00000 is not where OpenVDB 10 writes it";
   const fs::path path = file("made.vdb");
-  writeBytes(path, *fuzz::resealed(bytes));
+  writeBytes(path, *made);
 
   const LightField loaded = loadLightField(path, cornellBox());
   try {

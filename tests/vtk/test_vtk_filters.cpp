@@ -32,6 +32,7 @@
 #include "util/error.h"
 #include "io/field_file.h"
 #include "io/image.h"
+#include "io/made_field_file.h"
 #include "field/light_field.h"
 #include "scenes_for_tests.h"
 
@@ -40,8 +41,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <set>
 
 namespace
@@ -756,6 +759,44 @@ TEST_F(CornellBox, ReaderLoadsWhatBuildSaved)
     {
       ASSERT_NEAR(loaded->GetComponent(e, c), built->GetComponent(e, c), 1e-6 * (1.0 + built->GetComponent(e, c)));
     }
+  }
+}
+
+// The subfields of a loaded field are decoded when a filter first needs them:
+// a file made on purpose gets past the reader and is refused there, as an
+// error of that filter naming the file.
+TEST_F(CornellBox, AFieldWhosePairGridsAreInconsistentIsRefusedByTheFilterThatReadsThem)
+{
+  const std::filesystem::path raw = std::filesystem::temp_directory_path() / "vlf_test_vtk_raw.vdb";
+  const std::filesystem::path made = std::filesystem::temp_directory_path() / "vlf_test_vtk_made.vdb";
+  vlf::FieldFileOptions uncompressed;
+  uncompressed.compress = false;
+  vlf::saveLightField(field(), scene(), raw, uncompressed);
+  std::ifstream in(raw, std::ios::binary);
+  const std::optional<std::string> bytes = vlf::tests::withACrossingOf(
+    std::int32_t(field().elements.size()) + 5, std::string(std::istreambuf_iterator<char>(in), {}), field());
+  std::filesystem::remove(raw);
+  ASSERT_TRUE(bytes) << "the first leaf of pair_00000 is not where OpenVDB 10 writes it";
+  std::ofstream(made, std::ios::binary) << *bytes;
+
+  vtkNew<vtkLightFieldReader> fieldReader;
+  fieldReader->SetInputConnection(reader->GetOutputPort());
+  fieldReader->SetFileName(made.c_str());
+  vtkNew<vtkLightFieldSlice> slice;
+  slice->SetInputConnection(fieldReader->GetOutputPort(1));
+  vtkNew<vtkLightFieldProbe> probe;
+  probe->SetInputConnection(fieldReader->GetOutputPort(1));
+  probe->SetPoint(278, 273, 279);
+  ErrorRecorder readerErrors(fieldReader), sliceErrors(slice), probeErrors(probe);
+  slice->Update();
+  probe->Update();
+  std::filesystem::remove(made);
+  EXPECT_TRUE(readerErrors.Messages.empty());
+  for (const ErrorRecorder* errors : { &sliceErrors, &probeErrors })
+  {
+    ASSERT_EQ(errors->Messages.size(), 1u);
+    EXPECT_NE(errors->Messages[0].find(made.string()), std::string::npos) << errors->Messages[0];
+    EXPECT_NE(errors->Messages[0].find("names element"), std::string::npos) << errors->Messages[0];
   }
 }
 

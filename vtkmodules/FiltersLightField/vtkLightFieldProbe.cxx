@@ -17,6 +17,7 @@
 #include "field/light_field.h"
 
 #include <cmath>
+#include <exception>
 #include <numbers>
 
 vtkStandardNewMacro(vtkLightFieldProbe);
@@ -184,7 +185,18 @@ int vtkLightFieldProbe::RequestData(
     vtkErrorMacro("Point (" << point.x << ", " << point.y << ", " << point.z << ") is not finite");
     return 0;
   }
-  const std::vector<glm::dvec3> incoming = vlf::FieldGather(*input->GetScene(), field).incomingAll(point);
+  // A loaded field decodes its subfields on first use: a file whose pair
+  // grids are inconsistent is refused here.
+  std::vector<glm::dvec3> incoming;
+  try
+  {
+    incoming = vlf::FieldGather(*input->GetScene(), field).incomingAll(point);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
 
   const auto count = static_cast<vtkIdType>(directions.size());
   auto points = vtkSmartPointer<vtkPoints>::New();

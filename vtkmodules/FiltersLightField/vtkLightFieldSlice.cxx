@@ -16,6 +16,7 @@
 #include "field/light_field.h"
 
 #include <cmath>
+#include <exception>
 #include <limits>
 
 vtkStandardNewMacro(vtkLightFieldSlice);
@@ -83,7 +84,19 @@ int vtkLightFieldSlice::RequestData(
   }
 
   const vlf::FieldGather gather(scene, field);
-  const vlf::Subfield& subfield = (*field.subfields)[gather.pairOf(direction)];
+  // A loaded field decodes its subfields on first use: a file whose pair
+  // grids are inconsistent is refused here.
+  const vlf::Subfield* decoded = nullptr;
+  try
+  {
+    decoded = &(*field.subfields)[gather.pairOf(direction)];
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  const vlf::Subfield& subfield = *decoded;
   const vlf::SubfieldGrid& grid = subfield.grid;
   // Crossings are stored sorted along +w; the reverse member of the pair
   // sees them the other way round, from the window at the far side.
