@@ -3,8 +3,10 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/blocked_range.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <bit>
 
 namespace vlf {
 
@@ -13,25 +15,24 @@ Side sideFacing(const Scene& scene, const ElementMesh& elements, std::uint32_t e
 }
 
 namespace {
-using Key = std::uint64_t; // (lower side << 32) | higher side
-struct Coupling {
-  Key key;
-  std::uint32_t count;
+// One segment between consecutive crossings of a ray, with the number of
+// identical neighbouring rays it stands for.
+struct Segment {
+  std::uint32_t from, to, count;
 };
 
-// Segments of one subfield, merged by side pair; escapes and crossings added
-// to the tallies. Neighbouring rays mostly cross the same elements (an element
-// spans several rays), so runs of identical rays are counted once with their
-// multiplicity before the sort.
-std::vector<Coupling> subfieldCouplings(const std::vector<glm::dvec3>& triangleNormals, const ElementMesh& elements,
-                                        const Subfield& field, std::vector<std::uint32_t>& escapes,
-                                        std::vector<std::uint32_t>& crossings) {
+// Segments of one subfield; escapes and crossings added to the tallies.
+// Neighbouring rays mostly cross the same elements (an element spans several
+// rays), so runs of identical rays are counted once with their multiplicity.
+std::vector<Segment> subfieldSegments(const std::vector<glm::dvec3>& triangleNormals, const ElementMesh& elements,
+                                      const Subfield& field, std::vector<std::uint32_t>& escapes,
+                                      std::vector<std::uint32_t>& crossings) {
   const glm::dvec3 w = field.grid.w;
   // The side of element e that faces along d.
   auto facing = [&](std::uint32_t e, const glm::dvec3& d) {
     return glm::dot(triangleNormals[elements.parent(e)], d) >= 0.0 ? Front : Back;
   };
-  std::vector<Coupling> segments;
+  std::vector<Segment> segments;
   segments.reserve(field.crossings.size() / 2);
   auto emit = [&](std::uint32_t begin, std::uint32_t end, std::uint32_t multiplicity) {
     if (begin == end || multiplicity == 0) return;
@@ -39,11 +40,9 @@ std::vector<Coupling> subfieldCouplings(const std::vector<glm::dvec3>& triangleN
     escapes[sideIndex(field.crossings[begin], facing(field.crossings[begin], -w))] += multiplicity;
     escapes[sideIndex(field.crossings[end - 1], facing(field.crossings[end - 1], w))] += multiplicity;
     for (std::uint32_t k = begin; k < end; ++k) crossings[field.crossings[k]] += multiplicity;
-    for (std::uint32_t k = begin; k + 1 < end; ++k) {
-      const std::uint32_t from = sideIndex(field.crossings[k], facing(field.crossings[k], w));
-      const std::uint32_t to = sideIndex(field.crossings[k + 1], facing(field.crossings[k + 1], -w));
-      segments.push_back({from < to ? (Key(from) << 32 | to) : (Key(to) << 32 | from), multiplicity});
-    }
+    for (std::uint32_t k = begin; k + 1 < end; ++k)
+      segments.push_back({sideIndex(field.crossings[k], facing(field.crossings[k], w)),
+                          sideIndex(field.crossings[k + 1], facing(field.crossings[k + 1], -w)), multiplicity});
   };
   std::uint32_t runBegin = 0, runEnd = 0, runLength = 0;
   for (std::size_t c = 0; c + 1 < field.rayStart.size(); ++c) {
@@ -61,15 +60,54 @@ std::vector<Coupling> subfieldCouplings(const std::vector<glm::dvec3>& triangleN
     runLength = 1;
   }
   emit(runBegin, runEnd, runLength);
-
-  std::sort(segments.begin(), segments.end(), [](const Coupling& a, const Coupling& b) { return a.key < b.key; });
-  std::vector<Coupling> merged;
-  for (const Coupling& segment : segments) {
-    if (!merged.empty() && merged.back().key == segment.key) merged.back().count += segment.count;
-    else merged.push_back(segment);
-  }
-  return merged;
+  return segments;
 }
+
+struct Entry {
+  std::uint32_t column, count;
+};
+
+// Sums one row's entries by column, columns ascending, with no sort: counts
+// go into a dense per-thread row, and the columns touched come out of a bit
+// per column (or, for a row that touches few of very many columns, a sort of
+// the touched ones: the bit scan would cost more than it saves).
+class RowMerger {
+public:
+  explicit RowMerger(std::size_t columns) : sums_(columns, 0), touched_((columns + 63) / 64, 0) {}
+
+  // Merges [first, last) into its front; returns the merged length.
+  std::size_t merge(Entry* first, Entry* last) {
+    columns_.clear();
+    for (const Entry* in = first; in != last; ++in) {
+      std::uint64_t& word = touched_[in->column / 64];
+      const std::uint64_t bit = std::uint64_t(1) << (in->column % 64);
+      if (!(word & bit)) {
+        word |= bit;
+        columns_.push_back(in->column);
+      }
+      sums_[in->column] += in->count;
+    }
+    if (columns_.size() * 16 < touched_.size()) std::sort(columns_.begin(), columns_.end());
+    else {
+      columns_.clear();
+      for (std::size_t k = 0; k < touched_.size(); ++k)
+        for (std::uint64_t word = touched_[k]; word; word &= word - 1)
+          columns_.push_back(std::uint32_t(k * 64 + std::countr_zero(word)));
+    }
+    Entry* out = first;
+    for (const std::uint32_t column : columns_) {
+      *out++ = {column, sums_[column]};
+      sums_[column] = 0;
+      touched_[column / 64] = 0;
+    }
+    return std::size_t(out - first);
+  }
+
+private:
+  std::vector<std::uint32_t> sums_;
+  std::vector<std::uint64_t> touched_;
+  std::vector<std::uint32_t> columns_;
+};
 } // namespace
 
 TransportMatrix assembleTransport(const Scene& scene, const ElementMesh& elements,
@@ -86,10 +124,10 @@ TransportMatrix assembleTransport(const Scene& scene, const ElementMesh& element
   tbb::enumerable_thread_specific<Tally> tallies([&] { return Tally{std::vector<std::uint32_t>(sides, 0), std::vector<std::uint32_t>(elements.size(), 0)}; });
   std::vector<glm::dvec3> triangleNormals(scene.triangleCount());
   for (std::size_t t = 0; t < scene.triangleCount(); ++t) triangleNormals[t] = scene.normal(t);
-  std::vector<std::vector<Coupling>> perField(subfields.size());
+  std::vector<std::vector<Segment>> perField(subfields.size());
   tbb::parallel_for(std::size_t(0), subfields.size(), [&](std::size_t f) {
     Tally& tally = tallies.local();
-    perField[f] = subfieldCouplings(triangleNormals, elements, subfields[f], tally.escapes, tally.crossings);
+    perField[f] = subfieldSegments(triangleNormals, elements, subfields[f], tally.escapes, tally.crossings);
   });
   T.escapes.assign(sides, 0);
   T.crossings.assign(elements.size(), 0);
@@ -98,43 +136,38 @@ TransportMatrix assembleTransport(const Scene& scene, const ElementMesh& element
     for (std::size_t e = 0; e < elements.size(); ++e) T.crossings[e] += tally.crossings[e];
   }
   // Both halves of the symmetric matrix, bucketed by row (a counting sort),
-  // then each row sorted by column and merged on its own: linear work, rows in
-  // parallel, and integer sums that do not depend on the order.
-  struct Entry {
-    std::uint32_t column, count;
+  // then each row merged on its own: linear work, rows in parallel, and
+  // integer sums that do not depend on the order. Each thread buckets the
+  // entries of its own range of rows, reading every segment: a row's entries
+  // come in subfield order whatever the split.
+  const std::size_t ranges = std::size_t(tbb::this_task_arena::max_concurrency());
+  const auto forEachRowRange = [&](auto&& body) {
+    tbb::parallel_for(std::size_t(0), ranges, [&](std::size_t r) {
+      const std::uint32_t lo = std::uint32_t(sides * r / ranges), hi = std::uint32_t(sides * (r + 1) / ranges);
+      for (const auto& list : perField)
+        for (const Segment& s : list) {
+          if (s.from >= lo && s.from < hi) body(s.from, s.to, s.count);
+          if (s.to >= lo && s.to < hi) body(s.to, s.from, s.count);
+        }
+    });
   };
   std::vector<std::uint64_t> bucketStart(sides + 1, 0);
-  for (const auto& list : perField)
-    for (const Coupling& c : list) {
-      ++bucketStart[(c.key >> 32) + 1];
-      ++bucketStart[(c.key & 0xFFFFFFFFu) + 1];
-    }
+  forEachRowRange([&](std::uint32_t row, std::uint32_t, std::uint32_t) { ++bucketStart[row + 1]; });
   for (std::size_t x = 0; x < sides; ++x) bucketStart[x + 1] += bucketStart[x];
   std::vector<Entry> buckets(bucketStart[sides]);
   {
     std::vector<std::uint64_t> cursor(bucketStart.begin(), bucketStart.end() - 1);
-    for (auto& list : perField) {
-      for (const Coupling& c : list) {
-        const auto lower = std::uint32_t(c.key >> 32), higher = std::uint32_t(c.key);
-        buckets[cursor[lower]++] = {higher, c.count};
-        buckets[cursor[higher]++] = {lower, c.count};
-      }
-      std::vector<Coupling>().swap(list);
-    }
+    forEachRowRange([&](std::uint32_t row, std::uint32_t column, std::uint32_t count) {
+      buckets[cursor[row]++] = {column, count};
+    });
+    std::vector<std::vector<Segment>>().swap(perField);
   }
   std::vector<std::uint64_t> rowLength(sides, 0);
+  tbb::enumerable_thread_specific<RowMerger> mergers([&] { return RowMerger(sides); });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sides, 64), [&](const tbb::blocked_range<std::size_t>& rows) {
-    for (std::size_t x = rows.begin(); x != rows.end(); ++x) {
-      const auto first = buckets.begin() + std::ptrdiff_t(bucketStart[x]), last = buckets.begin() + std::ptrdiff_t(bucketStart[x + 1]);
-      std::sort(first, last, [](const Entry& a, const Entry& b) { return a.column < b.column; });
-      // Merge equal columns in place at the front of the bucket.
-      auto out = first;
-      for (auto in = first; in != last; ++in) {
-        if (out != first && (out - 1)->column == in->column) (out - 1)->count += in->count;
-        else *out++ = *in;
-      }
-      rowLength[x] = std::uint64_t(out - first);
-    }
+    RowMerger& merger = mergers.local();
+    for (std::size_t x = rows.begin(); x != rows.end(); ++x)
+      rowLength[x] = merger.merge(buckets.data() + bucketStart[x], buckets.data() + bucketStart[x + 1]);
   });
   T.rowStart.assign(sides + 1, 0);
   for (std::size_t x = 0; x < sides; ++x) T.rowStart[x + 1] = T.rowStart[x] + rowLength[x];
