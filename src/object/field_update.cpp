@@ -183,16 +183,11 @@ void FieldCoupling::directLight(const DynamicObject& object, const FieldUpdateSe
   lighting.directIrradiance.assign(2 * samples, glm::dvec3(0.0));
   directChange.assign(statics_.field().transport->sides(), glm::dvec3(0.0));
   if (!directApart_) return; // the field carries the emitters' light, and the object's shadow with it
-  const DynamicObject* selfOccluder = object.convex() ? nullptr : &object;
   tbb::parallel_for(std::size_t(0), samples, [&](std::size_t s) {
     for (int side = 0; side < object.sides(); ++side) {
       const glm::dvec3 normal = side == Front ? object.sampleNormal(s) : -object.sampleNormal(s);
-      const glm::dvec3 p = object.samplePosition(s) + rayOffset * object.radius() * normal;
-      lighting.directIrradiance[2 * s + std::size_t(side)] =
-          statics_.lights()
-              .irradiance(statics_.staticEmbree(), selfOccluder, p, normal, settings.lightSamples,
-                          hashMix(s, std::uint64_t(side)))
-              .withObject;
+      lighting.directIrradiance[2 * s + std::size_t(side)] = statics_.directOnObject(
+          object, object.samplePosition(s), normal, settings.lightSamples, hashMix(s, std::uint64_t(side)));
     }
   });
   lighting.irradiance = lighting.directIrradiance; // ObjectInfluence checks the layout only

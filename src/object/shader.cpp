@@ -21,8 +21,15 @@ glm::dvec3 ObjectShader::radiance(const EmbreeScene& occluders, const SurfacePoi
   const auto staticTriangles = std::uint32_t(scene_.triangleCount());
   if (point.triangle >= staticTriangles) {
     const std::uint32_t t = point.triangle - staticTriangles;
-    const Side side = glm::dot(object_.triangleNormal(t), toEye) >= 0.0 ? Front : Back;
-    return lighting_.radianceAt(object_, t, point.u, point.v, side);
+    const glm::dvec3& normal = object_.triangleNormal(t);
+    const Side side = glm::dot(normal, toEye) >= 0.0 ? Front : Back;
+    if (settings.mode != FieldMode::Hybrid || lighting_.mode != ObjectShadingMode::Full)
+      return lighting_.radianceAt(object_, t, point.u, point.v, side);
+    // Hybrid: the direct light per point, on this facet, as on the static surfaces.
+    const auto seed = std::uint64_t(random.uniform() * 4294967296.0);
+    const glm::dvec3 direct = influence_.statics().directOnObject(object_, point.position, side == Front ? normal : -normal,
+                                                                  settings.lightSamples, seed);
+    return lighting_.radianceAt(object_, t, point.u, point.v, side, direct);
   }
   const glm::dvec3 normal = scene_.normal(point.triangle);
   const Side side = glm::dot(normal, toEye) >= 0.0 ? Front : Back;

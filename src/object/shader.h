@@ -3,7 +3,11 @@
 // in it (renderer.h): the rendered geometry is placeObject(staticScene,
 // object), the object's triangles after the static ones.
 //   - On the object: its radiance from object_shading, interpolated over its
-//     samples, on the side facing the eye.
+//     samples, on the side facing the eye. In Hybrid, where the lighting keeps
+//     the exact direct light apart (full and field shading), the samples'
+//     direct part is replaced by the direct light at the point itself, on its
+//     own facet: a faceted object looks faceted, as the path tracer sees it,
+//     and its shadows are as sharp as the static surfaces'.
 //   - On the static surfaces, by the field mode of the settings:
 //       Hybrid    Le + rho / pi (E_direct + E_indirect + Delta E_indirect):
 //                 E_direct per point with the object's shadow as the shadow

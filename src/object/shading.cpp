@@ -68,6 +68,25 @@ glm::dvec3 ObjectLighting::radianceAt(const DynamicObject& object, std::uint32_t
   return sum;
 }
 
+glm::dvec3 ObjectLighting::radianceAt(const DynamicObject& object, std::uint32_t triangle, double u, double v,
+                                      Side side, const glm::dvec3& direct) const {
+  const DynamicObject::Interpolation in = object.interpolation(triangle, u, v);
+  glm::dvec3 sum(0.0), reflectance(0.0);
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t x = 2 * in.sample[k] + side;
+    const glm::dvec3& rho = object.sampleReflectance(in.sample[k]);
+    sum += in.weight[k] * (radiance[x] - rho / std::numbers::pi * directIrradiance[x]);
+    reflectance += in.weight[k] * rho;
+  }
+  return sum + reflectance / std::numbers::pi * direct;
+}
+
+glm::dvec3 ObjectShading::directOnObject(const DynamicObject& object, const glm::dvec3& p, const glm::dvec3& n,
+                                         int samples, std::uint64_t seed) const {
+  const DynamicObject* selfOccluder = object.convex() ? nullptr : &object;
+  return lights_.irradiance(embree_, selfOccluder, p + rayOffset * object.radius() * n, n, samples, seed).withObject;
+}
+
 ObjectShading::ObjectShading(const Scene& staticScene, const LightField& field, const EmbreeScene& staticEmbree)
     : scene_(staticScene), field_(field), embree_(staticEmbree), fieldGather_(staticScene, field), objectGather_(staticScene, field),
       lights_(staticScene) {
@@ -160,9 +179,7 @@ ObjectLighting ObjectShading::shadeFull(const DynamicObject& object, const Objec
       const std::size_t x = 2 * s + std::size_t(side);
       const glm::dvec3 p = object.samplePosition(s), n = facingNormal(object, s, side);
       const DynamicObject* selfOccluder = object.convex() ? nullptr : &object;
-      direct[x] =
-          lights_.irradiance(embree_, selfOccluder, p, n, settings.lightSamples, hashMix(s, std::uint64_t(side)))
-              .withObject;
+      direct[x] = directOnObject(object, p, n, settings.lightSamples, hashMix(s, std::uint64_t(side)));
       // E = pi sum L_i cos_i Omega_i / sum cos_i Omega_i over the hemisphere,
       // L_i from the field or, where the object covers direction i, from the object.
       std::vector<FieldTerm>& terms = fieldTerms[x];

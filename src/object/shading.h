@@ -69,6 +69,11 @@ struct ObjectLighting {
 
   // Radiance leaving the object at barycentric (u, v) of its triangle `triangle`, on `side`.
   glm::dvec3 radianceAt(const DynamicObject& object, std::uint32_t triangle, double u, double v, Side side) const;
+  // The same with the samples' direct light replaced by `direct`, the direct
+  // irradiance at that very point (full mode, where it is kept apart): the
+  // point's own facet and shadows instead of the samples' smooth normals.
+  glm::dvec3 radianceAt(const DynamicObject& object, std::uint32_t triangle, double u, double v, Side side,
+                        const glm::dvec3& direct) const;
 };
 
 class ObjectShading {
@@ -95,6 +100,12 @@ public:
   const EmbreeScene& staticEmbree() const { return embree_; }
   const ObjectGather& gather() const { return objectGather_; }
   const EmitterLights& lights() const { return lights_; }
+
+  // The emitters' direct irradiance at point p of the object, whose side there
+  // faces n: p is moved off the surface, and the object shadows itself unless
+  // it is convex.
+  glm::dvec3 directOnObject(const DynamicObject& object, const glm::dvec3& p, const glm::dvec3& n, int samples,
+                            std::uint64_t seed) const;
 
 private:
   ObjectLighting shadeSimple(const DynamicObject& object) const;

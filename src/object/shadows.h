@@ -72,6 +72,7 @@ public:
                   const ObjectShadowSettings& settings);
 
   ObjectShadowMode mode() const { return settings_.mode; }
+  const ObjectShading& statics() const { return statics_; }
 
   // Direct irradiance at static point x on the side of unit normal n, without
   // the object and with its shadow as the mode casts it; the same shadow rays

@@ -1,6 +1,9 @@
 #include "object/shader.h"
 
+#include "field/emitters.h"
 #include "geometry/obj_loader.h"
+#include "object/placement.h"
+#include "scenes_for_tests.h"
 #include "render/renderer.h"
 #include "geometry/shapes.h"
 
@@ -76,16 +79,52 @@ Camera camera(int size) {
 
 } // namespace
 
-TEST(ObjectShader, TheObjectShowsItsOwnRadiance) {
-  const CornellWithSphere& c = cornell();
-  const glm::dvec3 eye(420, 100, -400);
-  const SurfacePoint p = c.hit(eye, glm::dvec3(420, 100, 150) - eye);
-  ASSERT_GE(p.triangle, c.scene.triangleCount());
-  SampleRandom random(1, 2);
-  const glm::dvec3 L = c.shader->radiance(*c.combinedEmbree, p, glm::dvec3(0, 0, -1), {}, random);
-  const std::uint32_t t = p.triangle - std::uint32_t(c.scene.triangleCount());
-  EXPECT_EQ(L, c.lighting.radianceAt(*c.sphere, t, p.u, p.v, Front));
-  EXPECT_GT(L.x, 0.0);
+TEST(ObjectShader, OnTheObjectHybridShadingTakesEachFacetsOwnDirectLight) {
+  // A coarse grey sphere under a square lamp, nothing else that reflects: all
+  // the sphere's light is direct, so at a point of its upper half the radiance
+  // is rho / pi times Lambert's irradiance for that facet's own normal (the
+  // lights are exact where nothing occludes). The samples' smooth normals
+  // would give a value between the neighbouring facets'.
+  const Scene scene = scenes::squareEmitterOverFloor(0.5, 2.0, 1.0, 2.0);
+  FieldParameters parameters;
+  parameters.directions = 192;
+  parameters.resolution = 32;
+  parameters.elementSize = 0.25;
+  BuildOptions quiet;
+  quiet.quiet = true;
+  const LightField field = buildLightField(scene, parameters, quiet);
+  const EmbreeScene embree(scene);
+  const FieldShading fieldShading(scene, field);
+  const ObjectShading objectShading(scene, field, embree);
+  const FieldCoupling coupling(objectShading);
+  ObjectTransform t;
+  t.scale = 0.4;
+  t.translation = {0, 1, 0};
+  const DynamicObject sphere(makeSphere(1), "sphere", t, glm::dvec3(0.5));
+  const ObjectPlacement placement = placeObjectInField(coupling, sphere, {}, {});
+  const ObjectInfluence influence(objectShading, sphere, placement.lighting, {});
+  const ObjectShader shader(scene, fieldShading, field, sphere, placement.lighting, influence, placement.changes);
+  const Scene combined = placeObject(scene, sphere);
+  const EmbreeScene combinedEmbree(combined);
+  const Emitters emitters(scene);
+
+  double largestFacetEffect = 0.0;
+  for (const glm::dvec2 xz : {glm::dvec2(0.0, 0.0), glm::dvec2(0.13, 0.05), glm::dvec2(-0.2, 0.11), glm::dvec2(0.07, -0.27)}) {
+    const glm::dvec3 origin(xz.x, 1.5, xz.y);
+    const auto h = combinedEmbree.intersect(origin, {0, -1, 0}, 0.0, std::numeric_limits<double>::infinity());
+    ASSERT_TRUE(h.has_value());
+    ASSERT_GE(h->triangle, scene.triangleCount());
+    const glm::dvec3 p = origin + h->t * glm::dvec3(0, -1, 0);
+    const std::uint32_t facet = h->triangle - std::uint32_t(scene.triangleCount());
+    SampleRandom random(7, 8);
+    const glm::dvec3 L = shader.radiance(combinedEmbree, {h->triangle, h->u, h->v, p}, {0, 1, 0}, {}, random);
+    const double expected = 0.5 / std::numbers::pi * emitters.unoccludedIrradiance(p, sphere.triangleNormal(facet)).x;
+    EXPECT_NEAR(L.x, expected, 1e-3 * expected) << "at x, z = " << xz.x << ", " << xz.y;
+    const double smooth = placement.lighting.radianceAt(sphere, facet, h->u, h->v, Front).x;
+    largestFacetEffect = std::max(largestFacetEffect, std::abs(smooth - expected) / expected);
+  }
+  // The check above tells facets from smooth normals by a wide margin.
+  EXPECT_GT(largestFacetEffect, 0.02);
 }
 
 TEST(ObjectShader, TheFloorUnderTheSphereIsDarkerThanWithoutIt) {
