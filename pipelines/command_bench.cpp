@@ -324,9 +324,11 @@ void addBenchCommand(CLI::App& app) {
        << renderOptions.edgeSamplesPerPixel << " on edges) x " << o->lightSamples << " light samples, hybrid shading) on " << m["cpu"].get<std::string>() << ", "
        << m["cores"].get<unsigned>() << " cores, " << m["memory"].get<std::string>() << ", "
        << m["os"].get<std::string>() << ". Errors are against the ground truth with its own variance taken out "
-       << "(src/image_metrics.h): the 8x8-block error measures bias, the per-pixel relative RMSE what a viewer "
+       << "(src/render/image_metrics.h): the 8x8-block error measures bias, the per-pixel relative RMSE what a viewer "
        << "sees. *Reference to equal RMSE* is the path tracer's time to the field's RMSE on its measured curve "
-       << "(1/sqrt(time) beyond it, marked ~).\n\n";
+       << "(1/sqrt(time) beyond it, marked ~). *First view* is everything from the scene to the image: the build, "
+       << "and with an object its set-up over the field, its first placement (*move*) and the render; a *further "
+       << "view* is a render (and a move) alone.\n\n";
 
     for (const Configuration& configuration : configurations) {
       const Scene seen = configuration.object ? placeObject(scene, *configuration.object) : scene;
@@ -356,7 +358,7 @@ void addBenchCommand(CLI::App& app) {
             "RMSE | reference to equal RMSE | first view sooner | further view sooner |\n"
          << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
       PlotSeries pathTracer{"path tracer", {}, {}, true, 200, 30, 30};
-      PlotSeries firstView{"field: first view (build + render)", {}, {}, false, 30, 90, 200};
+      PlotSeries firstView{"field: first view", {}, {}, false, 30, 90, 200};
       PlotSeries furtherView{"field: further view (render)", {}, {}, false, 30, 160, 60};
       PlotSeries extrapolated{"path tracer, 1/sqrt(time) beyond", {}, {}, true, 240, 160, 160};
       for (const CurvePoint& p : curve) {
@@ -382,7 +384,7 @@ void addBenchCommand(CLI::App& app) {
             renderView(scene, field, camera, renderOptions, configuration.object, configuration.objectOptions);
         const RenderedView furtherRender =
             renderView(scene, field, further, renderOptions, configuration.object, configuration.objectOptions);
-        const double firstSeconds = buildSeconds + view.renderSeconds + view.objectSeconds;
+        const double firstSeconds = buildSeconds + view.objectSetupSeconds + view.objectSeconds + view.renderSeconds;
         const double furtherSeconds = furtherRender.renderSeconds + furtherRender.objectSeconds;
         const double block = blockError(truth.radiance, view.image).relativeMeanError;
         const double rmse = relativeRmse(truth.radiance, view.image, &truth.variance);

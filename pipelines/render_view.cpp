@@ -29,6 +29,7 @@ RenderedView renderView(const Scene& scene, const LightField& field, const Camer
                                             objectOptions.shadowSettings());
   view.image = placed.image;
   view.objectSeconds = placed.moveSeconds;
+  view.objectSetupSeconds = placed.staticSetupSeconds;
   view.renderSeconds = placed.renderSeconds;
   const ObjectPlacement& placement = placed.placement;
   view.objectReport = {{"object", objectOptions.object},

@@ -15,6 +15,7 @@ struct RenderedView {
   Image image;
   double renderSeconds = 0.0;  // primary rays and shading
   double objectSeconds = 0.0;  // the object's light and its influence on the scene: the cost of one move
+  double objectSetupSeconds = 0.0; // once per field, before the first move: the object-side machinery of the scene
   nlohmann::json objectReport; // modes, energy and skipped work; null without an object
 };
 
