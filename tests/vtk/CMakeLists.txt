@@ -24,6 +24,11 @@ vlf_vtk_test(test_vtk_offscreen_window VLF::ViewsLightField
 vtk_module_autoinit(TARGETS test_vtk_offscreen_window MODULES
   VTK::InteractionStyle VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingUI)
 
+vlf_vtk_test(test_vtk_pictures VLF::ViewsLightField
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingContextOpenGL2 VTK::RenderingUI VTK::ViewsContext2D)
+vtk_module_autoinit(TARGETS test_vtk_pictures MODULES
+  VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingUI)
+
 vlf_vtk_test(test_vtk_dynamic_object VLF::FiltersLightField VLF::IOLightField)
 
 vlf_vtk_test(test_vtk_object_view VLF::ViewsLightField VLF::IOLightField VTK::IOImage

@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -189,8 +190,18 @@ TEST_F(Commands, InspectWritesASliceAsPictureAndAsImageData)
   // Straight down, the first crossing is the ceiling: its lit inner face.
   Outcome run = runVlf(inspect("--direction-near 0,-1,0 -o " + png.string()));
   ASSERT_EQ(run.status, 0) << run.output;
+  // The direction chosen is said, near the one asked for.
+  const std::size_t said = run.output.find("d = (");
+  ASSERT_NE(said, std::string::npos) << run.output;
+  double d[3];
+  ASSERT_EQ(std::sscanf(run.output.c_str() + said, "d = (%lf, %lf, %lf)", d, d + 1, d + 2), 3) << run.output;
+  EXPECT_LT(d[1], -0.99);
+  // 64 rays at 8 screen pixels each, with room for the title, the axes and
+  // the colour bar (command_inspect.cpp's margins: 90 left, 190 right, 70
+  // below and above).
   auto picture = readPng(png);
-  EXPECT_EQ(picture->GetDimensions()[0], 512) << "64 rays, magnified 8 times";
+  EXPECT_EQ(picture->GetDimensions()[0], 90 + 512 + 190);
+  EXPECT_EQ(picture->GetDimensions()[1], 70 + 512 + 70);
   EXPECT_GT(meanColour(picture).r, 5.0);
 
   run = runVlf(inspect("--direction 7 -o " + vti.string()));
@@ -213,14 +224,20 @@ TEST_F(Commands, InspectWritesAProbeAsPictureAndAsSphere)
   const fs::path png = folder / "probe.png", vtp = folder / "probe.vtp";
   Outcome run = runVlf(inspect("--probe 278,273,279 -o " + png.string()));
   ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("probe: the radiance arriving at (278, 273, 279)"), std::string::npos) << run.output;
+  // 128 x 64 directions at 4 screen pixels each, in the margins of a slice.
   auto picture = readPng(png);
-  EXPECT_EQ(picture->GetDimensions()[0], 2 * picture->GetDimensions()[1]);
+  EXPECT_EQ(picture->GetDimensions()[0], 90 + 512 + 190);
+  EXPECT_EQ(picture->GetDimensions()[1], 70 + 256 + 70);
   // The top rows look up at the ceiling and the light: the brightest part.
-  int dimensions[3];
-  picture->GetDimensions(dimensions);
+  const int width = picture->GetDimensions()[0];
   vtkDataArray* pixels = picture->GetPointData()->GetScalars();
-  const double top = pixels->GetComponent(vtkIdType(dimensions[1] - 1) * dimensions[0], 0);
-  const double bottom = pixels->GetComponent(0, 0);
+  double top = 0.0, bottom = 0.0;
+  for (int x = 90; x < 90 + 512; ++x)
+  {
+    top += pixels->GetComponent(vtkIdType(70 + 255) * width + x, 0);
+    bottom += pixels->GetComponent(vtkIdType(70) * width + x, 0);
+  }
   EXPECT_GT(top, bottom);
 
   run = runVlf(inspect("--probe 278,273,279 -o " + vtp.string()));
@@ -238,7 +255,7 @@ TEST_F(Commands, InspectWritesTheEnergyAsChartAndAsTable)
   Outcome run = runVlf(inspect("--energy -o " + png.string()));
   ASSERT_EQ(run.status, 0) << run.output;
   const vtkSmartPointer<vtkImageData> chart = readPng(png);
-  EXPECT_EQ(chart->GetDimensions()[0], 900);
+  EXPECT_EQ(chart->GetDimensions()[0], 1000);
   // Drawn, not blank: mostly the white background, and the curves in their
   // colours (emitted, escaped, residual) across the chart, each over far more
   // pixels than its sample in the legend (measured: 670 to 1200 pixels each,

@@ -4,6 +4,7 @@ vtk_module_add_module(VLF::ViewsLightField
     vtkLightFieldInteractorStyle
     vtkLightFieldObjectView
     vtkLightFieldOffscreenWindow
+    vtkLightFieldPictureChart
     vtkLightFieldViewer)
 # The off-screen window's context comes from EGL (Mesa's surfaceless platform).
 vtk_module_link(VLF::ViewsLightField PRIVATE OpenGL::EGL)

@@ -1,6 +1,7 @@
 #include "vtkLightFieldEnergyChart.h"
 
 #include "vtkAxis.h"
+#include "vtkChartLegend.h"
 #include "vtkDoubleArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkPen.h"
@@ -14,10 +15,15 @@ vtkStandardNewMacro(vtkLightFieldEnergyChart);
 
 vtkLightFieldEnergyChart::vtkLightFieldEnergyChart()
 {
+  // The legend beside the plot area, which the chart shrinks to make room,
+  // so that it never covers a curve.
   this->SetShowLegend(true);
+  this->GetLegend()->SetInline(false);
+  this->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  this->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
   this->SetTitle("Energy ledger of the propagation");
   this->GetAxis(vtkAxis::BOTTOM)->SetTitle("iteration");
-  this->GetAxis(vtkAxis::LEFT)->SetTitle("power (summed over channels)");
+  this->GetAxis(vtkAxis::LEFT)->SetTitle("power (radiance x sr x scene unit^2, summed over channels)");
   this->GetAxis(vtkAxis::RIGHT)->SetTitle("residual / emitted");
   for (int axis : { vtkAxis::LEFT, vtkAxis::RIGHT })
   {
