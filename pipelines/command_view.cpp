@@ -22,6 +22,7 @@
 #include "vtkVLFSceneConversion.h"
 
 #include <vtkActor.h>
+#include <vtkAlgorithmOutput.h>
 #include <vtkCallbackCommand.h>
 #include <vtkRendererCollection.h>
 #include <vtkCamera.h>
@@ -38,7 +39,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
 
-#include <chrono>
+#include <tuple>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -115,241 +116,284 @@ Keyframe interpolate(const std::vector<Keyframe>& keyframes, int f, int n) {
 }
 
 
-} // namespace
+struct ViewOptions {
+  std::string scene, field, output;
+  FieldOptions build;
+  CameraOptions camera;
+  std::string saveCamera;
+  double exposure = 0.0;
+  bool offscreen = false;
+  int threads = 0;
+  ObjectOptions object;
+  bool objectThroughScene = false;
+  std::string animate;
+  int frames = 30;
+};
 
-void addViewCommand(CLI::App& app) {
-  struct Options {
-    std::string scene, field, output;
-    FieldOptions build;
-    CameraOptions camera;
-    std::string saveCamera;
-    double exposure = 0.0;
-    bool offscreen = false;
-    int threads = 0;
-    ObjectOptions object;
-    std::string animate;
-    int frames = 30;
-  };
-  auto o = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand(
-      "view", "Show the light field of a scene in VTK: the surface elements in their radiance, as the PNG "
-              "outputs tone-map it. Keys: +/- exposure, e energy ledger, p radiance per direction under the mouse, "
-              "c the camera as JSON (to --save-camera, else standard output); "
-              "with --object: drag the box to move it, s shading mode, d shadow mode");
-  command->add_option("scene", o->scene, "Scene file (.obj with its .mtl, or .vtp)")->required();
-  command->add_option("--field", o->field, "Field file (.vdb) built for the scene; without it the field is built");
-  o->build.add(*command);
-  o->camera.add(*command, "800x800");
-  command->add_option("--save-camera", o->saveCamera,
-                      "The file key c writes the window's camera to, as --camera reads it (default: standard output)");
-  command->add_option("--exposure", o->exposure, "Exposure in stops (EV), as for the PNG outputs")->capture_default_str();
-  auto* offscreen = command->add_flag("--offscreen", o->offscreen, "Render one frame off screen, without interaction");
-  auto* output = command->add_option("-o,--output", o->output,
-                                     "The frame of --offscreen, as PNG; with --animate, the folder of the frames");
+// What the checked options ask for.
+struct ViewRequest {
+  int width = 0, height = 0;
+  bool animating = false;
+  std::optional<DynamicObject> placed;
+  std::vector<Keyframe> keyframes;
+};
+
+void addViewOptions(CLI::App& command, ViewOptions& o) {
+  command.add_option("scene", o.scene, "Scene file (.obj with its .mtl, or .vtp)")->required();
+  command.add_option("--field", o.field, "Field file (.vdb) built for the scene; without it the field is built");
+  o.build.add(command);
+  o.camera.add(command, "800x800");
+  command.add_option("--save-camera", o.saveCamera,
+                     "The file key c writes the window's camera to, as --camera reads it (default: standard output)");
+  command.add_option("--exposure", o.exposure, "Exposure in stops (EV), as for the PNG outputs")->capture_default_str();
+  auto* offscreen = command.add_flag("--offscreen", o.offscreen, "Render one frame off screen, without interaction");
+  auto* output = command.add_option("-o,--output", o.output,
+                                    "The frame of --offscreen, as PNG; with --animate, the folder of the frames");
   offscreen->needs(output);
-  o->object.add(*command);
-  auto* animate = command->add_option(
-      "--animate", o->animate,
+  o.object.add(command);
+  command.add_flag("--object-through-scene", o.objectThroughScene,
+                   "Let the window's drags move the object into the static scene (by default a move stops where "
+                   "the object's bounding box meets a surface)")
+      ->needs(command.get_option("--object"));
+  auto* animate = command.add_option(
+      "--animate", o.animate,
       "Off screen, move the object along the keyframes of this JSON file, "
       "[{\"translate\":[x,y,z],\"rotate\":[ax,ay,az],\"scale\":s}, ...], linearly over --frames; "
       "writes DIR/frame_0000.png... and DIR/energy.csv to the folder -o");
   animate->needs(output);
-  animate->needs(command->get_option("--object"));
+  animate->needs(command.get_option("--object"));
   animate->excludes(offscreen);
-  command->add_option("--frames", o->frames, "Frames of --animate")->capture_default_str()->needs(animate);
-  command->add_option("--threads", o->threads, "Worker threads for the build (0: all cores)");
+  command.add_option("--frames", o.frames, "Frames of --animate")->capture_default_str()->needs(animate);
+  command.add_option("--threads", o.threads, "Worker threads for the build (0: all cores)");
+}
 
-  command->callback([o] {
-    limitThreads(o->threads);
-    if (!std::isfinite(o->exposure)) throw InputError("--exposure: must be a finite number of stops");
-    const auto [width, height] = parseSize(o->camera.size);
-    if (!o->output.empty() && !o->offscreen && o->animate.empty())
-      throw InputError("-o: needs --offscreen (one frame) or --animate (a folder of frames)");
-    const bool animating = !o->animate.empty();
-    if (animating && o->frames < 1) throw InputError("--frames: must be at least 1");
-    // Every option is checked before the field is built: the object and its modes too.
-    const std::optional<DynamicObject> placed = o->object.resolve();
-    std::vector<Keyframe> keyframes;
-    if (placed) {
-      const Keyframe base{placed->transform().translation, placed->transform().rotationDegrees,
-                          placed->transform().scale};
-      if (animating) keyframes = readKeyframes(o->animate, base);
-    }
-    const std::filesystem::path folder = o->output;
-    if (o->offscreen) checkWritable(o->output);
-    if (animating) {
-      createOutputFolder("-o", folder);
-      checkWritable(folder / "energy.csv");
-    }
-    if (!o->saveCamera.empty()) checkWritable(o->saveCamera);
-    const Scene scene = loadSceneFile(o->scene);
-    const Camera camera = o->camera.resolve(scene);
-    if (!o->offscreen && !animating) requireDisplay();
+// Every option is checked before the field is built: the object and its modes too.
+ViewRequest checkViewOptions(const ViewOptions& o) {
+  ViewRequest request;
+  if (!std::isfinite(o.exposure)) throw InputError("--exposure: must be a finite number of stops");
+  std::tie(request.width, request.height) = parseSize(o.camera.size);
+  if (!o.output.empty() && !o.offscreen && o.animate.empty())
+    throw InputError("-o: needs --offscreen (one frame) or --animate (a folder of frames)");
+  request.animating = !o.animate.empty();
+  if (request.animating && o.frames < 1) throw InputError("--frames: must be at least 1");
+  request.placed = o.object.resolve();
+  if (request.placed && request.animating) {
+    const ObjectTransform& t = request.placed->transform();
+    request.keyframes = readKeyframes(o.animate, Keyframe{t.translation, t.rotationDegrees, t.scale});
+  }
+  if (o.offscreen) checkWritable(o.output);
+  if (request.animating) {
+    createOutputFolder("-o", o.output);
+    checkWritable(std::filesystem::path(o.output) / "energy.csv");
+  }
+  if (!o.saveCamera.empty()) checkWritable(o.saveCamera);
+  return request;
+}
 
-    VtkMessages messages;
+// The field: read from --field, else built with the --quality options.
+vtkSmartPointer<vtkLightFieldAlgorithm> fieldSource(const ViewOptions& o, const Scene& scene,
+                                                    vtkPolyData* sceneData) {
+  if (!o.field.empty()) {
+    auto reader = vtkSmartPointer<vtkLightFieldReader>::New();
+    reader->SetInputData(sceneData);
+    reader->SetFileName(o.field.c_str());
+    return reader;
+  }
+  const FieldParameters p = o.build.resolve(scene);
+  auto builder = vtkSmartPointer<vtkLightFieldBuilder>::New();
+  builder->SetInputData(sceneData);
+  builder->SetQuality(static_cast<int>(parseQuality(o.build.quality)));
+  builder->SetDirections(static_cast<int>(p.directions));
+  builder->SetResolution(p.resolution);
+  builder->SetElementSize(p.elementSize);
+  builder->SetTolerance(p.tolerance);
+  builder->SetDirectSamples(p.directSamples);
+  builder->SetMemoryLimit(o.build.buildOptions().memoryLimit.value_or(0));
+  builder->PrintProgressOn();
+  return builder;
+}
 
-    const vtkSmartPointer<vtkPolyData> sceneData = polyDataFromScene(scene);
-    vtkSmartPointer<vtkLightFieldAlgorithm> source;
-    if (!o->field.empty()) {
-      auto reader = vtkSmartPointer<vtkLightFieldReader>::New();
-      reader->SetInputData(sceneData);
-      reader->SetFileName(o->field.c_str());
-      source = reader;
-    } else {
-      const FieldParameters p = o->build.resolve(scene);
-      const BuildOptions buildOptions = o->build.buildOptions();
-      auto builder = vtkSmartPointer<vtkLightFieldBuilder>::New();
-      builder->SetInputData(sceneData);
-      builder->SetQuality(static_cast<int>(parseQuality(o->build.quality)));
-      builder->SetDirections(static_cast<int>(p.directions));
-      builder->SetResolution(p.resolution);
-      builder->SetElementSize(p.elementSize);
-      builder->SetTolerance(p.tolerance);
-      builder->SetDirectSamples(p.directSamples);
-      builder->SetMemoryLimit(buildOptions.memoryLimit.value_or(0));
-      builder->PrintProgressOn();
-      source = builder;
-    }
-    update(source, messages, "");
+// The object: its mesh in its own frame, placed by the filter.
+void connectObject(vtkLightFieldDynamicObject* dynamic, const ViewOptions& o, const DynamicObject& placed,
+                   vtkAlgorithmOutput* field) {
+  std::optional<Scene> local = builtinShape(o.object.object);
+  if (!local) local = loadObj(o.object.object, false);
+  dynamic->SetInputConnection(0, field);
+  dynamic->SetObjectData(polyDataFromScene(*local));
+  const ObjectTransform& t = placed.transform();
+  dynamic->SetScale(t.scale);
+  dynamic->SetRotation(t.rotationDegrees.x, t.rotationDegrees.y, t.rotationDegrees.z);
+  dynamic->SetTranslation(t.translation.x, t.translation.y, t.translation.z);
+  if (o.object.colour) {
+    const glm::dvec3 c = parseVector("--object-color", *o.object.colour);
+    dynamic->UseColorOn();
+    dynamic->SetColor(c.x, c.y, c.z);
+  }
+  dynamic->SetSampleSpacing(o.object.sampleSpacing);
+  dynamic->SetShadingMode(static_cast<int>(o.object.shadingSettings().mode));
+  dynamic->SetShadowMode(static_cast<int>(o.object.shadowSettings().mode));
+}
 
-    vtkNew<vtkLightFieldViewer> viewer;
-    viewer->SetMeshConnection(source->GetOutputPort(0));
-    viewer->SetFieldConnection(source->GetOutputPort(1));
+void placeCamera(vtkLightFieldViewer* viewer, const Camera& camera, int width, int height) {
+  viewer->GetRenderWindow()->SetSize(width, height);
+  vtkCamera* vtkcamera = viewer->GetRenderer()->GetActiveCamera();
+  vtkcamera->SetPosition(camera.eye.x, camera.eye.y, camera.eye.z);
+  vtkcamera->SetFocalPoint(camera.at.x, camera.at.y, camera.at.z);
+  vtkcamera->SetViewUp(camera.up.x, camera.up.y, camera.up.z);
+  // Both are the full vertical angle (vtkCamera::UseHorizontalViewAngle is off).
+  vtkcamera->SetViewAngle(camera.fovDegrees);
+  vtkcamera->OrthogonalizeViewUp();
+}
 
-    // The object: its mesh in its own frame, placed by the filter.
-    vtkNew<vtkLightFieldDynamicObject> dynamic;
-    vtkNew<vtkLightFieldObjectView> objectView;
-    if (placed) {
-      std::optional<Scene> local = builtinShape(o->object.object);
-      if (!local) local = loadObj(o->object.object, false);
-      dynamic->SetInputConnection(0, source->GetOutputPort(1));
-      dynamic->SetObjectData(polyDataFromScene(*local));
-      const ObjectTransform& t = placed->transform();
-      dynamic->SetScale(t.scale);
-      dynamic->SetRotation(t.rotationDegrees.x, t.rotationDegrees.y, t.rotationDegrees.z);
-      dynamic->SetTranslation(t.translation.x, t.translation.y, t.translation.z);
-      if (o->object.colour) {
-        const glm::dvec3 c = parseVector("--object-color", *o->object.colour);
-        dynamic->UseColorOn();
-        dynamic->SetColor(c.x, c.y, c.z);
-      }
-      dynamic->SetSampleSpacing(o->object.sampleSpacing);
-      dynamic->SetShadingMode(static_cast<int>(o->object.shadingSettings().mode));
-      dynamic->SetShadowMode(static_cast<int>(o->object.shadowSettings().mode));
-      if (!animating) {
-        update(dynamic, messages, "");
-        objectView->SetUp(viewer, dynamic);
-      } else {
-        viewer->SetMeshConnection(dynamic->GetOutputPort(1));
-      }
-    }
-    viewer->SetExposure(o->exposure);
-    vtkRenderWindow* window = viewer->GetRenderWindow();
-    window->SetSize(width, height);
-    vtkCamera* vtkcamera = viewer->GetRenderer()->GetActiveCamera();
-    vtkcamera->SetPosition(camera.eye.x, camera.eye.y, camera.eye.z);
-    vtkcamera->SetFocalPoint(camera.at.x, camera.at.y, camera.at.z);
-    vtkcamera->SetViewUp(camera.up.x, camera.up.y, camera.up.z);
-    // Both are the full vertical angle (vtkCamera::UseHorizontalViewAngle is off).
-    vtkcamera->SetViewAngle(camera.fovDegrees);
-    vtkcamera->OrthogonalizeViewUp();
+// The object's own actor for --animate, through the same tone map as the scene.
+void addAnimatedObject(vtkLightFieldViewer* viewer, vtkLightFieldDynamicObject* dynamic, double exposure) {
+  vtkNew<vtkLightFieldToneMap> objectToneMap;
+  objectToneMap->SetInputConnection(dynamic->GetOutputPort(0));
+  objectToneMap->SetOutputArrayName("srgb");
+  objectToneMap->SetExposure(exposure);
+  vtkNew<vtkPolyDataMapper> objectMapper;
+  objectMapper->SetInputConnection(objectToneMap->GetOutputPort());
+  objectMapper->SetScalarModeToUsePointFieldData();
+  objectMapper->SelectColorArray("srgb");
+  objectMapper->SetColorModeToDirectScalars();
+  vtkNew<vtkActor> objectActor;
+  objectActor->SetMapper(objectMapper);
+  objectActor->GetProperty()->LightingOff();
+  viewer->GetRenderer()->AddActor(objectActor);
+}
 
-    if (animating) {
-      // The object's own actor, through the same tone map as the scene.
-      vtkNew<vtkLightFieldToneMap> objectToneMap;
-      objectToneMap->SetInputConnection(dynamic->GetOutputPort(0));
-      objectToneMap->SetOutputArrayName("srgb");
-      objectToneMap->SetExposure(o->exposure);
-      vtkNew<vtkPolyDataMapper> objectMapper;
-      objectMapper->SetInputConnection(objectToneMap->GetOutputPort());
-      objectMapper->SetScalarModeToUsePointFieldData();
-      objectMapper->SelectColorArray("srgb");
-      objectMapper->SetColorModeToDirectScalars();
-      vtkNew<vtkActor> objectActor;
-      objectActor->SetMapper(objectMapper);
-      objectActor->GetProperty()->LightingOff();
-      viewer->GetRenderer()->AddActor(objectActor);
-      window->SetOffScreenRendering(1);
-      viewer->SetShowStatus(false);
-      std::ostringstream csv;
-      csv.precision(10);
-      bool header = true;
-      for (int f = 0; f < o->frames; ++f) {
-        const Keyframe k = interpolate(keyframes, f, o->frames);
-        dynamic->SetScale(k.scale);
-        dynamic->SetRotation(k.rotate.x, k.rotate.y, k.rotate.z);
-        dynamic->SetTranslation(k.translate.x, k.translate.y, k.translate.z);
-        update(dynamic, messages, "");
-        viewer->Render();
-        messages.check("");
-        char name[32];
-        std::snprintf(name, sizeof name, "frame_%04d.png", f);
-        writeWindowPng(window, folder / name, messages);
-        vtkTable* energy = dynamic->GetEnergy();
-        if (header) {
-          csv << "frame,translate_x,translate_y,translate_z,rotate_x,rotate_y,rotate_z,scale";
-          for (vtkIdType c = 0; c < energy->GetNumberOfColumns(); ++c) csv << "," << energy->GetColumnName(c);
-          csv << "\n";
-          header = false;
-        }
-        csv << f << "," << k.translate.x << "," << k.translate.y << "," << k.translate.z << "," << k.rotate.x << ","
-            << k.rotate.y << "," << k.rotate.z << "," << k.scale;
-        for (vtkIdType c = 0; c < energy->GetNumberOfColumns(); ++c) csv << "," << energy->GetValue(0, c).ToDouble();
-        csv << "\n";
-        std::cout << "wrote " << (folder / name).string() << " (object update " << dynamic->GetLastUpdateTime()
-                  << " ms)\n";
-      }
-      writeTextFile(folder / "energy.csv", csv.str());
-      std::cout << "wrote " << (folder / "energy.csv").string() << "\n";
-      return;
-    }
-
-    if (o->offscreen) {
-      window->SetOffScreenRendering(1);
-      viewer->SetShowStatus(false);
-      if (placed) objectView->SetShowStatus(false);
-      viewer->Render();
-      messages.check("");
-      writeWindowPng(window, o->output, messages);
-      std::cout << "wrote " << o->output << "\n";
-      return;
-    }
-    vtkNew<vtkRenderWindowInteractor> interactor;
-    viewer->SetupInteractor(interactor);
-    if (placed) objectView->SetupInteractor(interactor);
-    // Key c: the window's camera, in the --camera format.
-    const std::string saveCamera = o->saveCamera;
-    vtkNew<vtkCallbackCommand> onCameraKey;
-    onCameraKey->SetCallback([](vtkObject* caller, unsigned long, void* clientData, void*) {
-      auto* keys = static_cast<vtkRenderWindowInteractor*>(caller);
-      if (keys->GetKeyCode() != 'c' && keys->GetKeyCode() != 'C') return;
-      vtkCamera* current = keys->GetRenderWindow()->GetRenderers()->GetFirstRenderer()->GetActiveCamera();
-      Camera camera;
-      current->GetPosition(glm::value_ptr(camera.eye));
-      current->GetFocalPoint(glm::value_ptr(camera.at));
-      current->GetViewUp(glm::value_ptr(camera.up));
-      camera.fovDegrees = current->GetViewAngle();
-      const std::string text = cameraJson(camera).dump(2) + "\n";
-      const std::string& path = *static_cast<const std::string*>(clientData);
-      if (path.empty()) {
-        std::cout << text << std::flush;
-        return;
-      }
-      try { // not through VTK's event loop
-        writeTextFile(path, text);
-        std::cout << "wrote " << path << "\n" << std::flush;
-      } catch (const std::exception& e) {
-        std::cerr << "vlf: error: " << e.what() << "\n";
-      }
-    });
-    onCameraKey->SetClientData(const_cast<std::string*>(&saveCamera));
-    interactor->AddObserver(vtkCommand::CharEvent, onCameraKey);
+void animate(vtkLightFieldViewer* viewer, vtkLightFieldDynamicObject* dynamic, const ViewOptions& o,
+             const ViewRequest& request, VtkMessages& messages) {
+  const std::filesystem::path folder = o.output;
+  addAnimatedObject(viewer, dynamic, o.exposure);
+  viewer->GetRenderWindow()->SetOffScreenRendering(1);
+  viewer->SetShowStatus(false);
+  std::ostringstream csv;
+  csv.precision(10);
+  for (int f = 0; f < o.frames; ++f) {
+    const Keyframe k = interpolate(request.keyframes, f, o.frames);
+    dynamic->SetScale(k.scale);
+    dynamic->SetRotation(k.rotate.x, k.rotate.y, k.rotate.z);
+    dynamic->SetTranslation(k.translate.x, k.translate.y, k.translate.z);
+    update(dynamic, messages, "");
     viewer->Render();
     messages.check("");
-    interactor->Initialize();
-    interactor->Start();
-    messages.check("");
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", f);
+    writeWindowPng(viewer->GetRenderWindow(), folder / name, messages);
+    vtkTable* energy = dynamic->GetEnergy();
+    if (f == 0) {
+      csv << "frame,translate_x,translate_y,translate_z,rotate_x,rotate_y,rotate_z,scale";
+      for (vtkIdType c = 0; c < energy->GetNumberOfColumns(); ++c) csv << "," << energy->GetColumnName(c);
+      csv << "\n";
+    }
+    csv << f << "," << k.translate.x << "," << k.translate.y << "," << k.translate.z << "," << k.rotate.x << ","
+        << k.rotate.y << "," << k.rotate.z << "," << k.scale;
+    for (vtkIdType c = 0; c < energy->GetNumberOfColumns(); ++c) csv << "," << energy->GetValue(0, c).ToDouble();
+    csv << "\n";
+    std::cout << "wrote " << (folder / name).string() << " (object update " << dynamic->GetLastUpdateTime()
+              << " ms)\n";
+  }
+  writeTextFile(folder / "energy.csv", csv.str());
+  std::cout << "wrote " << (folder / "energy.csv").string() << "\n";
+}
+
+// Key c: the window's camera, in the --camera format, to `path` (empty:
+// standard output).
+void saveCameraOnKey(vtkRenderWindowInteractor* keys, const std::string& path) {
+  if (keys->GetKeyCode() != 'c' && keys->GetKeyCode() != 'C') return;
+  vtkCamera* current = keys->GetRenderWindow()->GetRenderers()->GetFirstRenderer()->GetActiveCamera();
+  Camera camera;
+  current->GetPosition(glm::value_ptr(camera.eye));
+  current->GetFocalPoint(glm::value_ptr(camera.at));
+  current->GetViewUp(glm::value_ptr(camera.up));
+  camera.fovDegrees = current->GetViewAngle();
+  const std::string text = cameraJson(camera).dump(2) + "\n";
+  if (path.empty()) {
+    std::cout << text << std::flush;
+    return;
+  }
+  try { // not through VTK's event loop
+    writeTextFile(path, text);
+    std::cout << "wrote " << path << "\n" << std::flush;
+  } catch (const std::exception& e) {
+    std::cerr << "vlf: error: " << e.what() << "\n";
+  }
+}
+
+void interact(vtkLightFieldViewer* viewer, vtkLightFieldObjectView* objectView, const ViewOptions& o,
+              VtkMessages& messages) {
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  viewer->SetupInteractor(interactor);
+  if (objectView) objectView->SetupInteractor(interactor);
+  vtkNew<vtkCallbackCommand> onCameraKey;
+  onCameraKey->SetCallback([](vtkObject* caller, unsigned long, void* path, void*) {
+    saveCameraOnKey(static_cast<vtkRenderWindowInteractor*>(caller), *static_cast<const std::string*>(path));
   });
+  onCameraKey->SetClientData(const_cast<std::string*>(&o.saveCamera));
+  interactor->AddObserver(vtkCommand::CharEvent, onCameraKey);
+  viewer->Render();
+  messages.check("");
+  interactor->Initialize();
+  interactor->Start();
+  messages.check("");
+}
+
+void runView(const ViewOptions& o) {
+  limitThreads(o.threads);
+  const ViewRequest request = checkViewOptions(o);
+  const Scene scene = loadSceneFile(o.scene);
+  const Camera camera = o.camera.resolve(scene);
+  if (!o.offscreen && !request.animating) requireDisplay();
+
+  VtkMessages messages;
+  const vtkSmartPointer<vtkPolyData> sceneData = polyDataFromScene(scene);
+  const vtkSmartPointer<vtkLightFieldAlgorithm> source = fieldSource(o, scene, sceneData);
+  update(source, messages, "");
+  vtkNew<vtkLightFieldViewer> viewer;
+  viewer->SetMeshConnection(source->GetOutputPort(0));
+  viewer->SetFieldConnection(source->GetOutputPort(1));
+  viewer->SetExposure(o.exposure);
+  placeCamera(viewer, camera, request.width, request.height);
+  vtkNew<vtkLightFieldDynamicObject> dynamic;
+  vtkNew<vtkLightFieldObjectView> objectView;
+  if (request.placed) connectObject(dynamic, o, *request.placed, source->GetOutputPort(1));
+  if (request.animating) {
+    viewer->SetMeshConnection(dynamic->GetOutputPort(1));
+    animate(viewer, dynamic, o, request, messages);
+    return;
+  }
+  if (request.placed) {
+    update(dynamic, messages, "");
+    objectView->SetUp(viewer, dynamic);
+    objectView->SetKeepOutOfScene(!o.objectThroughScene);
+  }
+  if (o.offscreen) {
+    viewer->GetRenderWindow()->SetOffScreenRendering(1);
+    viewer->SetShowStatus(false);
+    objectView->SetShowStatus(false);
+    viewer->Render();
+    messages.check("");
+    writeWindowPng(viewer->GetRenderWindow(), o.output, messages);
+    std::cout << "wrote " << o.output << "\n";
+    return;
+  }
+  interact(viewer, request.placed ? objectView.Get() : nullptr, o, messages);
+}
+
+} // namespace
+
+void addViewCommand(CLI::App& app) {
+  auto o = std::make_shared<ViewOptions>();
+  CLI::App* command = app.add_subcommand(
+      "view", "Show the light field of a scene in VTK: the surface elements in their radiance, as the PNG "
+              "outputs tone-map it. Keys: +/- exposure, e the energy ledger's chart (e again closes it), "
+              "p radiance per direction under the mouse, c the camera as JSON (to --save-camera, else standard "
+              "output), q quit. With --object: a left drag on the object moves it across the view, Shift+drag "
+              "nearer or farther, Ctrl+drag turns it, stopping where its bounding box meets the static scene "
+              "(--object-through-scene: not); a drag elsewhere turns the camera; s shading mode, d shadow mode");
+  addViewOptions(*command, *o);
+  command->callback([o] { runView(*o); });
 }
 
 } // namespace vlf::cli

@@ -38,6 +38,17 @@ vtk_module_autoinit(TARGETS test_vtk_object_view MODULES
 target_compile_definitions(test_vtk_object_view PRIVATE VLF_EXECUTABLE="$<TARGET_FILE:vlf>")
 add_dependencies(test_vtk_object_view vlf)
 
+# The interactive window with VTK's X window and interactor (label window):
+# ./vlf test runs it under xvfb-run; without an X display it skips.
+add_executable(test_vtk_window test_vtk_window.cpp)
+target_link_libraries(test_vtk_window PRIVATE VLF::ViewsLightField VLF::IOLightField vlfcore GTest::gtest_main
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingContextOpenGL2 VTK::RenderingUI VTK::InteractionStyle)
+target_compile_definitions(test_vtk_window PRIVATE VLF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+vtk_module_autoinit(TARGETS test_vtk_window MODULES
+  VTK::InteractionStyle VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingUI)
+gtest_discover_tests(test_vtk_window PROPERTIES LABELS window SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+  DISCOVERY_TIMEOUT 60)
+
 vlf_vtk_test(test_vtk_commands VLF::FiltersLightField VTK::IOImage VTK::IOXML)
 target_compile_definitions(test_vtk_commands PRIVATE VLF_EXECUTABLE="$<TARGET_FILE:vlf>")
 add_dependencies(test_vtk_commands vlf)

@@ -1,5 +1,5 @@
 // The dynamic object in the viewer, driven through an interactor as a user
-// would: the box widget dragged, the mode keys pressed; and `vlf view
+// would: the object dragged, the mode keys pressed; and `vlf view
 // --object --animate`. Renders off screen (with no X display under ctest:
 // through EGL).
 #include "vtkLightFieldBuilder.h"
@@ -11,8 +11,6 @@
 #include "vtkVLFSceneReader.h"
 
 #include "vtkActor.h"
-#include "vtkBoxRepresentation.h"
-#include "vtkBoxWidget2.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
@@ -98,17 +96,14 @@ protected:
   }
 
   // Where the image is darker with soft shadows than without: the shadow.
-  // The widget is hidden so that only the scene and the ball are compared.
   Shadow shadow()
   {
     const int mode = filter->GetShadowMode();
-    view->GetWidget()->Off();
     filter->SetShadowMode(vtkLightFieldDynamicObject::SHADOWS_NONE);
     const vtkSmartPointer<vtkUnsignedCharArray> lit = grab();
     filter->SetShadowMode(vtkLightFieldDynamicObject::SHADOWS_SOFT);
     const vtkSmartPointer<vtkUnsignedCharArray> shadowed = grab();
     filter->SetShadowMode(mode);
-    view->GetWidget()->On();
     Shadow s;
     for (vtkIdType p = 0; p < lit->GetNumberOfTuples(); ++p)
     {
@@ -165,14 +160,14 @@ protected:
 
 } // namespace
 
-TEST_F(ObjectView, DraggingTheBoxMovesTheObjectAndItsShadow)
+TEST_F(ObjectView, DraggingTheObjectMovesItAndItsShadow)
 {
   const Shadow before = shadow();
   ASSERT_GT(before.pixels, 20) << "no shadow on the floor";
   const double centreBefore[3] = { 330.0, 110.0, 150.0 };
   const glm::dvec2 start = display(centreBefore);
 
-  // Drag the box's centre handle 50 pixels to the left of the screen (world
+  // Drag the object by its centre 50 pixels to the left of the screen (world
   // +x from this camera, towards the red wall and clear of the short block).
   int builderRuns = 0;
   vtkNew<vtkCallbackCommand> countBuilder;

@@ -5,6 +5,7 @@ vtk_module_add_module(VLF::ViewsLightField
     vtkLightFieldObjectView
     vtkLightFieldOffscreenWindow
     vtkLightFieldPictureChart
+    vtkLightFieldStatusLine
     vtkLightFieldViewer)
 # The off-screen window's context comes from EGL (Mesa's surfaceless platform).
 vtk_module_link(VLF::ViewsLightField PRIVATE OpenGL::EGL)

@@ -4,7 +4,8 @@
  *
  * Lines of the power emitted, absorbed, escaped and the absolute unshot power
  * per iteration on the left axis, and the relative residual on the right
- * one, both in log scale, from the table of vtkLightFieldEnergy. Values that
+ * one, both in log scale, from the table of vtkLightFieldEnergy; the legend
+ * sits to the right of the plot area, never over a curve. Values that
  * are zero (nothing absorbed before the first bounce) are left out of their
  * line, since a log scale cannot show them.
  *

@@ -28,7 +28,7 @@ void vtkLightFieldInteractorStyle::OnChar()
   }
   else if (key == 'e' || key == 'E')
   {
-    this->Viewer->ShowEnergy();
+    this->Viewer->ToggleEnergy();
   }
   else if (key == 'p' || key == 'P')
   {

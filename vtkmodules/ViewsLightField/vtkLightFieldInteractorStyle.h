@@ -2,7 +2,8 @@
  * @class   vtkLightFieldInteractorStyle
  * @brief   trackball camera with the keys of the light field view
  *
- * `+` / `-` change the exposure by half a stop, `e` opens the energy chart,
+ * `+` / `-` change the exposure by half a stop, `e` opens the energy chart
+ * and closes it,
  * `p` shows the radiance per direction at the surface point under the mouse;
  * the other keys and the mouse work as in vtkInteractorStyleTrackballCamera
  * (whose own `e`, exit, and `p`, pick, these replace; `q` still quits).

@@ -13,6 +13,7 @@
 #include "vtkLightFieldInteractorStyle.h"
 #include "vtkLightFieldOffscreenWindow.h"
 #include "vtkLightFieldProbe.h"
+#include "vtkLightFieldStatusLine.h"
 #include "vtkLightFieldToneMap.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
@@ -63,7 +64,7 @@ vtkLightFieldViewer::vtkLightFieldViewer()
   this->Mapper->SetInputConnection(this->ToneMap->GetOutputPort());
   this->Renderer->AddActor(this->Actor);
   this->Renderer->SetBackground(0.0, 0.0, 0.0);
-  styleText(this->Status);
+  this->Status->SetAnchor(vtkLightFieldStatusLine::TOP_LEFT);
   this->Renderer->AddViewProp(this->Status);
   this->RenderWindow->AddRenderer(this->Renderer);
   this->RenderWindow->SetWindowName("vlf view");
@@ -173,6 +174,11 @@ vtkRenderWindow* vtkLightFieldViewer::GetProbeWindow()
   return this->ProbeWindow;
 }
 
+vtkLightFieldStatusLine* vtkLightFieldViewer::GetStatusLine()
+{
+  return this->Status;
+}
+
 void vtkLightFieldViewer::SetupInteractor(vtkRenderWindowInteractor* interactor)
 {
   this->Interactor = interactor;
@@ -215,9 +221,11 @@ void vtkLightFieldViewer::UpdateStatus()
   char text[160];
   const double seconds = this->Renderer->GetLastRenderTimeInSeconds();
   const double fps = seconds > 0.0 ? 1.0 / seconds : 0.0;
-  std::snprintf(text, sizeof text, "exposure %+.1f EV   %.0f fps   [+/-] exposure  [e] energy  [p] probe",
+  std::snprintf(text, sizeof text,
+    "exposure %+.1f EV   %.0f fps   [+/-] exposure  [e] energy chart (again: close)  [p] probe under the mouse"
+    "  [c] camera  [q] quit",
     this->Exposure, fps);
-  this->Status->SetInput(text);
+  this->Status->SetText(text);
 }
 
 void vtkLightFieldViewer::ShowSecondaryWindow(vtkRenderWindow* window)
@@ -233,22 +241,56 @@ void vtkLightFieldViewer::ShowEnergy()
     return;
   }
   this->Energy->Update();
-  // A context actor in a plain window rather than a vtkContextView, which
-  // would bring an interactor of its own.
-  if (!this->EnergyWindow)
+  this->EnergyChart->SetEnergyTable(this->Energy->GetOutput());
+  const bool opening = !this->EnergyWindow;
+  if (opening)
   {
+    // A context actor in a plain window rather than a vtkContextView, which
+    // would bring an interactor of its own; a new one with each window, as
+    // VTK 9.1's does not draw again in a second window once the first is gone.
+    this->EnergyActor = vtkSmartPointer<vtkContextActor>::New();
     this->EnergyActor->GetScene()->AddItem(this->EnergyChart);
     this->EnergyRenderer = vtkSmartPointer<vtkRenderer>::New();
     this->EnergyRenderer->AddActor(this->EnergyActor);
     this->EnergyRenderer->SetBackground(1.0, 1.0, 1.0);
     this->EnergyWindow = vtkSmartPointer<vtkRenderWindow>::Take(vtkLightFieldOffscreenWindow::NewRenderWindow());
     this->EnergyWindow->AddRenderer(this->EnergyRenderer);
-    this->EnergyWindow->SetSize(720, 480);
-    this->EnergyWindow->SetWindowName("vlf view: energy ledger");
+    this->EnergyWindow->SetSize(900, 520);
+    this->EnergyWindow->SetWindowName("vlf view: energy ledger (e: close)");
   }
-  this->EnergyChart->SetEnergyTable(this->Energy->GetOutput());
   this->ShowSecondaryWindow(this->EnergyWindow);
   this->EnergyWindow->Render();
+  if (opening)
+  {
+    // A chart lays itself out on its first frame, from the scene size that
+    // frame gives it, and only draws its curves on the next.
+    this->EnergyWindow->Render();
+  }
+}
+
+void vtkLightFieldViewer::HideEnergy()
+{
+  if (!this->EnergyWindow)
+  {
+    return;
+  }
+  this->EnergyWindow->Finalize();
+  this->EnergyActor->GetScene()->RemoveItem(this->EnergyChart.Get());
+  this->EnergyWindow = nullptr;
+  this->EnergyRenderer = nullptr;
+  this->EnergyActor = nullptr;
+}
+
+void vtkLightFieldViewer::ToggleEnergy()
+{
+  if (this->EnergyWindow)
+  {
+    this->HideEnergy();
+  }
+  else
+  {
+    this->ShowEnergy();
+  }
 }
 
 bool vtkLightFieldViewer::ProbeAtDisplay(int x, int y)

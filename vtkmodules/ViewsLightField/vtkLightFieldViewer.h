@@ -6,10 +6,12 @@
  * The mesh (output port 0 of vtkLightFieldBuilder or vtkLightFieldReader) is
  * drawn unlit with the colours vlf writes to PNG files (vtkLightFieldToneMap
  * of the point radiance at Exposure), so what is on screen is the radiance.
- * A status line shows the exposure and the frame rate.
+ * A status line at the top shows the exposure, the frame rate and the keys,
+ * wrapped to the window's width.
  *
  * With SetupInteractor, the keys of vtkLightFieldInteractorStyle work. The
- * energy chart and the probe open in windows of their own that follow the
+ * energy chart (`e` opens it, drawn at once; `e` again closes it) and the
+ * probe open in windows of their own that follow the
  * main one: they are drawn again after each of its frames, the probe's
  * sphere seen from the direction the main camera looks in, so turning the
  * scene turns the sphere. They take no input of their own: with VTK 9.1, a
@@ -35,6 +37,7 @@ class vtkLightFieldEnergy;
 class vtkLightFieldEnergyChart;
 class vtkLightFieldInteractorStyle;
 class vtkLightFieldProbe;
+class vtkLightFieldStatusLine;
 class vtkLightFieldToneMap;
 class vtkPolyDataMapper;
 class vtkRenderWindow;
@@ -89,10 +92,15 @@ public:
    */
   void Render();
 
+  ///@{
   /**
-   * Opens (or brings back) the energy chart of the field.
+   * Opens the energy chart of the field (or draws it again when open);
+   * closes it; one or the other (the key `e`).
    */
   void ShowEnergy();
+  void HideEnergy();
+  void ToggleEnergy();
+  ///@}
 
   /**
    * Probes just in front of the surface under display position (x, y) of
@@ -114,6 +122,7 @@ public:
   vtkLightFieldEnergyChart* GetEnergyChart();
   vtkRenderWindow* GetEnergyWindow();
   vtkRenderWindow* GetProbeWindow();
+  vtkLightFieldStatusLine* GetStatusLine();
   ///@}
 
 protected:
@@ -139,7 +148,7 @@ private:
   vtkNew<vtkActor> Actor;
   vtkNew<vtkRenderer> Renderer;
   vtkSmartPointer<vtkRenderWindow> RenderWindow;
-  vtkNew<vtkTextActor> Status;
+  vtkNew<vtkLightFieldStatusLine> Status;
   vtkNew<vtkCallbackCommand> OnRendered;
   vtkNew<vtkCallbackCommand> OnFrame;
   vtkNew<vtkCallbackCommand> OnExit;
@@ -149,7 +158,7 @@ private:
 
   vtkNew<vtkLightFieldEnergy> Energy;
   vtkNew<vtkLightFieldEnergyChart> EnergyChart;
-  vtkNew<vtkContextActor> EnergyActor;
+  vtkSmartPointer<vtkContextActor> EnergyActor;
   vtkSmartPointer<vtkRenderer> EnergyRenderer;
   vtkSmartPointer<vtkRenderWindow> EnergyWindow;
 
