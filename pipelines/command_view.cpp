@@ -1,7 +1,7 @@
 // vlf view SCENE: the field's element mesh in VTK, coloured by radiance with
 // the PNG tone map; interactive, or one frame off screen to a PNG. With
 // --object, the dynamic object in its own radiance and the scene with its
-// shadow and bounce (vtkLightFieldDynamicObject), moved with a box widget, or
+// shadow and bounce (vtkLightFieldDynamicObject), dragged with the mouse, or
 // along --animate keyframes off screen to numbered PNGs and an energy table.
 #include "render/camera.h"
 #include "io/atomic_file.h"
