@@ -88,12 +88,19 @@ DeltaError deltaError(const Image& referenceWith, const Image& referenceWithout,
   return result;
 }
 
-double relativeRmse(const Image& reference, const Image& image, const Image* referenceVariance, double floorFraction) {
+double relativeRmse(const Image& reference, const Image& image, const Image* referenceVariance, double floorFraction,
+                    const std::vector<bool>* mask) {
   checkSameSize(reference, image);
   if (referenceVariance) checkSameSize(reference, *referenceVariance);
+  if (mask && mask->size() != image.pixels.size())
+    throw std::invalid_argument("relativeRmse: a mask of " + std::to_string(mask->size()) + " entries for " +
+                                std::to_string(image.pixels.size()) + " pixels");
   const double floor = floorFraction * meanValue(reference);
   double sum = 0.0;
-  for (std::size_t i = 0; i < image.pixels.size(); ++i)
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    if (mask && !(*mask)[i]) continue;
+    ++count;
     for (int c = 0; c < 3; ++c) {
       const double r = reference.pixels[i][c], d = double(image.pixels[i][c]) - r;
       double squared = d * d;
@@ -101,7 +108,8 @@ double relativeRmse(const Image& reference, const Image& image, const Image* ref
       const double scale = r * r + floor * floor;
       if (scale > 0.0) sum += squared / scale;
     }
-  return std::sqrt(std::max(0.0, sum / (3.0 * double(image.pixels.size()))));
+  }
+  return count == 0 ? 0.0 : std::sqrt(std::max(0.0, sum / (3.0 * double(count))));
 }
 
 double meanValue(const Image& image) {

@@ -7,6 +7,8 @@
 // Both in linear radiance, per channel.
 #include "io/image.h"
 
+#include <vector>
+
 namespace vlf {
 
 struct BlockError {
@@ -25,9 +27,12 @@ BlockError blockError(const Image& reference, const Image& image, int blockSize 
 // itself an estimate with known per-pixel variance v (pathTrace's), v is
 // subtracted from each squared difference, since E[(x - r)^2] = (x - mu)^2 + v:
 // the result then estimates the error against the exact image, not against a
-// noisy one. Clamped at zero when the subtraction overshoots.
+// noisy one. Clamped at zero when the subtraction overshoots. With a mask
+// (one entry per pixel), the mean is over the pixels it holds (a region such
+// as a penumbra); the floor is still the whole reference's mean, so a region's
+// figure is comparable to the whole image's. Zero for an empty mask.
 double relativeRmse(const Image& reference, const Image& image, const Image* referenceVariance = nullptr,
-                    double floorFraction = 0.05);
+                    double floorFraction = 0.05, const std::vector<bool>* mask = nullptr);
 
 // What a dynamic object changes, against the reference's change (issue #12):
 // per 8x8 block and channel, Delta = mean(with the object) - mean(without),

@@ -63,6 +63,26 @@ TEST(ImageMetrics, DarkPixelsCountAgainstTheFloor) {
   EXPECT_NEAR(relativeRmse(reference, image), std::sqrt(0.5 * 0.01 * 0.01 / (floor * floor)), 1e-6);
 }
 
+TEST(ImageMetrics, AMaskRestrictsTheErrorToItsPixels) {
+  // Half the pixels 10% off, the other half exact: the mask picks either
+  // half, the floor staying 5% of the whole reference's mean.
+  const Image reference = filled(8, 4, 1.0f);
+  Image image = reference;
+  std::vector<bool> off(32, false), exact(32, true);
+  for (int i = 0; i < 16; ++i) {
+    image.pixels[std::size_t(2 * i)] = glm::vec3(1.1f);
+    off[std::size_t(2 * i)] = true;
+    exact[std::size_t(2 * i)] = false;
+  }
+  const double scale = std::sqrt(1.0 + 0.05 * 0.05);
+  EXPECT_NEAR(relativeRmse(reference, image, nullptr, 0.05, &off), 0.1 / scale, 1e-6);
+  EXPECT_NEAR(relativeRmse(reference, image, nullptr, 0.05, &exact), 0.0, 1e-12);
+  EXPECT_NEAR(relativeRmse(reference, image), 0.1 / scale / std::sqrt(2.0), 1e-6);
+  const std::vector<bool> none(32, false), wrongSize(31, true);
+  EXPECT_EQ(relativeRmse(reference, image, nullptr, 0.05, &none), 0.0);
+  EXPECT_THROW(relativeRmse(reference, image, nullptr, 0.05, &wrongSize), std::invalid_argument);
+}
+
 TEST(ImageMetrics, NonFiniteIsFound) {
   Image image = filled(4, 4, 1.0f);
   EXPECT_TRUE(allFinite(image));
