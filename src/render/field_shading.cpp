@@ -80,7 +80,7 @@ std::uint64_t latticeVertexIndex(std::uint64_t m, std::uint64_t a, std::uint64_t
 } // namespace
 
 FieldShading::FieldShading(const Scene& scene, const LightField& field)
-    : scene_(scene), field_(field), emitters_(scene), pairOf_(field.directions.size()) {
+    : scene_(scene), field_(field), light_(scene), pairOf_(field.directions.size()) {
   const std::size_t sides = 2 * field.elements.size();
   if (field.sceneHash != scene.hash())
     throw InputError("the light field was built for another scene");
@@ -236,6 +236,7 @@ glm::dvec3 FieldShading::radiance(const EmbreeScene& occluders, const SurfacePoi
                                   const ShadingSettings& settings, SampleRandom& random) const {
   const glm::dvec3& normal = normals_[point.triangle];
   const Side side = glm::dot(normal, toEye) >= 0.0 ? Front : Back;
+  random.visibility = Visibility::Unlit; // unless shadow rays say otherwise
   switch (settings.mode) {
   case Mode::Elements:
     return smoothRadiance(point, side);
@@ -247,12 +248,11 @@ glm::dvec3 FieldShading::radiance(const EmbreeScene& occluders, const SurfacePoi
   const Material& material = scene_.material(point.triangle);
   const glm::dvec3 emitted = side == Front ? material.emission : glm::dvec3(0.0);
   if (material.reflectance == glm::dvec3(0.0)) return emitted;
-  // The shading point's pattern over the emitters, keyed by this sample's stream.
-  const auto seed = std::uint64_t(random.uniform() * 0x1p53);
-  const glm::dvec3 direct = emitters_.irradiance(occluders, point.position, side == Front ? normal : -normal,
-                                                 settings.lightSamples, seed);
+  const LightSampler::Estimate direct = light_.irradiance(occluders, point.position, side == Front ? normal : -normal,
+                                                          random.light(), settings.lightSamples);
+  random.visibility = direct.visibility;
   // L = Le + rho / pi * (E_direct + E_indirect)
-  return emitted + material.reflectance / std::numbers::pi * (direct + smoothIndirectIrradiance(point, side));
+  return emitted + material.reflectance / std::numbers::pi * (direct.irradiance + smoothIndirectIrradiance(point, side));
 }
 
 } // namespace vlf

@@ -2,7 +2,7 @@
 // Shading of surface points from a built light field: the radiance a point
 // sends towards the eye. Lambertian on both sides; emission from the front
 // (counter-clockwise) side only.
-#include "field/emitters.h"
+#include "render/light_sampler.h"
 #include "render/sampling.h"
 #include "geometry/embree_scene.h"
 #include "field/light_field.h"
@@ -43,10 +43,14 @@ class SurfaceShader {
 public:
   virtual ~SurfaceShader() = default;
   // Radiance leaving `point` towards the eye (toEye: unit, from the point).
-  // `occluders` is the geometry that casts shadows; `random` is the stream of
-  // this image sample.
+  // `occluders` is the geometry that casts shadows; `random` is the state of
+  // this image sample: its stream, its shadow-ray pattern, and (for a shader
+  // that reportsVisibility) what its shadow rays saw.
   virtual glm::dvec3 radiance(const EmbreeScene& occluders, const SurfacePoint& point, const glm::dvec3& toEye,
                               const ShadingSettings& settings, SampleRandom& random) const = 0;
+  // Whether radiance() sets random.visibility and takes its shadow rays from
+  // random.light(): the renderer then spends rays where shadows' edges are.
+  virtual bool reportsVisibility() const { return false; }
 };
 
 class FieldShading : public SurfaceShader {
@@ -60,6 +64,7 @@ public:
 
   glm::dvec3 radiance(const EmbreeScene& occluders, const SurfacePoint& point, const glm::dvec3& toEye,
                       const ShadingSettings& settings, SampleRandom& random) const override;
+  bool reportsVisibility() const override { return true; }
 
   // The parts the modes are made of, for shaders that build on this one.
   // Element radiance of `side`, interpolated across elements: each lattice
@@ -78,7 +83,6 @@ public:
   // spacings; rays without one are left out and the weights renormalised).
   // The point's own element where no ray has one.
   glm::dvec3 lookupRadiance(const SurfacePoint& point, const glm::dvec3& toEye) const;
-  const Emitters& emitters() const { return emitters_; }
 
   // Any per-side quantity of the elements (2 per element, e.g. a dynamic
   // object's changes), averaged onto the welded lattice vertices the way
@@ -100,7 +104,7 @@ private:
 
   const Scene& scene_;
   const LightField& field_;
-  Emitters emitters_;
+  LightSampler light_;
   std::vector<glm::dvec3> normals_; // per triangle, unit, front side
   std::vector<std::array<std::uint32_t, 3>> elementVertices_; // welded vertex of each corner
   std::vector<double> vertexArea_; // of the elements around each welded vertex

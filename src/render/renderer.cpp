@@ -37,7 +37,23 @@ std::vector<std::uint32_t> surfaceIds(const Scene& scene) {
 }
 
 constexpr std::uint32_t background = std::numeric_limits<std::uint32_t>::max();
-constexpr std::uint32_t edgeKey = 1u << 24; // sample keys of edge pixels start here
+// Sample keys of a pixel's renderings: the first from 0, the edge samples and
+// the penumbra's from these on, so each is a fresh set.
+constexpr std::uint32_t edgeKey = 1u << 24, penumbraKey = 1u << 25;
+constexpr std::uint32_t patternKey = 0x9e3779b9u; // sets the shadow patterns' seeds apart from the samples'
+
+// One rendering of a pixel: its primary samples, each shaded with `settings`.
+struct Pass {
+  int samples;
+  ShadingSettings settings;
+  std::uint32_t key;
+};
+
+struct PixelValue {
+  glm::dvec3 radiance{0.0};
+  bool severalSurfaces = false; // the samples saw more than one surface
+  bool shadowEdge = false;      // the shadow rays did not all agree
+};
 
 class PixelRenderer {
 public:
@@ -50,30 +66,40 @@ public:
     return hit ? surface_[hit->triangle] : background;
   }
 
-  // `samples` stratified primary rays; severalSurfaces: whether they saw more than one surface.
-  // Edge samples are keyed apart from the pixel's first samples: a fresh set.
-  glm::dvec3 radiance(int x, int y, int samples, const ShadingSettings& settings, bool edge,
-                      bool& severalSurfaces) const {
+  // `pass.samples` stratified primary rays. Sample k's shadow rays are the
+  // k-th run of the pixel's pattern for this pass, so that the pixel's rays
+  // together are stratified over the emitters.
+  PixelValue radiance(int x, int y, const Pass& pass) const {
     const auto pixel = std::uint32_t(y) * std::uint32_t(camera_.width) + std::uint32_t(x);
-    glm::dvec3 sum(0.0);
+    const std::uint32_t pattern = pcgHash(pixel ^ pcgHash(pass.key ^ patternKey));
+    PixelValue result;
     std::uint32_t first = 0;
-    severalSurfaces = false;
-    for (int k = 0; k < samples; ++k) {
-      SampleRandom random(pixel, std::uint32_t(k) + (edge ? edgeKey : 0u));
-      const Stratum cell = stratum(k, samples);
+    bool visible = false, hidden = false;
+    for (int k = 0; k < pass.samples; ++k) {
+      SampleRandom random(pixel, std::uint32_t(k) + pass.key,
+                          LightPattern{pattern, std::uint32_t(k) * std::uint32_t(pass.settings.lightSamples)});
+      const Stratum cell = stratum(k, pass.samples);
       const glm::dvec2 offset = cell.lower + cell.size * glm::dvec2(random.uniform(), random.uniform());
       const glm::dvec3 direction = camera_.rayDirection(x + offset.x, y + offset.y);
       const auto hit = embree_.intersect(camera_.eye, direction, 0.0, std::numeric_limits<double>::infinity());
       const std::uint32_t surface = hit ? surface_[hit->triangle] : background;
       if (k == 0) first = surface;
-      else if (surface != first) severalSurfaces = true;
+      else if (surface != first) result.severalSurfaces = true;
       if (!hit) continue; // the black background
       const glm::dvec3 p0 = scene_.vertex(hit->triangle, 0), p1 = scene_.vertex(hit->triangle, 1),
                        p2 = scene_.vertex(hit->triangle, 2);
       const SurfacePoint point{hit->triangle, hit->u, hit->v, (1.0 - hit->u - hit->v) * p0 + hit->u * p1 + hit->v * p2};
-      sum += cell.weight * shader_.radiance(embree_, point, -direction, settings, random);
+      result.radiance += cell.weight * shader_.radiance(embree_, point, -direction, pass.settings, random);
+      switch (random.visibility) {
+      case Visibility::Unlit: break;
+      case Visibility::Visible: visible = true; break;
+      case Visibility::Hidden: hidden = true; break;
+      case Visibility::Partial:
+      case Visibility::Unknown: result.shadowEdge = true; break;
+      }
     }
-    return sum;
+    if (visible && hidden) result.shadowEdge = true;
+    return result;
   }
 
 private:
@@ -83,6 +109,14 @@ private:
   const Camera& camera_;
   std::vector<std::uint32_t> surface_;
 };
+
+// Whether any pixel of the 3x3 neighbourhood of (x, y) within the image has `flags` set.
+bool anyAround(const std::vector<char>& flags, int width, int height, int x, int y) {
+  for (int ny = std::max(0, y - 1); ny <= std::min(height - 1, y + 1); ++ny)
+    for (int nx = std::max(0, x - 1); nx <= std::min(width - 1, x + 1); ++nx)
+      if (flags[std::size_t(ny) * width + nx]) return true;
+  return false;
+}
 
 } // namespace
 
@@ -129,26 +163,51 @@ Image render(const Scene& scene, const EmbreeScene& embree, const SurfaceShader&
       }
     return false;
   };
-  const ShadingSettings settings{options.mode, options.lightSamples};
+  // A pixel's first shadow rays, and a penumbra's (RenderOptions::lightSamples).
+  const bool adaptiveLight = options.mode == FieldMode::Hybrid && shader.reportsVisibility();
+  const int firstLight = adaptiveLight ? std::max(1, options.lightSamples / 4) : options.lightSamples;
+  const int penumbraLight = 4 * options.lightSamples;
   // An edge pixel's shadow rays: the same total, spread over its samples.
-  const ShadingSettings edgeSettings{
-      options.mode, std::max(1, options.lightSamples * options.samplesPerPixel / std::max(1, options.edgeSamplesPerPixel))};
-  Progress progress("rendering", std::size_t(camera.width) * camera.height, "pixels", options.quiet, options.observer);
+  const auto perEdgeSample = [&](int perSample) {
+    return std::max(1, perSample * options.samplesPerPixel / std::max(1, options.edgeSamplesPerPixel));
+  };
+  const Pass first{options.samplesPerPixel, {options.mode, firstLight}, 0},
+      edgeFirst{options.edgeSamplesPerPixel, {options.mode, perEdgeSample(firstLight)}, edgeKey},
+      penumbra{options.samplesPerPixel, {options.mode, penumbraLight}, penumbraKey},
+      edgePenumbra{options.edgeSamplesPerPixel, {options.mode, perEdgeSample(penumbraLight)}, edgeKey | penumbraKey};
+  const std::size_t pixelCount = std::size_t(camera.width) * camera.height;
+  std::vector<char> edge(adaptiveLight ? pixelCount : 0), shadowEdge(adaptiveLight ? pixelCount : 0);
+  Progress progress("rendering", (adaptiveLight ? 2 : 1) * pixelCount, "pixels", options.quiet, options.observer);
   forEachTile([&](int x0, int y0, int x1, int y1) {
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
         // An edge seen from the centres is known before shading; one that only
         // the pixel's own samples find takes it again.
-        bool severalSurfaces = false;
-        const bool edge = adaptive && nearEdge(x, y);
-        glm::dvec3 value = edge ? pixels.radiance(x, y, options.edgeSamplesPerPixel, edgeSettings, true, severalSurfaces)
-                                : pixels.radiance(x, y, options.samplesPerPixel, settings, false, severalSurfaces);
-        if (adaptive && !edge && severalSurfaces)
-          value = pixels.radiance(x, y, options.edgeSamplesPerPixel, edgeSettings, true, severalSurfaces);
-        image.at(x, y) = glm::vec3(value);
+        const bool knownEdge = adaptive && nearEdge(x, y);
+        PixelValue value = pixels.radiance(x, y, knownEdge ? edgeFirst : first);
+        const bool foundEdge = adaptive && !knownEdge && value.severalSurfaces;
+        if (foundEdge) value = pixels.radiance(x, y, edgeFirst);
+        image.at(x, y) = glm::vec3(value.radiance);
+        if (adaptiveLight) {
+          const std::size_t i = std::size_t(y) * camera.width + x;
+          edge[i] = knownEdge || foundEdge;
+          shadowEdge[i] = value.shadowEdge;
+        }
       }
     progress.advance(std::size_t(x1 - x0) * (y1 - y0));
   });
+  // Penumbrae: pixels whose first rays, or a neighbour's, disagree. The
+  // neighbours catch a penumbra's faint fringe, where a pixel's few first
+  // rays can all agree by chance.
+  if (adaptiveLight)
+    forEachTile([&](int x0, int y0, int x1, int y1) {
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+          if (anyAround(shadowEdge, camera.width, camera.height, x, y))
+            image.at(x, y) =
+                glm::vec3(pixels.radiance(x, y, edge[std::size_t(y) * camera.width + x] ? edgePenumbra : penumbra).radiance);
+      progress.advance(std::size_t(x1 - x0) * (y1 - y0));
+    });
   progress.finish();
   return image;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The CPU renderer: primary rays through a pinhole camera, stratified
-// supersampling (more of it on geometric edges), shading by a SurfaceShader (FieldShading for the static
-// scene). Background black. The image depends on nothing but its inputs: not
+// supersampling (more of it on geometric edges), more shadow rays in penumbrae, shading by a
+// SurfaceShader (FieldShading for the static scene). Background black. The image depends on nothing but its inputs: not
 // on the thread count, nor on the order in which tiles are done.
 #include "render/camera.h"
 #include "geometry/embree_scene.h"
@@ -21,7 +21,15 @@ struct RenderOptions {
   // error at a few samples, and edges are few. Below samplesPerPixel: off.
   int edgeSamplesPerPixel = 32;
   FieldShading::Mode mode = FieldShading::Mode::Hybrid;
-  int lightSamples = 4; // shadow rays per primary sample (Hybrid)
+  // Shadow rays per primary sample (Hybrid), on average over the frame. With
+  // a shader that reports what its rays saw (FieldShading), each pixel first
+  // takes a quarter of them (at least one); where they do not all agree, in
+  // the pixel or one of its eight neighbours, a shadow's edge crosses it and
+  // it is rendered again with four times as many. Penumbrae are a small part
+  // of a view, so the frame costs about what lightSamples everywhere would,
+  // and the rays go where the noise is. Other shaders take lightSamples
+  // everywhere.
+  int lightSamples = 4;
   bool quiet = false;   // no progress on the terminal
   Progress::Observer observer = {};
   // InputError naming --spp, --edge-spp or --light-samples for a count below 1.

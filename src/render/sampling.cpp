@@ -11,11 +11,61 @@ std::uint32_t pcgHash(std::uint32_t value) {
   return (word >> 22u) ^ word;
 }
 
-SampleRandom::SampleRandom(std::uint32_t a, std::uint32_t b) : key_(pcgHash(a ^ pcgHash(b))) {}
+SampleRandom::SampleRandom(std::uint32_t a, std::uint32_t b) : key_(pcgHash(a ^ pcgHash(b))), light_{pcgHash(key_), 0} {}
+
+SampleRandom::SampleRandom(std::uint32_t a, std::uint32_t b, LightPattern light)
+    : key_(pcgHash(a ^ pcgHash(b))), light_(light) {}
 
 double SampleRandom::uniform() {
   // Consecutive counters are spread by the golden-ratio increment before hashing.
   return pcgHash(key_ + 0x9e3779b9u * counter_++) * 0x1p-32;
+}
+
+namespace {
+
+// The digits of a coordinate, most significant first, up to this depth are
+// scrambled one by one; a net of up to 2^depth points has every point alone
+// in its interval of 2^-depth, so below it a hash of the point's digits is a
+// full scramble of its own subtree.
+constexpr int scrambledDigits = 12;
+
+std::uint32_t owenScramble(std::uint32_t x, std::uint32_t seed) {
+  std::uint32_t flips = 0;
+  for (int digit = 0; digit < scrambledDigits; ++digit) {
+    // The node of the binary tree of intervals that holds x at this depth:
+    // its digits above, behind a leading one that marks the depth.
+    const std::uint32_t node = (digit == 0 ? 0u : x >> (32 - digit)) | (1u << digit);
+    flips |= (pcgHash(node ^ seed) >> 31) << (31 - digit);
+  }
+  const std::uint32_t leaf = (x >> (32 - scrambledDigits)) | (1u << scrambledDigits);
+  flips |= pcgHash(leaf ^ pcgHash(seed)) >> scrambledDigits;
+  return x ^ flips;
+}
+
+std::uint32_t reverseBits(std::uint32_t k) {
+  k = (k << 16) | (k >> 16);
+  k = ((k & 0x00FF00FFu) << 8) | ((k & 0xFF00FF00u) >> 8);
+  k = ((k & 0x0F0F0F0Fu) << 4) | ((k & 0xF0F0F0F0u) >> 4);
+  k = ((k & 0x33333333u) << 2) | ((k & 0xCCCCCCCCu) >> 2);
+  return ((k & 0x55555555u) << 1) | ((k & 0xAAAAAAAAu) >> 1);
+}
+
+// Sobol's second dimension: the generator matrix is Pascal's triangle mod 2,
+// column j the one before it xor itself shifted by one.
+std::uint32_t sobolSecond(std::uint32_t index) {
+  std::uint32_t result = 0;
+  for (std::uint32_t column = 1u << 31; index != 0; index >>= 1, column ^= column >> 1)
+    if (index & 1u) result ^= column;
+  return result;
+}
+
+} // namespace
+
+glm::dvec2 scrambledSobol(std::uint32_t index, std::uint32_t seed) {
+  // Each coordinate scrambled by its own seed.
+  const std::uint32_t x = owenScramble(reverseBits(index), pcgHash(seed ^ 0x5bd1e995u)),
+                      y = owenScramble(sobolSecond(index), pcgHash(seed ^ 0x1b873593u));
+  return {x * 0x1p-32, y * 0x1p-32};
 }
 
 Stratum stratum(int k, int n) {

@@ -16,13 +16,51 @@ std::uint32_t pcgHash(std::uint32_t value);
 // Uniform numbers for one sample, from its key alone (a hash of key and
 // counter): no state is shared between samples, so images do not depend on the
 // thread count or on the order in which the work is done.
+// Point `index` of a (0,2)-sequence in base 2 (the first two dimensions of
+// Sobol's sequence), Owen-scrambled by `seed`: each binary digit of each
+// coordinate flipped by a hash of the seed, the coordinate and the digits
+// above it (nested uniform scrambling). The 2^m points from any multiple of
+// 2^m form a (0,m,2)-net: each of the 2^m rectangles of area 2^-m with sides
+// 2^-k by 2^-(m-k), aligned to their size, holds exactly one of them. The
+// scrambling keeps that and makes each point uniform on the square, so a mean
+// over them is unbiased; distinct seeds give independent patterns.
+glm::dvec2 scrambledSobol(std::uint32_t index, std::uint32_t seed);
+
+// Where an image sample's shadow rays lie in its pixel's pattern over the
+// emitters: points first, first + 1, ... of the scrambled (0,2)-sequence of
+// `seed`. The samples of a pixel take consecutive runs of one sequence, so
+// the pixel's shadow rays together are stratified over the emitters, not
+// only each sample's own.
+struct LightPattern {
+  std::uint32_t seed = 0, first = 0;
+  glm::dvec2 point(std::uint32_t i) const { return scrambledSobol(first + i, seed); }
+};
+
+// What a sample's shadow rays found, so that the renderer can give more rays
+// to the pixels that a shadow's edge crosses. Unknown until a shader that
+// reports it has traced them.
+enum class Visibility : std::uint8_t {
+  Unknown,
+  Unlit,   // no emitter faces the point, or it reflects nothing: no rays
+  Visible, // every ray reached the emitters
+  Hidden,  // every ray was stopped
+  Partial, // some of each, or no ray where an emitter is seen
+};
+
+// The state of one image sample: its stream of uniform numbers, its run of
+// the pixel's shadow-ray pattern, and what its shadow rays saw.
 class SampleRandom {
 public:
+  // The pattern defaults to one of the sample's own, from its first point.
   SampleRandom(std::uint32_t a, std::uint32_t b);
+  SampleRandom(std::uint32_t a, std::uint32_t b, LightPattern light);
   double uniform(); // in [0, 1)
+  const LightPattern& light() const { return light_; }
+  Visibility visibility = Visibility::Unknown;
 
 private:
   std::uint32_t key_, counter_ = 0;
+  LightPattern light_;
 };
 
 // Stratum k of n over the unit square: floor(sqrt n) rows, the n strata shared

@@ -144,6 +144,8 @@ BENCHMARK(Shadows)
     ->Args({4, 8})
     ->Args({4, 16})
     ->Args({4, 256})
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 

@@ -260,6 +260,57 @@ TEST(Renderer, ModesAgreeOnTheCornellBoxOnAverage) {
   EXPECT_NEAR(lowerMean(FieldMode::Lookup), hybrid, 0.1 * hybrid);
 }
 
+// A shader that hides what its shadow rays saw: the renderer then gives
+// every pixel the same shadow rays.
+class WithoutVisibility : public SurfaceShader {
+public:
+  explicit WithoutVisibility(const SurfaceShader& shader) : shader_(shader) {}
+  glm::dvec3 radiance(const EmbreeScene& occluders, const SurfacePoint& point, const glm::dvec3& toEye,
+                      const ShadingSettings& settings, SampleRandom& random) const override {
+    return shader_.radiance(occluders, point, toEye, settings, random);
+  }
+
+private:
+  const SurfaceShader& shader_;
+};
+
+TEST(Renderer, PenumbraPixelsTakeMoreShadowRays) {
+  // A grey floor under a square emitter, half of it behind a black sheet low
+  // over the floor (the penumbra 0.125 wide, at x in [-0.0625, 0.0625]):
+  // nothing else reflects, so all the noise is the penumbra's. The
+  // pixels whose shadow rays disagree take more, and the penumbra's error
+  // against a converged image falls; the pixels away from it are exact either way.
+  Scene scene = scenes::squareEmitterOverFloor(0.25, 0.5, 2.0, 1.0);
+  scene.materials[0].reflectance = glm::dvec3(0.5);
+  scene.materials.push_back({"sheet", glm::dvec3(0.0), glm::dvec3(0.0)});
+  scenes::addQuad(scene, {0.0, 0.1, -1.0}, {0.0, 0.1, 1.0}, {1.0, 0.1, 1.0}, {1.0, 0.1, -1.0}, 2);
+  const Rendered floor(std::move(scene), 108, 32, 0.25);
+  const WithoutVisibility uniform(*floor.shading);
+  Camera camera;
+  camera.eye = {-0.1, 0.45, 0.0};
+  camera.at = {-0.1, 0.0, 0.0};
+  camera.up = {0.0, 0.0, 1.0};
+  camera.fovDegrees = 60;
+  camera.width = camera.height = 48;
+  auto image = [&](const SurfaceShader& shader, int lightSamples) {
+    RenderOptions options = withMode(FieldMode::Hybrid, 4, lightSamples);
+    options.quiet = true;
+    return render(floor.scene, *floor.embree, shader, camera, options);
+  };
+  const Image truth = image(uniform, 1024), even = image(uniform, 4), adaptive = image(*floor.shading, 4);
+  double errorEven = 0.0, errorAdaptive = 0.0;
+  std::size_t penumbra = 0;
+  for (std::size_t i = 0; i < truth.pixels.size(); ++i) {
+    const double t = truth.pixels[i].x, e = even.pixels[i].x - t, a = adaptive.pixels[i].x - t;
+    errorEven += e * e;
+    errorAdaptive += a * a;
+    if (even.pixels[i] != adaptive.pixels[i]) ++penumbra;
+  }
+  EXPECT_GT(penumbra, truth.pixels.size() / 20);
+  EXPECT_LT(penumbra, truth.pixels.size() / 2) << "only the pixels near the shadow's edge change";
+  EXPECT_LT(errorAdaptive, errorEven / 3.0); // measured: 4.3 times lower
+}
+
 TEST(Renderer, ReportsProgressToTheEnd) {
   double last = 0.0;
   RenderOptions options = withMode(FieldMode::Elements, 1);
