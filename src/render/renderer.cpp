@@ -166,7 +166,7 @@ Image render(const Scene& scene, const EmbreeScene& embree, const SurfaceShader&
   // A pixel's first shadow rays, and a penumbra's (RenderOptions::lightSamples).
   const bool adaptiveLight = options.mode == FieldMode::Hybrid && shader.reportsVisibility();
   const int firstLight = adaptiveLight ? std::max(1, options.lightSamples / 4) : options.lightSamples;
-  const int penumbraLight = 4 * options.lightSamples;
+  const int penumbraLight = 2 * options.lightSamples;
   // An edge pixel's shadow rays: the same total, spread over its samples.
   const auto perEdgeSample = [&](int perSample) {
     return std::max(1, perSample * options.samplesPerPixel / std::max(1, options.edgeSamplesPerPixel));
@@ -198,14 +198,18 @@ Image render(const Scene& scene, const EmbreeScene& embree, const SurfaceShader&
   });
   // Penumbrae: pixels whose first rays, or a neighbour's, disagree. The
   // neighbours catch a penumbra's faint fringe, where a pixel's few first
-  // rays can all agree by chance.
+  // rays can all agree by chance. An edge pixel whose share of the
+  // penumbra's rays is no more than it had keeps its first rendering.
   if (adaptiveLight)
     forEachTile([&](int x0, int y0, int x1, int y1) {
       for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x)
-          if (anyAround(shadowEdge, camera.width, camera.height, x, y))
-            image.at(x, y) =
-                glm::vec3(pixels.radiance(x, y, edge[std::size_t(y) * camera.width + x] ? edgePenumbra : penumbra).radiance);
+        for (int x = x0; x < x1; ++x) {
+          const bool onEdge = edge[std::size_t(y) * camera.width + x];
+          const Pass& again = onEdge ? edgePenumbra : penumbra;
+          if (again.settings.lightSamples > (onEdge ? edgeFirst : first).settings.lightSamples &&
+              anyAround(shadowEdge, camera.width, camera.height, x, y))
+            image.at(x, y) = glm::vec3(pixels.radiance(x, y, again).radiance);
+        }
       progress.advance(std::size_t(x1 - x0) * (y1 - y0));
     });
   progress.finish();

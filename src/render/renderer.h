@@ -21,13 +21,14 @@ struct RenderOptions {
   // error at a few samples, and edges are few. Below samplesPerPixel: off.
   int edgeSamplesPerPixel = 32;
   FieldShading::Mode mode = FieldShading::Mode::Hybrid;
-  // Shadow rays per primary sample (Hybrid), on average over the frame. With
-  // a shader that reports what its rays saw (FieldShading), each pixel first
-  // takes a quarter of them (at least one); where they do not all agree, in
-  // the pixel or one of its eight neighbours, a shadow's edge crosses it and
-  // it is rendered again with four times as many. Penumbrae are a small part
-  // of a view, so the frame costs about what lightSamples everywhere would,
-  // and the rays go where the noise is. Other shaders take lightSamples
+  // Shadow rays per primary sample (Hybrid). With a shader that reports
+  // what its rays saw (FieldShading), each pixel first takes a quarter of
+  // them (at least one); where they do not all agree, in the pixel or one of
+  // its eight neighbours, a shadow's edge crosses it and it is rendered again
+  // with twice as many. Fully lit and fully hidden pixels are exact with one
+  // ray (LightSampler's ratio estimator), so the rays go where the noise is,
+  // and a Cornell box view costs about what lightSamples everywhere did
+  // (docs/BENCHMARKS.md, "Shadow noise"). Other shaders take lightSamples
   // everywhere.
   int lightSamples = 4;
   bool quiet = false;   // no progress on the terminal

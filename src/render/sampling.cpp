@@ -23,11 +23,15 @@ double SampleRandom::uniform() {
 
 namespace {
 
-// The digits of a coordinate, most significant first, up to this depth are
-// scrambled one by one; a net of up to 2^depth points has every point alone
-// in its interval of 2^-depth, so below it a hash of the point's digits is a
-// full scramble of its own subtree.
-constexpr int scrambledDigits = 12;
+// The digits of a coordinate, most significant first, down to this depth
+// are flipped one by one, each by a hash of the digits above it (Owen's
+// nested scrambling); the digits below it together, by one hash of the
+// first ones. Every flip depends only on the digits above, so intervals map
+// onto intervals at every depth: nets stay nets and each point stays
+// uniform. Scrambling every digit apart would only make the deeper flips
+// independent, at twice the cost, for patterns of more than 2^depth points
+// per pixel (64 at the default light samples).
+constexpr int scrambledDigits = 6;
 
 std::uint32_t owenScramble(std::uint32_t x, std::uint32_t seed) {
   std::uint32_t flips = 0;

@@ -18,8 +18,8 @@ std::uint32_t pcgHash(std::uint32_t value);
 // thread count or on the order in which the work is done.
 // Point `index` of a (0,2)-sequence in base 2 (the first two dimensions of
 // Sobol's sequence), Owen-scrambled by `seed`: each binary digit of each
-// coordinate flipped by a hash of the seed, the coordinate and the digits
-// above it (nested uniform scrambling). The 2^m points from any multiple of
+// coordinate flipped by a hash of the seed and the digits above it (nested
+// scrambling; the deepest digits together, sampling.cpp). The 2^m points from any multiple of
 // 2^m form a (0,m,2)-net: each of the 2^m rectangles of area 2^-m with sides
 // 2^-k by 2^-(m-k), aligned to their size, holds exactly one of them. The
 // scrambling keeps that and makes each point uniform on the square, so a mean

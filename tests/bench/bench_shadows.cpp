@@ -140,6 +140,8 @@ void Shadows(benchmark::State& state) {
 // floor that the field's own error puts under the penumbra error.
 BENCHMARK(Shadows)
     ->ArgNames({"spp", "light"})
+    ->Args({4, 1})
+    ->Args({4, 2})
     ->Args({4, 4})
     ->Args({4, 8})
     ->Args({4, 16})
