@@ -13,17 +13,15 @@ namespace vlf {
 // Functions for GPU Rendering", JCGT 2020).
 std::uint32_t pcgHash(std::uint32_t value);
 
-// Uniform numbers for one sample, from its key alone (a hash of key and
-// counter): no state is shared between samples, so images do not depend on the
-// thread count or on the order in which the work is done.
 // Point `index` of a (0,2)-sequence in base 2 (the first two dimensions of
 // Sobol's sequence), Owen-scrambled by `seed`: each binary digit of each
 // coordinate flipped by a hash of the seed and the digits above it (nested
-// scrambling; the deepest digits together, sampling.cpp). The 2^m points from any multiple of
-// 2^m form a (0,m,2)-net: each of the 2^m rectangles of area 2^-m with sides
-// 2^-k by 2^-(m-k), aligned to their size, holds exactly one of them. The
-// scrambling keeps that and makes each point uniform on the square, so a mean
-// over them is unbiased; distinct seeds give independent patterns.
+// scrambling; the deepest digits together, sampling.cpp). The 2^m points
+// from any multiple of 2^m form a (0,m,2)-net: each of the 2^m rectangles of
+// area 2^-m with sides 2^-k by 2^-(m-k), aligned to their size, holds
+// exactly one of them. The scrambling keeps that and makes each point
+// uniform on the square, so a mean over them is unbiased; distinct seeds
+// give independent patterns.
 glm::dvec2 scrambledSobol(std::uint32_t index, std::uint32_t seed);
 
 // Where an image sample's shadow rays lie in its pixel's pattern over the
@@ -48,7 +46,10 @@ enum class Visibility : std::uint8_t {
 };
 
 // The state of one image sample: its stream of uniform numbers, its run of
-// the pixel's shadow-ray pattern, and what its shadow rays saw.
+// the pixel's shadow-ray pattern, and what its shadow rays saw. The numbers
+// come from its key alone (a hash of key and counter): no state is shared
+// between samples, so images do not depend on the thread count or on the
+// order in which the work is done.
 class SampleRandom {
 public:
   // The pattern defaults to one of the sample's own, from its first point.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 using namespace vlf;
 
@@ -119,23 +120,23 @@ TEST(LightSampler, AStratifiedPixelIsLessNoisyThanIndependentSamples) {
   scenes::addQuad(scene, {edge, h / 2, -s}, {edge, h / 2, s}, {s, h / 2, s}, {s, h / 2, -s}, 2);
   const EmbreeScene embree(scene);
   const LightSampler light(scene);
-  double joint = 0.0, apart = 0.0, mean = 0.0;
   const int pixels = 2048;
-  std::vector<double> jointValues, apartValues;
+  std::vector<double> joint, apart;
   for (int p = 0; p < pixels; ++p) {
     const std::uint32_t seed = pcgHash(std::uint32_t(p));
-    double a = 0.0, j = 0.0;
+    double j = 0.0, a = 0.0;
     for (std::uint32_t k = 0; k < 4; ++k) {
       j += light.irradiance(embree, x, up, LightPattern{seed, 4 * k}, 4).irradiance.x / 4.0;
       a += light.irradiance(embree, x, up, LightPattern{pcgHash(seed ^ k), 0}, 4).irradiance.x / 4.0;
     }
-    jointValues.push_back(j);
-    apartValues.push_back(a);
-    mean += j / pixels;
+    joint.push_back(j);
+    apart.push_back(a);
   }
-  for (int p = 0; p < pixels; ++p) {
-    joint += (jointValues[p] - mean) * (jointValues[p] - mean);
-    apart += (apartValues[p] - mean) * (apartValues[p] - mean);
-  }
-  EXPECT_LT(joint, apart / 1.5);
+  const auto variance = [](const std::vector<double>& values) {
+    double sum = 0.0, squares = 0.0;
+    for (double v : values) sum += v, squares += v * v;
+    const double mean = sum / double(values.size());
+    return squares / double(values.size()) - mean * mean;
+  };
+  EXPECT_LT(variance(joint), variance(apart) / 1.7); // measured: 2.1 times lower
 }
