@@ -43,6 +43,7 @@ enable_testing()
 # ctest itself runs on a display. Only the tests labelled `window` need X.
 set(VLF_WITHOUT_X ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 add_subdirectory(src)
+add_subdirectory(vtkmodules/vtp_reader)
 if(VLF_WITH_VTK)
   add_subdirectory(vtkmodules)
   add_subdirectory(pipelines)

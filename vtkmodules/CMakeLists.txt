@@ -33,6 +33,8 @@ vtk_module_build(
   PACKAGE vlf
   INSTALL_HEADERS OFF
   TEST_DIRECTORY_NAME NONE)
+# The scene reader runs vlf-read-vtp (vtp_reader/): whatever reads scenes needs it built.
+add_dependencies(IOLightField vlf-read-vtp)
 
 # Python: `import vlfvtk` from /usr/bin/python3 (which has Debian's vtkmodules)
 # with build/lib/python on PYTHONPATH; `vlf python` sets that up.

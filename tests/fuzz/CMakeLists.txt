@@ -31,14 +31,19 @@ if(VTK_FOUND)
     ${PROJECT_SOURCE_DIR}/vtkmodules/IOLightField ${PROJECT_SOURCE_DIR}/vtkmodules/FiltersLightField)
   target_link_libraries(vlf_vtp_scene PUBLIC vlfcore VTK::CommonCore VTK::CommonDataModel
     VTK::CommonExecutionModel VTK::IOXML VTK::IOImage VTK::RenderingCore)
+  add_dependencies(vlf_vtp_scene vlf-read-vtp)
   # The seeds in corpus/vtp_scene/ (README.md), written only when asked for,
   # and checked to be the scenes they were written from.
   add_executable(make_vtp_seeds EXCLUDE_FROM_ALL make_vtp_seeds.cpp)
   target_link_libraries(make_vtp_seeds PRIVATE vlf_vtp_scene)
+  add_executable(read_scene_file read_scene_file.cpp)
+  target_link_libraries(read_scene_file PRIVATE vlf_vtp_scene)
   add_executable(test_vtp_seeds test_vtp_seeds.cpp)
   target_link_libraries(test_vtp_seeds PRIVATE vlf_vtp_scene GTest::gtest_main)
+  add_dependencies(test_vtp_seeds read_scene_file)
   target_compile_definitions(test_vtp_seeds PRIVATE
-    VLF_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}" VLF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+    VLF_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}" VLF_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    VLF_READ_SCENE_FILE="$<TARGET_FILE:read_scene_file>")
   gtest_discover_tests(test_vtp_seeds PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endif()
 

@@ -15,9 +15,12 @@ namespace vlf
 
 /**
  * The scene in `path`: a .vtp file (any case) through vtkXMLPolyDataReader
- * and sceneFromPolyData, anything else through loadObj. InputError naming
- * the file and the problem when it is missing, unreadable, not a scene, or
- * (requireEmitter) has no emitter.
+ * and sceneFromPolyData in the helper process vlf-read-vtp (found in
+ * libexec/ beside the folder of the library or executable holding this
+ * code), anything else through loadObj. InputError naming the file and the
+ * problem when it is missing, unreadable, not a scene, crashes the reader,
+ * or (requireEmitter) has no emitter; std::runtime_error naming the helper
+ * when it cannot be run.
  */
 VLFIOLIGHTFIELD_EXPORT Scene readSceneFile(
   const std::filesystem::path& path, bool requireEmitter, LoadReport* report = nullptr);
