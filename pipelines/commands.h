@@ -71,6 +71,10 @@ std::uint64_t parseBytes(const std::string& option, const std::string& text);
 // missing; InputError naming the option when it cannot.
 void createOutputFolder(const std::string& option, const std::filesystem::path& folder);
 
+// The flag that sets the core's parameter `parameter` (ParameterError):
+// "--resolution" for "resolution"; the parameter's own name when no flag sets it.
+std::string flagOf(const std::string& parameter);
+
 // Limits TBB to `threads` for the rest of the process (0: all cores).
 void limitThreads(int threads);
 

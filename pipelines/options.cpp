@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <memory>
 
 namespace vlf::cli {
@@ -74,6 +75,17 @@ void createOutputFolder(const std::string& option, const std::filesystem::path& 
     throw InputError(option + " " + folder.string() + ": is a file, not a folder");
   std::filesystem::create_directories(folder, error);
   if (error) throw InputError(option + " " + folder.string() + ": cannot create the folder (" + error.message() + ")");
+}
+
+std::string flagOf(const std::string& parameter) {
+  static const std::map<std::string, std::string> flags = {
+      {"quality", "--quality"},     {"directions", "--directions"},       {"resolution", "--resolution"},
+      {"elementSize", "--element-size"}, {"tolerance", "--tolerance"},   {"samplesPerPixel", "--spp"},
+      {"minBounces", "--min-bounces"}, {"eye", "--eye"},                  {"at", "--at"},
+      {"up", "--up"},               {"fovDegrees", "--fov"},              {"width", "--size"},
+      {"height", "--size"}};
+  const auto flag = flags.find(parameter);
+  return flag == flags.end() ? parameter : flag->second;
 }
 
 void limitThreads(int threads) {
@@ -196,9 +208,9 @@ Camera CameraOptions::resolve(const Scene& scene) const {
   if (givenUp) camera.up = *givenUp;
   try {
     camera.validate();
-  } catch (const InputError& e) {
+  } catch (const ParameterError& e) {
     if (file.empty()) throw;
-    throw InputError("--camera " + file + ": " + e.what());
+    throw InputError("--camera " + file + ": " + e.namedAs(flagOf(e.parameter())));
   }
   return camera;
 }

@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int status = app.exit(e);
     return status == 0 ? 0 : 2;
+  } catch (const vlf::ParameterError& e) {
+    std::cerr << "vlf: error: " << e.namedAs(vlf::cli::flagOf(e.parameter())) << "\n";
+    return 2;
   } catch (const vlf::InputError& e) {
     std::cerr << "vlf: error: " << e.what() << "\n";
     return 2;

@@ -21,7 +21,7 @@ constexpr std::uint32_t maxSubdivision = 4096; // 16.7 M elements in one triangl
 
 ElementMesh::ElementMesh(const Scene& scene, double elementSize) : elementSize_(elementSize) {
   if (!(elementSize > 0.0) || !std::isfinite(elementSize))
-    throw InputError("--element-size " + std::to_string(elementSize) + ": must be a positive length");
+    throw ParameterError("elementSize", std::to_string(elementSize) + ": must be a positive length");
   const double targetArea = std::sqrt(3.0) / 4.0 * elementSize * elementSize;
   subdivision_.resize(scene.triangleCount());
   firstElement_.resize(scene.triangleCount());
@@ -34,7 +34,7 @@ ElementMesh::ElementMesh(const Scene& scene, double elementSize) : elementSize_(
     total += std::uint64_t(m) * m;
     if (m == 1) ++unsubdivided_;
     if (total >= (1ull << 31))
-      throw InputError("--element-size " + std::to_string(elementSize) + ": more than 2^31 elements; use a larger size");
+      throw ParameterError("elementSize", std::to_string(elementSize) + ": more than 2^31 elements; use a larger size");
   }
   parent_.resize(total);
   area_.resize(total);

@@ -40,25 +40,25 @@ bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.
 } // namespace
 
 void Camera::validate() const {
-  if (!finite(eye)) throw InputError("--eye " + text(eye) + ": the camera position must be finite");
-  if (!finite(at)) throw InputError("--at " + text(at) + ": the target must be finite");
-  if (!finite(up)) throw InputError("--up " + text(up) + ": the up vector must be finite");
+  if (!finite(eye)) throw ParameterError("eye", text(eye) + ": the camera position must be finite");
+  if (!finite(at)) throw ParameterError("at", text(at) + ": the target must be finite");
+  if (!finite(up)) throw ParameterError("up", text(up) + ": the up vector must be finite");
   const glm::dvec3 view = at - eye;
   const double viewLength = glm::length(view);
   if (!(viewLength > 0.0) || !std::isfinite(viewLength))
-    throw InputError("--at " + text(at) + ": the target must differ from the camera position --eye " + text(eye));
+    throw ParameterError("at", text(at) + ": the target must differ from the camera position (eye " + text(eye) + ")");
   const double upLength = glm::length(up);
   // Relative, so that the test does not depend on the scene's scale.
   if (!(glm::length(glm::cross(view, up)) > 1e-9 * viewLength * upLength))
-    throw InputError("--up " + text(up) + ": the up vector must not be zero or parallel to the view direction");
+    throw ParameterError("up", text(up) + ": the up vector must not be zero or parallel to the view direction");
   checkFieldOfView(fovDegrees);
-  const auto checkSide = [](int side, const char* option, const char* name) {
+  const auto checkSide = [](int side, const char* parameter) {
     if (side <= 0 || side > maxImageSide)
-      throw InputError(std::string(option) + " " + std::to_string(side) + ": the image " + name + " must be in 1.." +
-                       std::to_string(maxImageSide) + " pixels");
+      throw ParameterError(parameter, std::to_string(side) + ": the image " + parameter + " must be in 1.." +
+                                          std::to_string(maxImageSide) + " pixels");
   };
-  checkSide(width, "--width", "width");
-  checkSide(height, "--height", "height");
+  checkSide(width, "width");
+  checkSide(height, "height");
 }
 
 glm::dvec3 Camera::rayDirection(double px, double py) const {
@@ -81,7 +81,7 @@ std::optional<glm::dvec2> Camera::project(const glm::dvec3& point) const {
 
 void checkFieldOfView(double degrees) {
   if (!(degrees > 0.0 && degrees < 180.0))
-    throw InputError("--fov " + text(degrees) + ": the field of view must be in (0, 180) degrees");
+    throw ParameterError("fovDegrees", text(degrees) + ": the field of view must be in (0, 180) degrees");
 }
 
 Camera cornellBoxCamera(int width, int height) {

@@ -12,9 +12,9 @@ struct Camera {
   double fovDegrees = 40.0;
   int width = 256, height = 256;
 
-  // InputError naming the option (--eye, --at, --up, --fov, --width,
-  // --height) when a value is not finite, eye == at, up is zero or parallel to
-  // the view, the fov is outside (0, 180), or a side is outside 1..32768.
+  // ParameterError naming the member (eye, at, up, fovDegrees, width, height)
+  // when a value is not finite, eye == at, up is zero or parallel to the
+  // view, the fov is outside (0, 180), or a side is outside 1..32768.
   void validate() const;
   // Unit direction of the ray through image position (px, py), in pixels:
   // (0.5, 0.5) is the centre of the top-left pixel.
@@ -23,7 +23,7 @@ struct Camera {
   std::optional<glm::dvec2> project(const glm::dvec3& point) const;
 };
 
-// InputError naming --fov unless `degrees` is in (0, 180).
+// ParameterError naming fovDegrees unless `degrees` is in (0, 180).
 void checkFieldOfView(double degrees);
 
 // The camera of the original Cornell box data (data/scenes/cornell-box.obj's

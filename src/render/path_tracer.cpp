@@ -153,9 +153,9 @@ private:
 
 void PathTracerOptions::validate() const {
   if (samplesPerPixel < 2)
-    throw InputError("--spp " + std::to_string(samplesPerPixel) +
-                     ": the reference needs at least 2 samples per pixel to estimate its variance");
-  if (minBounces < 1) throw InputError("--min-bounces " + std::to_string(minBounces) + ": must be at least 1");
+    throw ParameterError("samplesPerPixel", std::to_string(samplesPerPixel) +
+                                                ": the reference needs at least 2 samples per pixel to estimate its variance");
+  if (minBounces < 1) throw ParameterError("minBounces", std::to_string(minBounces) + ": must be at least 1");
 }
 
 ReferenceImage pathTrace(const Scene& scene, const Camera& camera, const PathTracerOptions& options) {

@@ -36,7 +36,7 @@ struct PathTracerOptions {
   std::uint32_t seed = 0; // independent images for independent seeds
   bool quiet = false;
   Progress::Observer observer = {};
-  // InputError naming --spp or --min-bounces.
+  // ParameterError naming samplesPerPixel or minBounces.
   void validate() const;
 };
 

@@ -405,7 +405,7 @@ TEST_F(CliRender, SizeWithoutHeight) { expectRefused(render(exr_, {{"--size", "6
 TEST_F(CliRender, SizeNegative) { expectRefused(render(exr_, {{"--size", "-8"}}), exr_, {"--size -8", "N (square)"}); }
 
 TEST_F(CliRender, EyeEqualsTarget) {
-  expectRefused(render(exr_, {{"--at", "278,273,-800"}}), exr_, {"--at 278", "must differ", "--eye 278"});
+  expectRefused(render(exr_, {{"--at", "278,273,-800"}}), exr_, {"--at 278", "must differ", "(eye 278"});
 }
 
 TEST_F(CliRender, UpParallelToView) {
@@ -559,7 +559,7 @@ TEST_F(CliView, FieldOfView190) { expectViewRefused({"--fov", "190"}, {"--fov 19
 TEST_F(CliView, FieldOfViewZero) { expectViewRefused({"--fov", "0"}, {"--fov 0", "(0, 180)"}); }
 
 TEST_F(CliView, EyeEqualsTarget) {
-  expectViewRefused({"--eye", "278,273,-800", "--at", "278,273,-800"}, {"--at 278", "must differ", "--eye 278"});
+  expectViewRefused({"--eye", "278,273,-800", "--at", "278,273,-800"}, {"--at 278", "must differ", "(eye 278"});
 }
 
 TEST_F(CliView, UpParallelToView) {
@@ -723,6 +723,19 @@ TEST_F(CliReference, WritesTheImageAndItsVarianceBesideIt) {
 TEST_F(CliReference, OneSampleCannotEstimateTheVariance) {
   const fs::path exr = file("truth.exr");
   expectRefused(reference(exr, {{"--spp", "1"}}), exr, {"--spp 1", "variance"});
+}
+
+// The core names minBounces; the command names its flag.
+TEST_F(CliReference, NoBounceBeforeRussianRoulette) {
+  const fs::path exr = file("truth.exr");
+  expectRefused(reference(exr, {{"--min-bounces", "0"}}), exr, {"--min-bounces 0: must be at least 1"});
+}
+
+TEST_F(CliReference, ABadCameraFileNamesTheFileAndTheFlag) {
+  const fs::path exr = file("truth.exr"), camera = file("camera.json");
+  std::ofstream(camera) << R"({"eye": [278, 273, 0], "at": [278, 273, 0], "up": [0, 1, 0], "fov": 40})";
+  expectRefused(reference(exr, {{"--camera", camera.string()}, {"--eye", ""}, {"--at", ""}}), exr,
+                {"--camera " + camera.string() + ": --at 278,273,0: the target must differ"});
 }
 
 TEST_F(CliReference, VarianceOverTheImage) {

@@ -82,13 +82,14 @@ TEST(Camera, PointsBehindTheEyeDoNotProject) {
   EXPECT_FALSE(camera.project(camera.eye).has_value());
 }
 
-void expectInvalid(const vlf::Camera& camera, const std::string& option, const std::string& problem) {
+void expectInvalid(const vlf::Camera& camera, const std::string& parameter, const std::string& problem) {
   try {
     camera.validate();
-    ADD_FAILURE() << "no InputError for " << option;
-  } catch (const vlf::InputError& error) {
+    ADD_FAILURE() << "no ParameterError for " << parameter;
+  } catch (const vlf::ParameterError& error) {
     const std::string message = error.what();
-    EXPECT_EQ(message.rfind(option + " ", 0), 0u) << message;
+    EXPECT_EQ(error.parameter(), parameter) << message;
+    EXPECT_EQ(message.rfind(parameter + " ", 0), 0u) << message;
     EXPECT_NE(message.find(problem), std::string::npos) << message;
   }
 }
@@ -98,48 +99,48 @@ TEST(Camera, ValidateAcceptsAReasonableCamera) {
   EXPECT_NO_THROW(vlf::Camera().validate());
 }
 
-TEST(Camera, ValidateNamesTheBadOption) {
+TEST(Camera, ValidateNamesTheBadMember) {
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   vlf::Camera camera = offAxisCamera();
 
   camera.at = camera.eye;
-  expectInvalid(camera, "--at", "must differ from the camera position");
+  expectInvalid(camera, "at", "must differ from the camera position");
 
   camera = offAxisCamera();
   camera.up = 3.0 * (camera.at - camera.eye);
-  expectInvalid(camera, "--up", "parallel to the view direction");
+  expectInvalid(camera, "up", "parallel to the view direction");
   camera.up = glm::dvec3(0.0);
-  expectInvalid(camera, "--up", "zero");
+  expectInvalid(camera, "up", "zero");
 
   camera = offAxisCamera();
   camera.eye.y = nan;
-  expectInvalid(camera, "--eye", "finite");
+  expectInvalid(camera, "eye", "finite");
   camera = offAxisCamera();
   camera.at.z = inf;
-  expectInvalid(camera, "--at", "finite");
+  expectInvalid(camera, "at", "finite");
   camera = offAxisCamera();
   camera.up.x = nan;
-  expectInvalid(camera, "--up", "finite");
+  expectInvalid(camera, "up", "finite");
 
   for (double fov : {0.0, -10.0, 180.0, 190.0, nan}) {
     camera = offAxisCamera();
     camera.fovDegrees = fov;
-    expectInvalid(camera, "--fov", "the field of view must be in (0, 180) degrees");
+    expectInvalid(camera, "fovDegrees", "the field of view must be in (0, 180) degrees");
   }
   camera.fovDegrees = 190.0;
   try {
     camera.validate();
   } catch (const vlf::InputError& error) {
-    EXPECT_STREQ(error.what(), "--fov 190: the field of view must be in (0, 180) degrees");
+    EXPECT_STREQ(error.what(), "fovDegrees 190: the field of view must be in (0, 180) degrees");
   }
 
   for (int size : {0, -4, 32769}) {
     camera = offAxisCamera();
     camera.width = size;
-    expectInvalid(camera, "--width", "1..32768");
+    expectInvalid(camera, "width", "1..32768");
     camera = offAxisCamera();
     camera.height = size;
-    expectInvalid(camera, "--height", "1..32768");
+    expectInvalid(camera, "height", "1..32768");
   }
   camera = offAxisCamera();
   camera.width = camera.height = 32768;

@@ -19,11 +19,14 @@
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkMatrix3x3.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
 #include "vtkTrivialProducer.h"
 #include "vtkUnsignedCharArray.h"
@@ -41,11 +44,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <map>
 #include <numbers>
 #include <optional>
 #include <set>
+#include <stdexcept>
 
 namespace
 {
@@ -813,4 +818,76 @@ TEST_F(CornellBox, ReaderRejectsAFieldOfAnotherScene)
   ASSERT_EQ(errors.Messages.size(), 1u);
   EXPECT_NE(errors.Messages[0].find(file.string()), std::string::npos) << errors.Messages[0];
   EXPECT_FALSE(fieldReader->GetField()->HasField());
+}
+
+namespace
+{
+// A filter whose core work is the function it is given, for RunCore alone.
+class CoreWork : public vtkLightFieldAlgorithm
+{
+public:
+  static CoreWork* New();
+  vtkTypeMacro(CoreWork, vtkLightFieldAlgorithm);
+  std::function<void()> Work;
+  int Run() { return this->RunCore(this->Work); }
+
+protected:
+  CoreWork() = default;
+};
+vtkStandardNewMacro(CoreWork);
+}
+
+TEST(Algorithm, RunCoreReportsTheCoresErrorsAndNamesParametersAsProperties)
+{
+  vtkNew<CoreWork> filter;
+  ErrorRecorder errors(filter);
+  filter->Work = [] { throw vlf::ParameterError("elementSize", "-1: must be a positive length"); };
+  EXPECT_EQ(filter->Run(), 0);
+  filter->Work = [] { throw vlf::InputError("scene.obj: no emitter"); };
+  EXPECT_EQ(filter->Run(), 0);
+  filter->Work = [] { throw std::runtime_error("Embree: scene build failed"); };
+  EXPECT_EQ(filter->Run(), 0);
+  filter->Work = [] {};
+  EXPECT_EQ(filter->Run(), 1);
+  ASSERT_EQ(errors.Messages.size(), 3u);
+  EXPECT_NE(errors.Messages[0].find("ElementSize -1: must be a positive length"), std::string::npos)
+    << errors.Messages[0];
+  EXPECT_EQ(errors.Messages[0].find("elementSize"), std::string::npos) << errors.Messages[0];
+  EXPECT_NE(errors.Messages[1].find("scene.obj: no emitter"), std::string::npos) << errors.Messages[1];
+  EXPECT_NE(errors.Messages[2].find("Embree: scene build failed"), std::string::npos) << errors.Messages[2];
+}
+
+// The slice's extent is known before any field is read: downstream image
+// filters ask for it in their information pass.
+TEST_F(CornellBox, SliceGivesItsWholeExtentBeforeTheFieldIsRead)
+{
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "vlf_test_vtk_extent.vdb";
+  vlf::saveLightField(field(), scene(), file);
+  vtkNew<vtkLightFieldReader> fieldReader;
+  fieldReader->SetInputConnection(reader->GetOutputPort());
+  fieldReader->SetFileName(file.c_str());
+  vtkNew<vtkLightFieldSlice> slice;
+  slice->SetInputConnection(fieldReader->GetOutputPort(1));
+  slice->UpdateInformation();
+  EXPECT_FALSE(fieldReader->GetField()->HasField());
+  const int n = field().parameters.resolution;
+  vtkInformation* info = slice->GetOutputInformation(0);
+  ASSERT_TRUE(info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()));
+  const int* extent = info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+  EXPECT_EQ(std::vector<int>(extent, extent + 6), (std::vector<int>{ 0, n - 1, 0, n - 1, 0, 0 }));
+  slice->Update();
+  std::filesystem::remove(file);
+  EXPECT_EQ(slice->GetOutput()->GetDimensions()[0], n);
+
+  // From the builder too, before it builds.
+  vtkNew<vtkLightFieldBuilder> unbuilt;
+  unbuilt->SetInputConnection(reader->GetOutputPort());
+  unbuilt->SetResolution(24);
+  vtkNew<vtkLightFieldSlice> sliceOfUnbuilt;
+  sliceOfUnbuilt->SetInputConnection(unbuilt->GetOutputPort(1));
+  sliceOfUnbuilt->UpdateInformation();
+  EXPECT_FALSE(unbuilt->GetField()->HasField());
+  const int* planned = sliceOfUnbuilt->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+  ASSERT_NE(planned, nullptr);
+  EXPECT_EQ(planned[1], 23);
 }

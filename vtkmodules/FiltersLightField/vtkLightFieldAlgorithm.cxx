@@ -7,7 +7,11 @@
 #include "vtkLightFieldDataObject.h"
 #include "vtkSmartPointer.h"
 
+#include "util/error.h"
+
 #include <algorithm>
+#include <cctype>
+#include <exception>
 #include <memory>
 #include <string>
 
@@ -112,6 +116,32 @@ std::function<void(double)> vtkLightFieldAlgorithm::MakeProgressObserver(double 
     *reported = std::max(*reported, from + (to - from) * std::clamp(fraction, 0.0, 1.0));
     this->UpdateProgress(*reported);
   };
+}
+
+int vtkLightFieldAlgorithm::RunCore(const std::function<void()>& work)
+{
+  try
+  {
+    work();
+  }
+  catch (const Aborted&)
+  {
+    return 1;
+  }
+  catch (const vlf::ParameterError& e)
+  {
+    // The core's names are the properties' with a small first letter.
+    std::string property = e.parameter();
+    property[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(property[0])));
+    vtkErrorMacro(<< e.namedAs(property));
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  return 1;
 }
 
 void vtkLightFieldAlgorithm::PrintSelf(ostream& os, vtkIndent indent)

@@ -77,6 +77,15 @@ protected:
    */
   std::function<void(double)> MakeProgressObserver(double from, double to);
 
+  /**
+   * Runs `work`, the part of RequestData that calls vlf's core, and returns
+   * 1; when the core throws, reports its message with vtkErrorMacro and
+   * returns 0 (Aborted returns 1, the outputs as `work` left them). A bad
+   * parameter (vlf::ParameterError) is named as this filter's property: the
+   * core's "elementSize" is ElementSize.
+   */
+  int RunCore(const std::function<void()>& work);
+
 private:
   vtkLightFieldAlgorithm(const vtkLightFieldAlgorithm&) = delete;
   void operator=(const vtkLightFieldAlgorithm&) = delete;

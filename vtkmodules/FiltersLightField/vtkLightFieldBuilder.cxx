@@ -62,6 +62,16 @@ int vtkLightFieldBuilder::FillOutputPortInformation(int port, vtkInformation* in
   return 1;
 }
 
+int vtkLightFieldBuilder::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // The preset's resolution does not depend on the scene (its element size does).
+  const int resolution = this->Resolution > 0
+    ? this->Resolution
+    : vlf::FieldParameters::preset(static_cast<vlf::Quality>(this->Quality), vlf::Scene()).resolution;
+  outputVector->GetInformationObject(1)->Set(vtkLightFieldDataObject::SUBFIELD_RESOLUTION(), resolution);
+  return 1;
+}
+
 int vtkLightFieldBuilder::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -70,58 +80,49 @@ int vtkLightFieldBuilder::RequestData(
   vtkLightFieldDataObject* fieldOutput = vtkLightFieldDataObject::GetData(outputVector, 1);
   mesh->Initialize();
   fieldOutput->Initialize();
-  try
-  {
-    vlf::LoadReport report;
-    auto scene = std::make_shared<const vlf::Scene>(
-      vlf::sceneFromPolyData(input, "the scene on the input of vtkLightFieldBuilder", true, &report));
-    for (const std::string& warning : report.warnings)
+  return this->RunCore(
+    [&]
     {
-      vtkWarningMacro(<< warning);
-    }
-    vlf::FieldParameters parameters =
-      vlf::FieldParameters::preset(static_cast<vlf::Quality>(this->Quality), *scene);
-    if (this->Directions > 0)
-    {
-      parameters.directions = static_cast<std::size_t>(this->Directions);
-    }
-    if (this->Resolution > 0)
-    {
-      parameters.resolution = this->Resolution;
-    }
-    if (this->ElementSize > 0.0)
-    {
-      parameters.elementSize = this->ElementSize;
-    }
-    if (this->Tolerance > 0.0)
-    {
-      parameters.tolerance = this->Tolerance;
-    }
-    if (this->DirectSamples >= 0)
-    {
-      parameters.directSamples = this->DirectSamples;
-    }
-    vlf::BuildOptions options;
-    if (this->MemoryLimit > 0)
-    {
-      options.memoryLimit = this->MemoryLimit;
-    }
-    options.quiet = !this->PrintProgress;
-    options.observer = this->MakeProgressObserver(0.0, traceShare);
-    auto field = std::make_shared<const vlf::LightField>(vlf::buildLightField(*scene, parameters, options));
-    mesh->ShallowCopy(vlf::elementMeshPolyData(*scene, *field));
-    fieldOutput->SetField(std::move(field), std::move(scene));
-  }
-  catch (const Aborted&)
-  {
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    return 0;
-  }
-  return 1;
+      vlf::LoadReport report;
+      auto scene = std::make_shared<const vlf::Scene>(
+        vlf::sceneFromPolyData(input, "the scene on the input of vtkLightFieldBuilder", true, &report));
+      for (const std::string& warning : report.warnings)
+      {
+        vtkWarningMacro(<< warning);
+      }
+      vlf::FieldParameters parameters =
+        vlf::FieldParameters::preset(static_cast<vlf::Quality>(this->Quality), *scene);
+      if (this->Directions > 0)
+      {
+        parameters.directions = static_cast<std::size_t>(this->Directions);
+      }
+      if (this->Resolution > 0)
+      {
+        parameters.resolution = this->Resolution;
+      }
+      if (this->ElementSize > 0.0)
+      {
+        parameters.elementSize = this->ElementSize;
+      }
+      if (this->Tolerance > 0.0)
+      {
+        parameters.tolerance = this->Tolerance;
+      }
+      if (this->DirectSamples >= 0)
+      {
+        parameters.directSamples = this->DirectSamples;
+      }
+      vlf::BuildOptions options;
+      if (this->MemoryLimit > 0)
+      {
+        options.memoryLimit = this->MemoryLimit;
+      }
+      options.quiet = !this->PrintProgress;
+      options.observer = this->MakeProgressObserver(0.0, traceShare);
+      auto field = std::make_shared<const vlf::LightField>(vlf::buildLightField(*scene, parameters, options));
+      mesh->ShallowCopy(vlf::elementMeshPolyData(*scene, *field));
+      fieldOutput->SetField(std::move(field), std::move(scene));
+    });
 }
 
 void vtkLightFieldBuilder::PrintSelf(ostream& os, vtkIndent indent)

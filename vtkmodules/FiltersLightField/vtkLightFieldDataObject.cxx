@@ -1,6 +1,7 @@
 #include "vtkLightFieldDataObject.h"
 
 #include "vtkInformation.h"
+#include "vtkInformationIntegerKey.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 
@@ -8,6 +9,7 @@
 #include "geometry/scene.h"
 
 vtkStandardNewMacro(vtkLightFieldDataObject);
+vtkInformationKeyMacro(vtkLightFieldDataObject, SUBFIELD_RESOLUTION, Integer);
 
 void vtkLightFieldDataObject::SetField(
   std::shared_ptr<const vlf::LightField> field, std::shared_ptr<const vlf::Scene> scene)

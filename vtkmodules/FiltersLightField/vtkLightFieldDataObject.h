@@ -22,6 +22,8 @@ struct LightField;
 struct Scene;
 }
 
+class vtkInformationIntegerKey;
+
 class VLFFILTERSLIGHTFIELD_EXPORT vtkLightFieldDataObject : public vtkDataObject
 {
 public:
@@ -66,6 +68,14 @@ public:
   static vtkLightFieldDataObject* GetData(vtkInformation* info);
   static vtkLightFieldDataObject* GetData(vtkInformationVector* vector, int i = 0);
   ///@}
+
+  /**
+   * Rays per side of every subfield of the field an output port will hold:
+   * set on that port's information in RequestInformation by the algorithms
+   * that make fields (vtkLightFieldBuilder, vtkLightFieldReader), before the
+   * field exists, so that vtkLightFieldSlice can give its WHOLE_EXTENT then.
+   */
+  static vtkInformationIntegerKey* SUBFIELD_RESOLUTION();
 
 protected:
   vtkLightFieldDataObject() = default;

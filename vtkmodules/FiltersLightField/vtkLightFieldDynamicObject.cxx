@@ -243,28 +243,7 @@ vtkLightFieldDynamicObject::~vtkLightFieldDynamicObject()
   this->SetTransform(nullptr);
 }
 
-void vtkLightFieldDynamicObject::SetTransform(vtkLinearTransform* transform)
-{
-  if (transform == this->Transform)
-  {
-    return;
-  }
-  if (this->Transform)
-  {
-    this->Transform->UnRegister(this);
-  }
-  this->Transform = transform;
-  if (transform)
-  {
-    transform->Register(this);
-  }
-  this->Modified();
-}
-
-vtkLinearTransform* vtkLightFieldDynamicObject::GetTransform()
-{
-  return this->Transform;
-}
+vtkCxxSetObjectMacro(vtkLightFieldDynamicObject, Transform, vtkLinearTransform);
 
 vtkMTimeType vtkLightFieldDynamicObject::GetMTime()
 {
@@ -368,23 +347,22 @@ int vtkLightFieldDynamicObject::RequestData(
     vtkErrorMacro("no object on input port 1");
     return 0;
   }
-  try
-  {
-    this->UpdateStaticSide(input);
-    this->UpdateObject(objectIn);
-    this->PlaceObject();
-    this->FillObjectOutput(objectOut);
-    this->FillElementOutput(meshOut);
-    this->LastUpdateMs = millisecondsSince(start);
-    this->FillEnergyOutput(energyOut);
-  }
-  catch (const std::exception& e)
+  const int done = this->RunCore(
+    [&]
+    {
+      this->UpdateStaticSide(input);
+      this->UpdateObject(objectIn);
+      this->PlaceObject();
+      this->FillObjectOutput(objectOut);
+      this->FillElementOutput(meshOut);
+      this->LastUpdateMs = millisecondsSince(start);
+      this->FillEnergyOutput(energyOut);
+    });
+  if (!done)
   {
     clear();
-    vtkErrorMacro(<< e.what());
-    return 0;
   }
-  return 1;
+  return done;
 }
 
 // The static side, kept while the input field is the same: the Embree scene,
@@ -696,6 +674,18 @@ void vtkLightFieldDynamicObject::PrintSelf(ostream& os, vtkIndent indent)
      << this->Translation[2] << "\n";
   os << indent << "Transform: " << this->Transform << "\n";
   os << indent << "UseColor: " << (this->UseColor ? "on" : "off") << "\n";
+  os << indent << "Color: " << this->Color[0] << " " << this->Color[1] << " " << this->Color[2] << "\n";
+  os << indent << "DefaultReflectance: " << this->DefaultReflectance[0] << " " << this->DefaultReflectance[1] << " "
+     << this->DefaultReflectance[2] << "\n";
   os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
   os << indent << "Subdivisions: " << this->Subdivisions << "\n";
+  os << indent << "LastShadingTime: " << this->LastShadingMs << " ms\n";
+  os << indent << "LastShadowTime: " << this->LastShadowMs << " ms\n";
+  os << indent << "LastUpdateTime: " << this->LastUpdateMs << " ms\n";
+  os << indent << "LastCutTime: " << this->LastCutMs << " ms\n";
+  os << indent << "LastDirectTime: " << this->LastDirectMs << " ms\n";
+  os << indent << "LastSolveTime: " << this->LastSolveMs << " ms\n";
+  os << indent << "LastIterations: " << this->LastIterations << "\n";
+  os << indent << "LastEvaluatedSides: " << this->LastEvaluated << "\n";
+  os << indent << "LastSkippedSides: " << this->LastSkipped << "\n";
 }

@@ -114,8 +114,8 @@ public:
    * A transform that replaces Scale, Rotation and Translation when set (such
    * as a vtkBoxWidget2's). Its changes re-execute this filter.
    */
-  void SetTransform(vtkLinearTransform* transform);
-  vtkLinearTransform* GetTransform();
+  virtual void SetTransform(vtkLinearTransform* transform);
+  vtkGetObjectMacro(Transform, vtkLinearTransform);
   ///@}
 
   ///@{

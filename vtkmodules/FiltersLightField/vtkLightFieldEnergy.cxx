@@ -33,38 +33,46 @@ int vtkLightFieldEnergy::RequestData(
   {
     return 0;
   }
-  const std::vector<vlf::LedgerEntry>& ledger = input->GetField()->solution.ledger;
-  const auto rows = static_cast<vtkIdType>(ledger.size());
+  const int done = this->RunCore(
+    [&]
+    {
+      const std::vector<vlf::LedgerEntry>& ledger = input->GetField()->solution.ledger;
+      const auto rows = static_cast<vtkIdType>(ledger.size());
 
-  auto iteration = vtkSmartPointer<vtkIntArray>::New();
-  iteration->SetName("iteration");
-  iteration->SetNumberOfTuples(rows);
-  table->AddColumn(iteration);
-  auto column = [&](const char* name)
+      auto iteration = vtkSmartPointer<vtkIntArray>::New();
+      iteration->SetName("iteration");
+      iteration->SetNumberOfTuples(rows);
+      table->AddColumn(iteration);
+      auto column = [&](const char* name)
+      {
+        auto array = vtkSmartPointer<vtkDoubleArray>::New();
+        array->SetName(name);
+        array->SetNumberOfTuples(rows);
+        table->AddColumn(array);
+        return array;
+      };
+      auto emitted = column("emitted");
+      auto absorbed = column("absorbed");
+      auto escaped = column("escaped");
+      auto unshot = column("unshot");
+      auto residual = column("residual");
+      auto channelSum = [](const glm::dvec3& v) { return v.x + v.y + v.z; };
+      for (vtkIdType row = 0; row < rows; ++row)
+      {
+        const vlf::LedgerEntry& entry = ledger[static_cast<std::size_t>(row)];
+        iteration->SetValue(row, entry.iteration);
+        emitted->SetValue(row, channelSum(entry.emitted));
+        absorbed->SetValue(row, channelSum(entry.absorbed));
+        escaped->SetValue(row, channelSum(entry.escaped));
+        unshot->SetValue(row, channelSum(entry.unshot));
+        residual->SetValue(row, entry.residual);
+      }
+    });
+  if (!done)
   {
-    auto array = vtkSmartPointer<vtkDoubleArray>::New();
-    array->SetName(name);
-    array->SetNumberOfTuples(rows);
-    table->AddColumn(array);
-    return array;
-  };
-  auto emitted = column("emitted");
-  auto absorbed = column("absorbed");
-  auto escaped = column("escaped");
-  auto unshot = column("unshot");
-  auto residual = column("residual");
-  auto channelSum = [](const glm::dvec3& v) { return v.x + v.y + v.z; };
-  for (vtkIdType row = 0; row < rows; ++row)
-  {
-    const vlf::LedgerEntry& entry = ledger[static_cast<std::size_t>(row)];
-    iteration->SetValue(row, entry.iteration);
-    emitted->SetValue(row, channelSum(entry.emitted));
-    absorbed->SetValue(row, channelSum(entry.absorbed));
-    escaped->SetValue(row, channelSum(entry.escaped));
-    unshot->SetValue(row, channelSum(entry.unshot));
-    residual->SetValue(row, entry.residual);
+    table->Initialize();
   }
-  return 1;
+  return done;
 }
 
 void vtkLightFieldEnergy::PrintSelf(ostream& os, vtkIndent indent)

@@ -165,39 +165,13 @@ int vtkLightFieldProbe::RequestInformation(vtkInformation*, vtkInformationVector
   return 1;
 }
 
-int vtkLightFieldProbe::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* sphere = vtkPolyData::GetData(outputVector, 0);
-  vtkImageData* image = vtkImageData::GetData(outputVector, 1);
-  sphere->Initialize();
-  image->Initialize();
-  vtkLightFieldDataObject* input = this->GetInputField(inputVector);
-  if (!input)
-  {
-    return 0;
-  }
-  const vlf::LightField& field = *input->GetField();
-  const vlf::DirectionSet& directions = field.directions;
-  const glm::dvec3 point(this->Point[0], this->Point[1], this->Point[2]);
-  if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z))
-  {
-    vtkErrorMacro("Point (" << point.x << ", " << point.y << ", " << point.z << ") is not finite");
-    return 0;
-  }
-  // A loaded field decodes its subfields on first use: a file whose pair
-  // grids are inconsistent is refused here.
-  std::vector<glm::dvec3> incoming;
-  try
-  {
-    incoming = vlf::FieldGather(*input->GetScene(), field).incomingAll(point);
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    return 0;
-  }
-
+// Port 0: a sphere of `radius` around `point`, a vertex per direction d with
+// the radiance arriving along -d (seen looking out along d).
+void fillSphere(vtkPolyData* sphere, const vlf::DirectionSet& directions, const glm::dvec3& point, double radius,
+  const std::vector<glm::dvec3>& incoming)
+{
   const auto count = static_cast<vtkIdType>(directions.size());
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
@@ -206,7 +180,7 @@ int vtkLightFieldProbe::RequestData(
   auto sphereDirection = newDirectionArray(count);
   for (std::size_t i = 0; i < directions.size(); ++i)
   {
-    const glm::dvec3 p = point + this->Radius * directions.direction(i);
+    const glm::dvec3 p = point + radius * directions.direction(i);
     const std::size_t travel = directions.antipode(i);
     const auto id = static_cast<vtkIdType>(i);
     points->SetPoint(id, p.x, p.y, p.z);
@@ -217,9 +191,13 @@ int vtkLightFieldProbe::RequestData(
   sphere->SetPolys(triangulateSphere(directions));
   sphere->GetPointData()->SetScalars(sphereRadiance);
   sphere->GetPointData()->AddArray(sphereDirection);
-  this->UpdateProgress(0.5);
+}
 
-  const int rows = this->ImageHeight, columns = 2 * rows;
+// Port 1: the same as a longitude-latitude image of `rows` rows.
+void fillLatLong(
+  vtkImageData* image, const vlf::DirectionSet& directions, int rows, const std::vector<glm::dvec3>& incoming)
+{
+  const int columns = 2 * rows;
   const double spacing = 180.0 / rows;
   image->SetExtent(0, columns - 1, 0, rows - 1, 0, 0);
   image->SetOrigin(-180.0 + 0.5 * spacing, -90.0 + 0.5 * spacing, 0.0);
@@ -243,7 +221,38 @@ int vtkLightFieldProbe::RequestData(
   }
   image->GetPointData()->SetScalars(imageRadiance);
   image->GetPointData()->AddArray(imageDirection);
-  return 1;
+}
+}
+
+int vtkLightFieldProbe::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* sphere = vtkPolyData::GetData(outputVector, 0);
+  vtkImageData* image = vtkImageData::GetData(outputVector, 1);
+  sphere->Initialize();
+  image->Initialize();
+  vtkLightFieldDataObject* input = this->GetInputField(inputVector);
+  if (!input)
+  {
+    return 0;
+  }
+  const glm::dvec3 point(this->Point[0], this->Point[1], this->Point[2]);
+  if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z))
+  {
+    vtkErrorMacro("Point (" << point.x << ", " << point.y << ", " << point.z << ") is not finite");
+    return 0;
+  }
+  return this->RunCore(
+    [&]
+    {
+      // A loaded field decodes its subfields on first use: a file whose pair
+      // grids are inconsistent is refused here.
+      const vlf::LightField& field = *input->GetField();
+      const std::vector<glm::dvec3> incoming = vlf::FieldGather(*input->GetScene(), field).incomingAll(point);
+      fillSphere(sphere, field.directions, point, this->Radius, incoming);
+      this->UpdateProgress(0.5);
+      fillLatLong(image, field.directions, this->ImageHeight, incoming);
+    });
 }
 
 void vtkLightFieldProbe::PrintSelf(ostream& os, vtkIndent indent)

@@ -27,6 +27,12 @@
 #include "vtkLightFieldAlgorithm.h"
 
 class vtkImageData;
+namespace vlf
+{
+struct LightField;
+struct Scene;
+struct Subfield;
+}
 
 class VLFFILTERSLIGHTFIELD_EXPORT vtkLightFieldSlice : public vtkLightFieldAlgorithm
 {
@@ -68,6 +74,7 @@ protected:
   ~vtkLightFieldSlice() override = default;
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Direction = -1;
@@ -75,6 +82,10 @@ protected:
   int CrossingIndex = 0;
 
 private:
+  // The point arrays of the image: at each ray, its CrossingIndex-th crossing.
+  void FillCrossings(vtkImageData* image, const vlf::Scene& scene, const vlf::LightField& field,
+    const vlf::Subfield& subfield, bool forward);
+
   vtkLightFieldSlice(const vtkLightFieldSlice&) = delete;
   void operator=(const vtkLightFieldSlice&) = delete;
 };

@@ -9,6 +9,7 @@
 
 #include "io/field_file.h"
 
+#include <exception>
 #include <memory>
 
 vtkStandardNewMacro(vtkLightFieldReader);
@@ -40,6 +41,22 @@ int vtkLightFieldReader::FillOutputPortInformation(int port, vtkInformation* inf
   return 1;
 }
 
+// The file's metadata, for the resolution: a file that cannot be read is
+// reported by RequestData, which reads it whole.
+int vtkLightFieldReader::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  try
+  {
+    const int resolution = vlf::readFieldFileInfo(this->FileName).parameters.resolution;
+    outputVector->GetInformationObject(1)->Set(vtkLightFieldDataObject::SUBFIELD_RESOLUTION(), resolution);
+  }
+  catch (const std::exception&)
+  {
+    outputVector->GetInformationObject(1)->Remove(vtkLightFieldDataObject::SUBFIELD_RESOLUTION());
+  }
+  return 1;
+}
+
 int vtkLightFieldReader::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -52,20 +69,15 @@ int vtkLightFieldReader::RequestData(
     vtkErrorMacro("no FileName to read");
     return 0;
   }
-  try
-  {
-    auto scene = std::make_shared<const vlf::Scene>(vlf::sceneFromPolyData(
-      vtkPolyData::GetData(inputVector[0]), "the scene on the input of vtkLightFieldReader", true));
-    auto field = std::make_shared<const vlf::LightField>(vlf::loadLightField(this->FileName, *scene));
-    mesh->ShallowCopy(vlf::elementMeshPolyData(*scene, *field));
-    fieldOutput->SetField(std::move(field), std::move(scene));
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    return 0;
-  }
-  return 1;
+  return this->RunCore(
+    [&]
+    {
+      auto scene = std::make_shared<const vlf::Scene>(vlf::sceneFromPolyData(
+        vtkPolyData::GetData(inputVector[0]), "the scene on the input of vtkLightFieldReader", true));
+      auto field = std::make_shared<const vlf::LightField>(vlf::loadLightField(this->FileName, *scene));
+      mesh->ShallowCopy(vlf::elementMeshPolyData(*scene, *field));
+      fieldOutput->SetField(std::move(field), std::move(scene));
+    });
 }
 
 void vtkLightFieldReader::PrintSelf(ostream& os, vtkIndent indent)
