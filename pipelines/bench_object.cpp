@@ -1,5 +1,7 @@
 #include "bench_object.h"
 
+#include <sstream>
+
 #include "bench_reference.h"
 #include "geometry/shapes.h"
 #include "object/cases.h"
@@ -12,6 +14,7 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 namespace vlf::cli {
 
@@ -190,11 +193,14 @@ json moveSection(const BenchObjectOptions& o, std::ostringstream& md, std::ostri
 
 } // namespace
 
-json benchObject(const BenchObjectOptions& options, std::ostringstream& md, std::ostringstream& csv) {
-  json result;
-  result["cases"] = caseSection(options, md, csv);
-  result["moves"] = moveSection(options, md, csv);
-  return result;
+BenchObjectSections benchObject(const BenchObjectOptions& options) {
+  std::ostringstream md, csv;
+  BenchObjectSections sections;
+  sections.json["cases"] = caseSection(options, md, csv);
+  sections.json["moves"] = moveSection(options, md, csv);
+  sections.markdown = md.str();
+  sections.csv = csv.str();
+  return sections;
 }
 
 } // namespace vlf::cli

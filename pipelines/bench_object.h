@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
-#include <sstream>
+#include <string>
 
 namespace vlf::cli {
 
@@ -18,8 +18,12 @@ struct BenchObjectOptions {
   bool quick = false;           // the first case, and no growth table
 };
 
-// Appends its Markdown to `md` and CSV rows (configuration "object-case" and
-// "object-move") to `csv`; returns the JSON of both sections.
-nlohmann::json benchObject(const BenchObjectOptions& options, std::ostringstream& md, std::ostringstream& csv);
+// Both sections as bench.json, summary.md and bench.csv have them (CSV rows of
+// configuration "object-case" and "object-move").
+struct BenchObjectSections {
+  nlohmann::json json;
+  std::string markdown, csv;
+};
+BenchObjectSections benchObject(const BenchObjectOptions& options);
 
 } // namespace vlf::cli

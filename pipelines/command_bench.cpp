@@ -34,6 +34,7 @@
 #include <memory>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 namespace vlf::cli {
 
@@ -236,16 +237,413 @@ void replaceSection(const fs::path& file, const std::string& name, const std::st
   writeTextFile(file, content);
 }
 
+// What one run is asked for, checked before any long work.
+struct BenchSettings {
+  std::string scene, output, markdown;
+  bool quick = false;
+  int width = 0, height = 0, referenceSpp = 0;
+  RenderOptions render;
+  std::string sizeText() const { return std::to_string(width) + "x" + std::to_string(height); }
+  std::string plotName(const std::string& configuration) const {
+    return std::string(quick ? "quick-" : "full-") + configuration + ".png";
+  }
+};
+
+// One field of the sweep in one configuration.
+struct FieldRow {
+  std::string label;
+  FieldParameters parameters;
+  double buildSeconds = 0.0, renderSeconds = 0.0, moveSeconds = 0.0, firstSeconds = 0.0, furtherSeconds = 0.0;
+  std::uint64_t peakMemoryBytes = 0;
+  std::uintmax_t fileBytes = 0;
+  double blockError = 0.0, rmse = 0.0, referenceSeconds = 0.0;
+  bool referenceExtrapolated = false;
+  json surfaces, build, object;
+};
+
+// One object mode at default quality.
+struct ModeRow {
+  std::string shading, shadows;
+  double moveSeconds = 0.0, blockError = 0.0, rmse = 0.0;
+};
+
+struct ConfigurationResult {
+  std::string name;
+  bool hasObject = false;
+  std::string object; // its option, "" without
+  double groundTruthSeconds = 0.0;
+  std::vector<CurvePoint> curve; // the path tracer's own
+  std::vector<FieldRow> field;
+  std::vector<ModeRow> modes;
+};
+
+// Everything a run measured: the one table every output is written from.
+struct BenchTable {
+  BenchSettings settings;
+  json machine;
+  std::vector<ConfigurationResult> configurations;
+  BenchObjectSections object;
+};
+
+BenchSettings settingsOf(const std::string& scene, const std::string& output, const std::string& markdown,
+                         const std::string& size, bool quick, int referenceSpp, const RenderOptions& render) {
+  BenchSettings s{scene, output, markdown, quick, 0, 0, 0, render};
+  std::tie(s.width, s.height) = parseSize(size);
+  if (std::min(s.width, s.height) < 16 || std::max(s.width, s.height) > 4096)
+    throw InputError("--size " + size + ": each side must be 16..4096 pixels");
+  s.referenceSpp = referenceSpp > 0 ? referenceSpp : (quick ? 1024 : 4096);
+  if (s.referenceSpp < 16) throw InputError("--reference-spp " + std::to_string(s.referenceSpp) + ": must be at least 16");
+  s.render.quiet = true;
+  s.render.validate();
+  if (!markdown.empty()) {
+    checkWritable(markdown);
+    createOutputFolder("--markdown", fs::path(markdown).parent_path() / "bench");
+  }
+  createOutputFolder("--output-dir", output);
+  for (const char* name : {"bench.json", "bench.csv", "summary.md"}) checkWritable(fs::path(output) / name);
+  return s;
+}
+
+// The scene alone, and with the sphere on the floor.
+std::vector<Configuration> benchConfigurations() {
+  std::vector<Configuration> configurations(2);
+  configurations[0].name = "cornell";
+  configurations[1].name = "cornell-sphere";
+  ObjectOptions& sphere = configurations[1].objectOptions;
+  sphere.object = "sphere";
+  sphere.scale = 80.0;
+  sphere.translate = "370,80,110";
+  for (Configuration& c : configurations) c.object = c.objectOptions.resolve();
+  return configurations;
+}
+
+// The path tracer's own curve: independent renders (seed 1) at growing spp.
+std::vector<CurvePoint> measurePathTracer(const Scene& seen, const Camera& camera, const ReferenceImage& truth,
+                                          int referenceSpp, const std::string& name) {
+  std::vector<CurvePoint> curve;
+  for (int spp = 4; spp <= referenceSpp / 4; spp *= 2) {
+    PathTracerOptions options;
+    options.samplesPerPixel = spp;
+    options.seed = 1;
+    options.quiet = true;
+    const ReferenceImage r = pathTrace(seen, camera, options);
+    curve.push_back({spp, r.seconds, blockError(truth.radiance, r.radiance).relativeMeanError,
+                     relativeRmse(truth.radiance, r.radiance, &truth.variance)});
+    std::cout << "bench: " << name << ": path tracer " << spp << " spp, " << seconds(r.seconds) << ", RMSE "
+              << percent(curve.back().rmse) << std::endl;
+  }
+  return curve;
+}
+
+// What one configuration is measured against: its scene as seen, the views,
+// the ground truth, the path tracer's curve and each pixel's material.
+struct Measure {
+  const Scene& scene;
+  const Configuration& configuration;
+  const BenchSettings& settings;
+  Camera camera, further;
+  ReferenceImage truth;
+  std::vector<CurvePoint> curve;
+  Scene seen;
+  std::vector<int> materials;
+};
+
+// The field of `point`: built, saved once for its size, rendered from both views.
+FieldRow measureField(const Measure& m, const SweepPoint& point) {
+  FieldRow row;
+  row.label = point.label;
+  row.parameters = point.parameters;
+  BuildOptions buildOptions;
+  buildOptions.quiet = true;
+  resetPeakMemory();
+  const auto buildStart = Clock::now();
+  const LightField field = buildLightField(m.scene, point.parameters, buildOptions);
+  row.buildSeconds = since(buildStart);
+  row.peakMemoryBytes = peakMemoryBytes();
+  const fs::path fieldFile = fs::path(m.settings.output) / ".bench-field.vdb";
+  saveLightField(field, m.scene, fieldFile);
+  row.fileBytes = fs::file_size(fieldFile);
+  fs::remove(fieldFile);
+
+  const Configuration& c = m.configuration;
+  const RenderedView view = renderView(m.scene, field, m.camera, m.settings.render, c.object, c.objectOptions);
+  const RenderedView furtherView = renderView(m.scene, field, m.further, m.settings.render, c.object, c.objectOptions);
+  if (!allFinite(view.image)) throw std::runtime_error("bench: the " + point.label + " render is not finite");
+  row.renderSeconds = view.renderSeconds;
+  row.moveSeconds = view.objectSeconds;
+  row.firstSeconds = row.buildSeconds + view.renderSeconds + view.objectSeconds;
+  row.furtherSeconds = furtherView.renderSeconds + furtherView.objectSeconds;
+  row.blockError = blockError(m.truth.radiance, view.image).relativeMeanError;
+  row.rmse = relativeRmse(m.truth.radiance, view.image, &m.truth.variance);
+  std::tie(row.referenceSeconds, row.referenceExtrapolated) = timeToReach(m.curve, row.rmse);
+  row.surfaces = surfaceMeans(m.seen, m.materials, view.image, m.truth.radiance);
+  row.build = field.stats.toJson();
+  row.object = view.objectReport;
+  return row;
+}
+
+// Each object mode at default quality: its cost per move and its error.
+std::vector<ModeRow> measureObjectModes(const Measure& m) {
+  BuildOptions quiet;
+  quiet.quiet = true;
+  const LightField field = buildLightField(m.scene, FieldParameters::preset(Quality::Default, m.scene), quiet);
+  std::vector<ModeRow> rows;
+  for (const char* shading : {"simple", "advanced", "full", "field"})
+    for (const char* shadows : {"none", "hard", "soft", "full", "field"}) {
+      ObjectOptions modes = m.configuration.objectOptions;
+      modes.shading = shading;
+      modes.shadows = shadows;
+      const RenderedView view = renderView(m.scene, field, m.camera, m.settings.render, m.configuration.object, modes);
+      rows.push_back({shading, shadows, view.objectSeconds, blockError(m.truth.radiance, view.image).relativeMeanError,
+                      relativeRmse(m.truth.radiance, view.image, &m.truth.variance)});
+      std::cout << "bench: " << m.configuration.name << ": object " << shading << "/" << shadows << ": move "
+                << seconds(view.objectSeconds) << ", RMSE " << percent(rows.back().rmse) << std::endl;
+    }
+  return rows;
+}
+
+ConfigurationResult measureConfiguration(const Scene& scene, const Configuration& configuration,
+                                         const std::vector<SweepPoint>& points, const BenchSettings& settings) {
+  const Camera camera = cornellBoxCamera(settings.width, settings.height);
+  // A further view: the field is view-independent, so a second view costs a render alone.
+  Camera further = camera;
+  further.eye = {120.0, 420.0, -350.0};
+  further.at = {330.0, 150.0, 300.0};
+  Scene seen = configuration.object ? placeObject(scene, *configuration.object) : scene;
+  ReferenceImage truth = cachedReference(seen, camera, settings.referenceSpp, 0, settings.output, configuration.name);
+  std::vector<CurvePoint> curve = measurePathTracer(seen, camera, truth, settings.referenceSpp, configuration.name);
+  std::vector<int> materials = pixelMaterials(seen, camera);
+  const Measure m{scene,           configuration,    settings,        camera, further, std::move(truth),
+                  std::move(curve), std::move(seen), std::move(materials)};
+
+  ConfigurationResult result;
+  result.name = configuration.name;
+  result.hasObject = configuration.object.has_value();
+  result.object = configuration.objectOptions.object;
+  result.groundTruthSeconds = m.truth.seconds;
+  result.curve = m.curve;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    result.field.push_back(measureField(m, points[i]));
+    const FieldRow& row = result.field.back();
+    std::cout << "bench: " << configuration.name << ": [" << i + 1 << "/" << points.size() << "] " << row.label
+              << ": build " << seconds(row.buildSeconds) << ", render " << seconds(row.renderSeconds) << ", RMSE "
+              << percent(row.rmse) << ", block " << percent(row.blockError) << std::endl;
+  }
+  if (configuration.object) result.modes = measureObjectModes(m);
+  return result;
+}
+
+json fieldRowJson(const FieldRow& row) {
+  return {{"label", row.label},
+          {"parameters", row.parameters.toJson()},
+          {"build_seconds", row.buildSeconds},
+          {"render_seconds", row.renderSeconds},
+          {"move_seconds", row.moveSeconds},
+          {"first_view_seconds", row.firstSeconds},
+          {"further_view_seconds", row.furtherSeconds},
+          {"peak_memory_bytes", row.peakMemoryBytes},
+          {"file_bytes", row.fileBytes},
+          {"block_error", row.blockError},
+          {"relative_rmse", row.rmse},
+          {"reference_seconds_to_equal_rmse", row.referenceSeconds},
+          {"reference_time_extrapolated", row.referenceExtrapolated},
+          {"surfaces", row.surfaces},
+          {"build", row.build},
+          {"object", row.object}};
+}
+
+// bench.json
+json benchJson(const BenchTable& table) {
+  const BenchSettings& s = table.settings;
+  json report = {{"machine", table.machine},  {"scene", s.scene},   {"width", s.width}, {"height", s.height},
+                 {"quick", s.quick},          {"reference_spp", s.referenceSpp}, {"render_spp", s.render.samplesPerPixel},
+                 {"light_samples", s.render.lightSamples}, {"configurations", json::array()}};
+  for (const ConfigurationResult& c : table.configurations) {
+    json curve = json::array(), field = json::array(), modes = json::array();
+    for (const CurvePoint& p : c.curve)
+      curve.push_back({{"spp", p.spp}, {"seconds", p.seconds}, {"block_error", p.blockError}, {"relative_rmse", p.rmse}});
+    for (const FieldRow& row : c.field) field.push_back(fieldRowJson(row));
+    for (const ModeRow& mode : c.modes)
+      modes.push_back({{"shading", mode.shading}, {"shadows", mode.shadows}, {"move_seconds", mode.moveSeconds},
+                       {"block_error", mode.blockError}, {"relative_rmse", mode.rmse}});
+    report["configurations"].push_back({{"name", c.name},
+                                        {"object", c.object},
+                                        {"ground_truth_seconds", c.groundTruthSeconds},
+                                        {"path_tracer", curve},
+                                        {"field", field},
+                                        {"object_modes", modes}});
+  }
+  report["object"] = table.object.json;
+  return report;
+}
+
+// bench.csv
+std::string benchCsv(const BenchTable& table) {
+  std::ostringstream csv;
+  csv << "configuration,kind,label,directions,resolution,element_size,tolerance,build_s,render_s,further_view_s,"
+         "move_s,peak_memory_bytes,file_bytes,block_error,relative_rmse,reference_s_to_equal_rmse\n";
+  for (const ConfigurationResult& c : table.configurations) {
+    for (const CurvePoint& p : c.curve)
+      csv << c.name << ",path_tracer," << p.spp << " spp,,,,,," << p.seconds << ",,,,," << p.blockError << ","
+          << p.rmse << ",\n";
+    for (const FieldRow& r : c.field) {
+      const FieldParameters& p = r.parameters;
+      csv << c.name << ",field," << r.label << "," << p.directions << "," << p.resolution << "," << p.elementSize
+          << "," << p.tolerance << "," << r.buildSeconds << "," << r.renderSeconds << "," << r.furtherSeconds << ","
+          << r.moveSeconds << "," << r.peakMemoryBytes << "," << r.fileBytes << "," << r.blockError << "," << r.rmse
+          << "," << r.referenceSeconds << "\n";
+    }
+    for (const ModeRow& m : c.modes)
+      csv << c.name << ",object_mode," << m.shading << "/" << m.shadows << ",,,,,,,," << m.moveSeconds << ",,,"
+          << m.blockError << "," << m.rmse << ",\n";
+  }
+  return csv.str() + table.object.csv;
+}
+
+std::string markdownHeader(const BenchTable& table) {
+  const BenchSettings& s = table.settings;
+  const json& m = table.machine;
+  const bool markdown = !s.markdown.empty();
+  std::ostringstream md;
+  md << "## `vlf bench" << (s.quick ? " --quick" : "") << "`: run time against error\n\n"
+     << "Written by `./vlf bench" << (s.quick ? " --quick" : "") << " -o " << s.output
+     << (markdown ? " --markdown " + s.markdown : "") << "` (" << s.sizeText() << ", ground truth " << s.referenceSpp
+     << " paths per pixel, field renders " << s.render.samplesPerPixel << " spp (" << s.render.edgeSamplesPerPixel
+     << " on edges) x " << s.render.lightSamples << " light samples, hybrid shading) on "
+     << m["cpu"].get<std::string>() << ", " << m["cores"].get<unsigned>() << " cores, "
+     << m["memory"].get<std::string>() << ", " << m["os"].get<std::string>()
+     << ". Errors are against the ground truth with its own variance taken out "
+     << "(src/image_metrics.h): the 8x8-block error measures bias, the per-pixel relative RMSE what a viewer "
+     << "sees. *Reference to equal RMSE* is the path tracer's time to the field's RMSE on its measured curve "
+     << "(1/sqrt(time) beyond it, marked ~).\n\n";
+  return md.str();
+}
+
+void markdownFieldTable(std::ostringstream& md, const ConfigurationResult& c) {
+  md << "### " << c.name << (c.hasObject ? " (the 1280-triangle sphere on the floor, default modes)" : "") << "\n\n"
+     << "| field | build | render | first view | further view | move | peak memory | file | block error | "
+        "RMSE | reference to equal RMSE | first view sooner | further view sooner |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const FieldRow& r : c.field)
+    md << "| " << r.label << " | " << seconds(r.buildSeconds) << " | " << seconds(r.renderSeconds) << " | "
+       << seconds(r.firstSeconds) << " | " << seconds(r.furtherSeconds) << " | "
+       << (c.hasObject ? seconds(r.moveSeconds) : "-") << " | " << std::fixed << std::setprecision(0)
+       << double(r.peakMemoryBytes) / 1048576.0 << " MB | " << double(r.fileBytes) / 1048576.0 << " MB | "
+       << percent(r.blockError) << " | " << percent(r.rmse) << " | " << (r.referenceExtrapolated ? "~" : "")
+       << seconds(r.referenceSeconds) << " | " << std::setprecision(1) << r.referenceSeconds / r.firstSeconds
+       << "x | " << std::setprecision(0) << r.referenceSeconds / r.furtherSeconds << "x |\n";
+}
+
+const FieldRow* rowLabelled(const ConfigurationResult& c, const std::string& label) {
+  for (const FieldRow& row : c.field)
+    if (row.label == label) return &row;
+  return nullptr;
+}
+
+// The plot, the path tracer's curve, the surfaces and the work skipped.
+void markdownNotes(std::ostringstream& md, const BenchTable& table, const ConfigurationResult& c) {
+  const std::string plot = table.settings.plotName(c.name);
+  md << "\n![" << c.name << "](" << (table.settings.markdown.empty() ? plot : (fs::path("bench") / plot).string())
+     << ")\n\nPath tracer: ";
+  for (const CurvePoint& p : c.curve) md << p.spp << " spp " << seconds(p.seconds) << " " << percent(p.rmse) << "; ";
+  md << "ground truth " << table.settings.referenceSpp << " spp, " << seconds(c.groundTruthSeconds) << ".\n\n";
+  const FieldRow* defaultRow = rowLabelled(c, "default");
+  // The tolerance 1e-5 variation of the default, when swept.
+  const FieldRow* tightRow = rowLabelled(c, "tolerance 1e-05");
+  if (defaultRow) {
+    md << "Mean radiance per surface, default field against the ground truth:";
+    for (const auto& [name, surface] : defaultRow->surfaces.items())
+      md << " " << name << " " << (surface["relative_error"].get<double>() >= 0.0 ? "+" : "")
+         << percent(surface["relative_error"].get<double>()) << ";";
+    md << "\n\n";
+  }
+  md << workSkipped(defaultRow ? fieldRowJson(*defaultRow) : json(), tightRow ? fieldRowJson(*tightRow) : json());
+}
+
+void markdownObjectModes(std::ostringstream& md, const ConfigurationResult& c) {
+  if (c.modes.empty()) return;
+  md << "Object modes at default quality (move: the object's light and its effect on the scene, per move):\n\n"
+     << "| shading | shadows | move | block error | RMSE |\n|---|---|---|---|---|\n";
+  for (const ModeRow& m : c.modes)
+    md << "| " << m.shading << " | " << m.shadows << " | " << seconds(m.moveSeconds) << " | " << percent(m.blockError)
+       << " | " << percent(m.rmse) << " |\n";
+  md << "\n";
+}
+
+// summary.md, and the section of --markdown
+std::string benchMarkdown(const BenchTable& table) {
+  std::ostringstream md;
+  md << markdownHeader(table);
+  for (const ConfigurationResult& c : table.configurations) {
+    markdownFieldTable(md, c);
+    markdownNotes(md, table, c);
+    markdownObjectModes(md, c);
+  }
+  return md.str() + table.object.markdown;
+}
+
+// A log-log plot per configuration: the path tracer's curve (carried on to
+// the field's smallest error at 1/sqrt(time)) and the field's two views.
+void writePlots(const BenchTable& table) {
+  for (const ConfigurationResult& c : table.configurations) {
+    PlotSeries pathTracer{"path tracer", {}, {}, true, 200, 30, 30};
+    PlotSeries firstView{"field: first view (build + render)", {}, {}, false, 30, 90, 200};
+    PlotSeries furtherView{"field: further view (render)", {}, {}, false, 30, 160, 60};
+    PlotSeries extrapolated{"path tracer, 1/sqrt(time) beyond", {}, {}, true, 240, 160, 160};
+    for (const CurvePoint& p : c.curve) {
+      pathTracer.x.push_back(p.seconds);
+      pathTracer.y.push_back(p.rmse);
+    }
+    for (const FieldRow& r : c.field) {
+      firstView.x.push_back(r.firstSeconds);
+      firstView.y.push_back(r.rmse);
+      furtherView.x.push_back(r.furtherSeconds);
+      furtherView.y.push_back(r.rmse);
+    }
+    const double smallest = *std::min_element(firstView.y.begin(), firstView.y.end());
+    if (smallest < c.curve.back().rmse) {
+      extrapolated.x = {c.curve.back().seconds, timeToReach(c.curve, smallest).first};
+      extrapolated.y = {c.curve.back().rmse, smallest};
+    }
+    writeLogLogPlot({pathTracer, extrapolated, firstView, furtherView},
+                    c.name + ": per-pixel relative RMSE against time, " + table.settings.sizeText(), "seconds",
+                    "relative RMSE", fs::path(table.settings.output) / table.settings.plotName(c.name));
+  }
+}
+
+// The outputs, each written by its writer from the table; with --markdown,
+// its section replaced and the plots copied to bench/ beside it, so that
+// they are committed with it.
+void writeOutputs(const BenchTable& table) {
+  const BenchSettings& s = table.settings;
+  const fs::path folder = s.output;
+  writePlots(table);
+  writeTextFile(folder / "bench.json", benchJson(table).dump(2) + "\n");
+  writeTextFile(folder / "bench.csv", benchCsv(table));
+  const std::string markdown = benchMarkdown(table);
+  writeTextFile(folder / "summary.md", markdown);
+  if (!s.markdown.empty()) {
+    const fs::path pictures = fs::path(s.markdown).parent_path() / "bench";
+    for (const ConfigurationResult& c : table.configurations)
+      fs::copy_file(folder / s.plotName(c.name), pictures / s.plotName(c.name), fs::copy_options::overwrite_existing);
+    replaceSection(s.markdown, s.quick ? "quick" : "full", markdown);
+  }
+  std::cout << "wrote " << (folder / "bench.json").string() << ", bench.csv, summary.md and the plots"
+            << (s.markdown.empty() ? "" : "; updated " + s.markdown) << "\n";
+}
+
 } // namespace
 
 void addBenchCommand(CLI::App& app) {
   struct Options {
     std::string scene = VLF_DEFAULT_SCENE, output, markdown, size = "256";
     bool quick = false;
-    int referenceSpp = 0, spp = 4, edgeSpp = RenderOptions().edgeSamplesPerPixel, lightSamples = 16,
-        threads = 0;
+    int referenceSpp = 0, threads = 0;
+    RenderOptions render;
   };
   auto o = std::make_shared<Options>();
+  o->render.samplesPerPixel = 4;
+  o->render.lightSamples = 16;
   CLI::App* command = app.add_subcommand(
       "bench", "Run time against error: the field at several qualities against a path-traced ground truth");
   command->add_flag("--quick", o->quick, "The presets only, and a shorter ground truth: a few minutes");
@@ -259,254 +657,30 @@ void addBenchCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--reference-spp", o->referenceSpp,
                       "Paths per pixel of the ground truth (default 4096, 1024 with --quick)");
-  command->add_option("--spp", o->spp, "Primary samples per pixel of the field's renders")->capture_default_str();
-  command->add_option("--edge-spp", o->edgeSpp, "Primary samples per pixel on geometric edges (<= --spp: none extra)")
+  command->add_option("--spp", o->render.samplesPerPixel, "Primary samples per pixel of the field's renders")
       ->capture_default_str();
-  command->add_option("--light-samples", o->lightSamples, "Shadow rays per primary sample of the field's renders")
+  command->add_option("--edge-spp", o->render.edgeSamplesPerPixel,
+                      "Primary samples per pixel on geometric edges (<= --spp: none extra)")
+      ->capture_default_str();
+  command->add_option("--light-samples", o->render.lightSamples, "Shadow rays per primary sample of the field's renders")
       ->capture_default_str();
   command->add_option("--threads", o->threads, "Worker threads (0: all cores)");
   command->callback([o] {
     limitThreads(o->threads);
-    const auto [width, height] = parseSize(o->size);
-    if (std::min(width, height) < 16 || std::max(width, height) > 4096)
-      throw InputError("--size " + o->size + ": each side must be 16..4096 pixels");
-    const std::string sizeText = std::to_string(width) + "x" + std::to_string(height);
-    const int referenceSpp = o->referenceSpp > 0 ? o->referenceSpp : (o->quick ? 1024 : 4096);
-    if (referenceSpp < 16) throw InputError("--reference-spp " + std::to_string(referenceSpp) + ": must be at least 16");
-    RenderOptions renderOptions;
-    renderOptions.samplesPerPixel = o->spp;
-    renderOptions.edgeSamplesPerPixel = o->edgeSpp;
-    renderOptions.lightSamples = o->lightSamples;
-    renderOptions.quiet = true;
-    renderOptions.validate();
-    const bool markdown = !o->markdown.empty();
-    if (markdown) checkWritable(o->markdown);
-    createOutputFolder("--output-dir", o->output);
-    const fs::path folder = o->output;
-    for (const char* name : {"bench.json", "bench.csv", "summary.md"}) checkWritable(folder / name);
-
+    BenchTable table;
+    table.settings = settingsOf(o->scene, o->output, o->markdown, o->size, o->quick, o->referenceSpp, o->render);
+    table.machine = machine();
     const Scene scene = loadSceneFile(o->scene);
-    const Camera camera = cornellBoxCamera(width, height);
-    // A further view: the field is view-independent, so a second view costs a render alone.
-    Camera further = camera;
-    further.eye = {120.0, 420.0, -350.0};
-    further.at = {330.0, 150.0, 300.0};
-
-    std::vector<Configuration> configurations(2);
-    configurations[0].name = "cornell";
-    configurations[1].name = "cornell-sphere";
-    ObjectOptions& sphere = configurations[1].objectOptions;
-    sphere.object = "sphere";
-    sphere.scale = 80.0;
-    sphere.translate = "370,80,110";
-    for (Configuration& c : configurations) c.object = c.objectOptions.resolve();
-
     const std::vector<SweepPoint> points = sweepPoints(scene, o->quick);
-    // The summary's pictures: beside the Markdown file (in bench/) when it
-    // is updated, so that they are committed with it; else beside the summary.
-    const fs::path pictures = markdown ? fs::path(o->markdown).parent_path() / "bench" : folder;
-    if (markdown) createOutputFolder("--markdown", pictures);
-    const auto plotLink = [&](const std::string& name) {
-      return markdown ? (fs::path("bench") / name).string() : name;
-    };
-    json report = {{"machine", machine()},   {"scene", o->scene},  {"width", width}, {"height", height},
-                   {"quick", o->quick},      {"reference_spp", referenceSpp}, {"render_spp", o->spp},
-                   {"light_samples", o->lightSamples}, {"configurations", json::array()}};
-    std::ostringstream csv;
-    csv << "configuration,kind,label,directions,resolution,element_size,tolerance,build_s,render_s,further_view_s,"
-           "move_s,peak_memory_bytes,file_bytes,block_error,relative_rmse,reference_s_to_equal_rmse\n";
-    std::ostringstream md;
-    const json m = report["machine"];
-    md << "## `vlf bench" << (o->quick ? " --quick" : "") << "`: run time against error\n\n"
-       << "Written by `./vlf bench" << (o->quick ? " --quick" : "") << " -o " << o->output
-       << (markdown ? " --markdown " + o->markdown : "") << "` (" << sizeText
-       << ", ground truth " << referenceSpp << " paths per pixel, field renders " << o->spp << " spp ("
-       << renderOptions.edgeSamplesPerPixel << " on edges) x " << o->lightSamples << " light samples, hybrid shading) on " << m["cpu"].get<std::string>() << ", "
-       << m["cores"].get<unsigned>() << " cores, " << m["memory"].get<std::string>() << ", "
-       << m["os"].get<std::string>() << ". Errors are against the ground truth with its own variance taken out "
-       << "(src/image_metrics.h): the 8x8-block error measures bias, the per-pixel relative RMSE what a viewer "
-       << "sees. *Reference to equal RMSE* is the path tracer's time to the field's RMSE on its measured curve "
-       << "(1/sqrt(time) beyond it, marked ~).\n\n";
-
-    for (const Configuration& configuration : configurations) {
-      const Scene seen = configuration.object ? placeObject(scene, *configuration.object) : scene;
-      const ReferenceImage truth = cachedReference(seen, camera, referenceSpp, 0, folder, configuration.name);
-      const std::vector<int> materials = pixelMaterials(seen, camera);
-
-      // The path tracer's own curve: independent renders (seed 1) at growing spp.
-      std::vector<CurvePoint> curve;
-      for (int spp = 4; spp <= referenceSpp / 4; spp *= 2) {
-        PathTracerOptions options;
-        options.samplesPerPixel = spp;
-        options.seed = 1;
-        options.quiet = true;
-        const ReferenceImage r = pathTrace(seen, camera, options);
-        curve.push_back({spp, r.seconds, blockError(truth.radiance, r.radiance).relativeMeanError,
-                         relativeRmse(truth.radiance, r.radiance, &truth.variance)});
-        std::cout << "bench: " << configuration.name << ": path tracer " << spp << " spp, " << seconds(r.seconds)
-                  << ", RMSE " << percent(curve.back().rmse) << std::endl;
-        csv << configuration.name << ",path_tracer," << spp << " spp,,,,,," << r.seconds << ",,,,,"
-            << curve.back().blockError << "," << curve.back().rmse << ",\n";
-      }
-
-      json fieldRows = json::array();
-      md << "### " << configuration.name
-         << (configuration.object ? " (the 1280-triangle sphere on the floor, default modes)" : "") << "\n\n"
-         << "| field | build | render | first view | further view | move | peak memory | file | block error | "
-            "RMSE | reference to equal RMSE | first view sooner | further view sooner |\n"
-         << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-      PlotSeries pathTracer{"path tracer", {}, {}, true, 200, 30, 30};
-      PlotSeries firstView{"field: first view (build + render)", {}, {}, false, 30, 90, 200};
-      PlotSeries furtherView{"field: further view (render)", {}, {}, false, 30, 160, 60};
-      PlotSeries extrapolated{"path tracer, 1/sqrt(time) beyond", {}, {}, true, 240, 160, 160};
-      for (const CurvePoint& p : curve) {
-        pathTracer.x.push_back(p.seconds);
-        pathTracer.y.push_back(p.rmse);
-      }
-      json defaultRow, tightRow; // the default preset, and the tolerance 1e-5 variation of it
-      for (std::size_t i = 0; i < points.size(); ++i) {
-        const SweepPoint& point = points[i];
-        BuildOptions buildOptions;
-        buildOptions.quiet = true;
-        resetPeakMemory();
-        const auto buildStart = Clock::now();
-        const LightField field = buildLightField(scene, point.parameters, buildOptions);
-        const double buildSeconds = since(buildStart);
-        const std::uint64_t peak = peakMemoryBytes();
-        const fs::path fieldFile = folder / ".bench-field.vdb";
-        saveLightField(field, scene, fieldFile);
-        const std::uintmax_t fileBytes = fs::file_size(fieldFile);
-        fs::remove(fieldFile);
-
-        const RenderedView view =
-            renderView(scene, field, camera, renderOptions, configuration.object, configuration.objectOptions);
-        const RenderedView furtherRender =
-            renderView(scene, field, further, renderOptions, configuration.object, configuration.objectOptions);
-        const double firstSeconds = buildSeconds + view.renderSeconds + view.objectSeconds;
-        const double furtherSeconds = furtherRender.renderSeconds + furtherRender.objectSeconds;
-        const double block = blockError(truth.radiance, view.image).relativeMeanError;
-        const double rmse = relativeRmse(truth.radiance, view.image, &truth.variance);
-        const auto [referenceSeconds, extrapolated] = timeToReach(curve, rmse);
-        if (!allFinite(view.image)) throw std::runtime_error("bench: the " + point.label + " render is not finite");
-        std::cout << "bench: " << configuration.name << ": [" << i + 1 << "/" << points.size() << "] "
-                  << point.label << ": build " << seconds(buildSeconds) << ", render " << seconds(view.renderSeconds)
-                  << ", RMSE " << percent(rmse) << ", block " << percent(block) << std::endl;
-        const FieldParameters& p = point.parameters;
-        fieldRows.push_back({{"label", point.label},
-                             {"parameters", p.toJson()},
-                             {"build_seconds", buildSeconds},
-                             {"render_seconds", view.renderSeconds},
-                             {"move_seconds", view.objectSeconds},
-                             {"first_view_seconds", firstSeconds},
-                             {"further_view_seconds", furtherSeconds},
-                             {"peak_memory_bytes", peak},
-                             {"file_bytes", fileBytes},
-                             {"block_error", block},
-                             {"relative_rmse", rmse},
-                             {"reference_seconds_to_equal_rmse", referenceSeconds},
-                             {"reference_time_extrapolated", extrapolated},
-                             {"surfaces", surfaceMeans(seen, materials, view.image, truth.radiance)},
-                             {"build", field.stats.toJson()},
-                             {"object", view.objectReport}});
-        if (point.label == "default") defaultRow = fieldRows.back();
-        if (point.label == "tolerance 1e-05") tightRow = fieldRows.back();
-        csv << configuration.name << ",field," << point.label << "," << p.directions << "," << p.resolution << ","
-            << p.elementSize << "," << p.tolerance << "," << buildSeconds << "," << view.renderSeconds << ","
-            << furtherSeconds << "," << view.objectSeconds << "," << peak << "," << fileBytes << "," << block << ","
-            << rmse << "," << referenceSeconds << "\n";
-        md << "| " << point.label << " | " << seconds(buildSeconds) << " | " << seconds(view.renderSeconds) << " | "
-           << seconds(firstSeconds) << " | " << seconds(furtherSeconds) << " | "
-           << (configuration.object ? seconds(view.objectSeconds) : "-") << " | " << std::fixed
-           << std::setprecision(0) << double(peak) / 1048576.0 << " MB | " << double(fileBytes) / 1048576.0
-           << " MB | " << percent(block) << " | " << percent(rmse) << " | " << (extrapolated ? "~" : "")
-           << seconds(referenceSeconds) << " | " << std::setprecision(1) << referenceSeconds / firstSeconds
-           << "x | " << std::setprecision(0) << referenceSeconds / furtherSeconds << "x |\n";
-        firstView.x.push_back(firstSeconds);
-        firstView.y.push_back(rmse);
-        furtherView.x.push_back(furtherSeconds);
-        furtherView.y.push_back(rmse);
-      }
-      // The path tracer's curve carried on to the field's smallest error.
-      const double smallest = *std::min_element(firstView.y.begin(), firstView.y.end());
-      if (smallest < curve.back().rmse) {
-        extrapolated.x = {curve.back().seconds, timeToReach(curve, smallest).first};
-        extrapolated.y = {curve.back().rmse, smallest};
-      }
-      const std::string plotName = std::string(o->quick ? "quick-" : "full-") + configuration.name + ".png";
-      const fs::path plot = folder / plotName;
-      writeLogLogPlot({pathTracer, extrapolated, firstView, furtherView},
-                      configuration.name + ": per-pixel relative RMSE against time, " + sizeText,
-                      "seconds", "relative RMSE", plot);
-      md << "\n![" << configuration.name << "](" << plotLink(plotName) << ")\n\nPath tracer: ";
-      for (const CurvePoint& p : curve) md << p.spp << " spp " << seconds(p.seconds) << " " << percent(p.rmse) << "; ";
-      md << "ground truth " << referenceSpp << " spp, " << seconds(truth.seconds) << ".\n\n";
-      if (!defaultRow.is_null()) {
-        md << "Mean radiance per surface, default field against the ground truth:";
-        for (const auto& [name, surface] : defaultRow["surfaces"].items())
-          md << " " << name << " " << (surface["relative_error"].get<double>() >= 0.0 ? "+" : "")
-             << percent(surface["relative_error"].get<double>()) << ";";
-        md << "\n\n";
-      }
-      md << workSkipped(defaultRow, tightRow);
-
-      json modeRows = json::array();
-      if (configuration.object) {
-        // Each object mode at default quality: its cost per move and its error.
-        const LightField field = buildLightField(scene, FieldParameters::preset(Quality::Default, scene), [] {
-          BuildOptions quiet;
-          quiet.quiet = true;
-          return quiet;
-        }());
-        md << "Object modes at default quality (move: the object's light and its effect on the scene, per move):\n\n"
-           << "| shading | shadows | move | block error | RMSE |\n|---|---|---|---|---|\n";
-        for (const char* shading : {"simple", "advanced", "full", "field"})
-          for (const char* shadows : {"none", "hard", "soft", "full", "field"}) {
-            ObjectOptions modes = configuration.objectOptions;
-            modes.shading = shading;
-            modes.shadows = shadows;
-            const RenderedView view = renderView(scene, field, camera, renderOptions, configuration.object, modes);
-            const double block = blockError(truth.radiance, view.image).relativeMeanError;
-            const double rmse = relativeRmse(truth.radiance, view.image, &truth.variance);
-            modeRows.push_back({{"shading", shading}, {"shadows", shadows}, {"move_seconds", view.objectSeconds},
-                                {"block_error", block}, {"relative_rmse", rmse}});
-            std::cout << "bench: " << configuration.name << ": object " << shading << "/" << shadows << ": move "
-                      << seconds(view.objectSeconds) << ", RMSE " << percent(rmse) << std::endl;
-            csv << configuration.name << ",object_mode," << shading << "/" << shadows << ",,,,,,,,"
-                << view.objectSeconds << ",,," << block << "," << rmse << ",\n";
-            md << "| " << shading << " | " << shadows << " | " << seconds(view.objectSeconds) << " | "
-               << percent(block) << " | " << percent(rmse) << " |\n";
-          }
-        md << "\n";
-      }
-
-      json curveRows = json::array();
-      for (const CurvePoint& p : curve)
-        curveRows.push_back({{"spp", p.spp}, {"seconds", p.seconds}, {"block_error", p.blockError}, {"relative_rmse", p.rmse}});
-      report["configurations"].push_back({{"name", configuration.name},
-                                          {"object", configuration.objectOptions.object},
-                                          {"ground_truth_seconds", truth.seconds},
-                                          {"path_tracer", curveRows},
-                                          {"field", fieldRows},
-                                          {"object_modes", modeRows}});
-    }
+    for (const Configuration& configuration : benchConfigurations())
+      table.configurations.push_back(measureConfiguration(scene, configuration, points, table.settings));
     BenchObjectOptions objectOptions;
-    objectOptions.folder = folder;
+    objectOptions.folder = o->output;
     objectOptions.quick = o->quick;
     objectOptions.size = o->quick ? 64 : 128;
-    objectOptions.referenceSpp = referenceSpp;
-    report["object"] = benchObject(objectOptions, md, csv);
-    writeTextFile(folder / "bench.json", report.dump(2) + "\n");
-    writeTextFile(folder / "bench.csv", csv.str());
-    writeTextFile(folder / "summary.md", md.str());
-    if (markdown) {
-      for (const Configuration& c : configurations) {
-        const std::string name = std::string(o->quick ? "quick-" : "full-") + c.name + ".png";
-        fs::copy_file(folder / name, pictures / name, fs::copy_options::overwrite_existing);
-      }
-      replaceSection(o->markdown, o->quick ? "quick" : "full", md.str());
-    }
-    std::cout << "wrote " << (folder / "bench.json").string() << ", bench.csv, summary.md and the plots"
-              << (markdown ? "; updated " + o->markdown : "") << "\n";
+    objectOptions.referenceSpp = table.settings.referenceSpp;
+    table.object = benchObject(objectOptions);
+    writeOutputs(table);
   });
 }
 

@@ -25,6 +25,40 @@ namespace {
 const std::map<std::string, FieldMode> shadingModes = {
     {"hybrid", FieldMode::Hybrid}, {"elements", FieldMode::Elements}, {"lookup", FieldMode::Lookup}};
 
+// A field file is built already: the options of a build do not apply.
+void refuseBuildOptions(const CLI::App& command, const std::string& fieldFile) {
+  for (const char* option : {"--quality", "--directions", "--resolution", "--element-size", "--tolerance", "--max-memory"})
+    if (command.count(option) > 0)
+      throw InputError(std::string(option) + ": sets how a field is built; --field " + fieldFile +
+                       " loads one already built");
+}
+
+void printRender(const Camera& camera, const RenderOptions& options, const std::string& shading,
+                 const RenderedView& view, const ObjectOptions& object) {
+  std::cout << "render: " << camera.width << "x" << camera.height << ", " << options.samplesPerPixel << " spp, "
+            << shading << " shading";
+  if (options.mode == FieldMode::Hybrid) std::cout << ", " << options.lightSamples << " light samples";
+  std::cout << ", " << view.renderSeconds << " s\n";
+  if (!view.objectReport.is_null())
+    std::cout << "object: " << object.object << ", shading " << object.shading << ", shadows " << object.shadows
+              << ", " << view.objectSeconds * 1e3 << " ms per move\n";
+}
+
+// --report: timings, the field's build and, with an object, its energy;
+// loadSeconds is what reading fieldFile took ("" when the field was built):
+// its subfields and transport, when the object needs them, are read in the
+// object's seconds_static_setup.
+void writeRenderReport(const std::string& path, const std::string& scene, const Camera& camera,
+                       const RenderedView& view, const LightField& field, const std::string& fieldFile,
+                       double loadSeconds) {
+  nlohmann::json report = {{"units", unitsJson()},        {"scene", scene},
+                           {"camera", cameraJson(camera)}, {"render_seconds", view.renderSeconds},
+                           {"field", field.stats.toJson()}, {"object", view.objectReport}};
+  if (!fieldFile.empty())
+    report["field_file"] = {{"load_seconds", loadSeconds}, {"bytes", std::filesystem::file_size(fieldFile)}};
+  writeTextFile(path, report.dump(2) + "\n");
+}
+
 } // namespace
 
 void addRenderCommand(CLI::App& app) {
@@ -68,11 +102,7 @@ void addRenderCommand(CLI::App& app) {
     checkWritable(o->output);
     if (!o->png.empty()) checkWritable(o->png);
     if (!o->report.empty()) checkWritable(o->report);
-    if (!o->field.empty())
-      for (const char* option : {"--quality", "--directions", "--resolution", "--element-size", "--tolerance", "--max-memory"})
-        if (command->count(option) > 0)
-          throw InputError(std::string(option) + ": sets how a field is built; --field " + o->field +
-                           " loads one already built");
+    if (!o->field.empty()) refuseBuildOptions(*command, o->field);
 
     const Scene scene = loadSceneFile(o->scene);
     const Camera camera = o->camera.resolve(scene);
@@ -84,27 +114,10 @@ void addRenderCommand(CLI::App& app) {
     if (o->field.empty()) printFieldSummary(field, std::cout);
 
     const RenderedView view = renderView(scene, field, camera, options, object, o->object);
-    const Image& image = view.image;
-    const double seconds = view.renderSeconds;
-
-    writeExr(image, o->output);
-    if (!o->png.empty()) writePng(image, o->png, o->exposure);
-    std::cout << "render: " << camera.width << "x" << camera.height << ", " << o->spp << " spp, " << o->shading << " shading";
-    if (options.mode == FieldMode::Hybrid) std::cout << ", " << o->lightSamples << " light samples";
-    std::cout << ", " << seconds << " s\n";
-    if (!view.objectReport.is_null())
-      std::cout << "object: " << o->object.object << ", shading " << o->object.shading << ", shadows "
-                << o->object.shadows << ", " << view.objectSeconds * 1e3 << " ms per move\n";
-    if (!o->report.empty()) {
-      nlohmann::json report = {{"units", unitsJson()},        {"scene", o->scene},
-                               {"camera", cameraJson(camera)}, {"render_seconds", seconds},
-                               {"field", field.stats.toJson()}, {"object", view.objectReport}};
-      // What reading --field took; its subfields and transport, when the object
-      // needs them, are read in its seconds_static_setup.
-      if (!o->field.empty())
-        report["field_file"] = {{"load_seconds", loadSeconds}, {"bytes", std::filesystem::file_size(o->field)}};
-      writeTextFile(o->report, report.dump(2) + "\n");
-    }
+    writeExr(view.image, o->output);
+    if (!o->png.empty()) writePng(view.image, o->png, o->exposure);
+    printRender(camera, options, o->shading, view, o->object);
+    if (!o->report.empty()) writeRenderReport(o->report, o->scene, camera, view, field, o->field, loadSeconds);
     std::cout << "wrote " << o->output << (o->png.empty() ? "" : " and " + o->png) << "\n";
   });
 }

@@ -70,9 +70,8 @@ def write_atomically(path, write):
             os.remove(temporary)
 
 
-def main():
-    arguments, width, height = parse_arguments()
-
+def make_dynamic_object(arguments):
+    """The Cornell box's draft field and the ball placed in it."""
     reader = vlfvtk.vtkVLFSceneReader()
     reader.SetFileName(SCENE)
     builder = vlfvtk.vtkLightFieldBuilder()
@@ -91,9 +90,14 @@ def main():
     dynamic.SetColor(0.75, 0.75, 0.75)
     dynamic.SetShadingMode(SHADING.index(arguments.shading))
     dynamic.SetShadowMode(SHADOWS.index(arguments.shadows))
+    return builder, dynamic
 
+
+def make_viewer(builder, dynamic, width, height):
+    """The off-screen viewer of the box with the ball's shadow and bounce, and
+    the list its window's errors go to."""
     viewer = vlfvtk.vtkLightFieldViewer()
-    viewer.SetMeshConnection(dynamic.GetOutputPort(1))  # the box with the ball's shadow and bounce
+    viewer.SetMeshConnection(dynamic.GetOutputPort(1))
     viewer.SetFieldConnection(builder.GetOutputPort(1))
     viewer.SetShowStatus(False)
     window = viewer.GetRenderWindow()
@@ -113,9 +117,13 @@ def main():
     camera.SetFocalPoint(278.0, 273.0, 0.0)
     camera.SetViewUp(0.0, 1.0, 0.0)
     camera.SetViewAngle(39.3077)
+    return viewer, errors
 
+
+def add_ball(viewer, dynamic):
+    """The ball drawn in its own radiance, tone-mapped."""
     colours = vlfvtk.vtkLightFieldToneMap()
-    colours.SetInputConnection(dynamic.GetOutputPort(0))  # the ball in its own radiance
+    colours.SetInputConnection(dynamic.GetOutputPort(0))
     mapper = vtkPolyDataMapper()
     mapper.SetInputConnection(colours.GetOutputPort())
     mapper.SetScalarModeToUsePointFieldData()
@@ -126,6 +134,9 @@ def main():
     ball.GetProperty().LightingOff()
     viewer.GetRenderer().AddActor(ball)
 
+
+def frame_writer(window):
+    """A function that writes the window's frame to a PNG file name."""
     grab = vtkWindowToImageFilter()
     grab.SetInput(window)
     grab.SetInputBufferTypeToRGB()
@@ -134,10 +145,17 @@ def main():
     png.SetInputConnection(grab.GetOutputPort())
 
     def write_png(name):
+        grab.Modified()
         png.SetFileName(name)
         png.Write()
         return png.GetErrorCode() == 0
 
+    return write_png
+
+
+def animate(arguments, viewer, errors, dynamic):
+    """Each frame along the path written; the energy table's header and rows."""
+    write_png = frame_writer(viewer.GetRenderWindow())
     header = None
     rows = []
     for frame in range(arguments.frames):
@@ -149,7 +167,6 @@ def main():
         if errors:
             sys.exit(f"cannot draw the frames: {errors[0]}")
         os.makedirs(arguments.output, exist_ok=True)
-        grab.Modified()
         write_atomically(os.path.join(arguments.output, f"frame_{frame:04d}.png"), write_png)
         energy = dynamic.GetEnergy()
         names = [energy.GetColumnName(c) for c in range(energy.GetNumberOfColumns())]
@@ -158,6 +175,15 @@ def main():
         rows.append([str(frame)] + [repr(v) for v in point] +
                     [repr(energy.GetValue(0, c).ToDouble()) for c in range(len(names))])
         print(f"frame {frame}: object update {dynamic.GetLastUpdateTime():.0f} ms")
+    return header, rows
+
+
+def main():
+    arguments, width, height = parse_arguments()
+    builder, dynamic = make_dynamic_object(arguments)
+    viewer, errors = make_viewer(builder, dynamic, width, height)
+    add_ball(viewer, dynamic)
+    header, rows = animate(arguments, viewer, errors, dynamic)
 
     def write_csv(name):
         with open(name, "w") as table:

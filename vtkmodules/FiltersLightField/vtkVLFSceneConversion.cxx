@@ -136,109 +136,119 @@ std::optional<std::vector<Material>> storedMaterials(vtkPolyData* polyData)
   return materials;
 }
 
-} // namespace
-
-Scene sceneFromPolyData(vtkPolyData* polyData, const std::string& source, bool requireEmitter, LoadReport* report)
+// The points, each finite.
+std::vector<glm::dvec3> positionsOf(vtkPolyData* polyData, const std::string& source)
 {
-  if (!polyData)
-  {
-    throw InputError(source + ": no polygon data");
-  }
-  const vtkIdType pointCount = polyData->GetNumberOfPoints();
-  const vtkIdType firstPolygon = polyData->GetNumberOfVerts() + polyData->GetNumberOfLines();
-  const vtkIdType polygonCount = polyData->GetNumberOfPolys();
-  const vtkIdType stripCount = polyData->GetNumberOfStrips();
-  if (polygonCount + stripCount == 0)
-  {
-    throw InputError(source + ": no triangles (" + std::to_string(pointCount) + " points, " +
-      std::to_string(polyData->GetNumberOfCells()) + " cells, none of them polygons or strips)");
-  }
-  vtkDataArray* reflectance = colourArray(polyData, "reflectance", "the diffuse albedo", true, source);
-  vtkDataArray* emission =
-    colourArray(polyData, "emission", "the emitted radiance of the front side", requireEmitter, source);
-
-  Scene scene;
-  scene.positions.resize(static_cast<std::size_t>(pointCount));
-  for (vtkIdType i = 0; i < pointCount; ++i)
+  std::vector<glm::dvec3> positions(static_cast<std::size_t>(polyData->GetNumberOfPoints()));
+  for (std::size_t i = 0; i < positions.size(); ++i)
   {
     double p[3];
-    polyData->GetPoint(i, p);
-    scene.positions[static_cast<std::size_t>(i)] = { p[0], p[1], p[2] };
-    if (!isFinite(scene.positions[static_cast<std::size_t>(i)]))
+    polyData->GetPoint(static_cast<vtkIdType>(i), p);
+    positions[i] = { p[0], p[1], p[2] };
+    if (!isFinite(positions[i]))
     {
-      throw InputError(source + ": point " + std::to_string(i) + " " +
-        formatTriple(scene.positions[static_cast<std::size_t>(i)]) + " is not finite");
+      throw InputError(source + ": point " + std::to_string(i) + " " + formatTriple(positions[i]) + " is not finite");
+    }
+  }
+  return positions;
+}
+
+// The polygons fan-triangulated and the strips cut into triangles, with the
+// cell each triangle comes from (for its material).
+class Triangulation
+{
+public:
+  Triangulation(vtkPolyData* polyData, const std::string& source)
+    : source_(source)
+    , points_(polyData->GetNumberOfPoints())
+  {
+    const vtkIdType firstPolygon = polyData->GetNumberOfVerts() + polyData->GetNumberOfLines();
+    this->AddPolygons(polyData->GetPolys(), firstPolygon);
+    this->AddStrips(polyData->GetStrips(), firstPolygon + polyData->GetNumberOfPolys());
+  }
+
+  std::vector<glm::uvec3> triangles;
+  std::vector<vtkIdType> cell;
+
+private:
+  void AddPolygons(vtkCellArray* polygons, vtkIdType firstCell)
+  {
+    auto at = vtk::TakeSmartPointer(polygons->NewIterator());
+    for (at->GoToFirstCell(); !at->IsDoneWithTraversal(); at->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      at->GetCurrentCell(size, ids);
+      const vtkIdType id = firstCell + at->GetCurrentCellId();
+      if (size < 3)
+      {
+        throw InputError(source_ + ": cell " + std::to_string(id) + " is a polygon of " + std::to_string(size) +
+          " points (at least 3 are needed)");
+      }
+      this->CheckPoints(id, size, ids);
+      for (vtkIdType k = 1; k + 1 < size; ++k)
+      {
+        this->Add(id, ids[0], ids[k], ids[k + 1]);
+      }
     }
   }
 
-  // The cell each triangle comes from, for its material.
-  std::vector<vtkIdType> triangleCell;
-  auto checkPoints = [&](vtkIdType cell, vtkIdType size, const vtkIdType* ids)
+  void AddStrips(vtkCellArray* strips, vtkIdType firstCell)
   {
-    for (vtkIdType k = 0; k < size; ++k)
-    {
-      if (ids[k] < 0 || ids[k] >= pointCount)
-      {
-        throw InputError(source + ": cell " + std::to_string(cell) + " refers to point " + std::to_string(ids[k]) +
-          ", but there are " + std::to_string(pointCount) + " points");
-      }
-    }
-  };
-  auto addTriangle = [&](vtkIdType cell, vtkIdType a, vtkIdType b, vtkIdType c)
-  {
-    scene.triangles.push_back({ static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b),
-      static_cast<std::uint32_t>(c) });
-    triangleCell.push_back(cell);
-  };
-  {
-    auto polygons = vtk::TakeSmartPointer(polyData->GetPolys()->NewIterator());
-    for (polygons->GoToFirstCell(); !polygons->IsDoneWithTraversal(); polygons->GoToNextCell())
+    auto at = vtk::TakeSmartPointer(strips->NewIterator());
+    for (at->GoToFirstCell(); !at->IsDoneWithTraversal(); at->GoToNextCell())
     {
       vtkIdType size;
       const vtkIdType* ids;
-      polygons->GetCurrentCell(size, ids);
-      const vtkIdType cell = firstPolygon + polygons->GetCurrentCellId();
-      if (size < 3)
-      {
-        throw InputError(source + ": cell " + std::to_string(cell) + " is a polygon of " + std::to_string(size) +
-          " points (at least 3 are needed)");
-      }
-      checkPoints(cell, size, ids);
-      for (vtkIdType k = 1; k + 1 < size; ++k)
-      {
-        addTriangle(cell, ids[0], ids[k], ids[k + 1]);
-      }
-    }
-  }
-  {
-    auto strips = vtk::TakeSmartPointer(polyData->GetStrips()->NewIterator());
-    for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
-    {
-      vtkIdType size;
-      const vtkIdType* ids;
-      strips->GetCurrentCell(size, ids);
-      const vtkIdType cell = firstPolygon + polygonCount + strips->GetCurrentCellId();
-      checkPoints(cell, size, ids);
+      at->GetCurrentCell(size, ids);
+      const vtkIdType id = firstCell + at->GetCurrentCellId();
+      this->CheckPoints(id, size, ids);
       // Every other triangle of a strip is wound the other way round.
       for (vtkIdType k = 0; k + 2 < size; ++k)
       {
         if (k % 2 == 0)
         {
-          addTriangle(cell, ids[k], ids[k + 1], ids[k + 2]);
+          this->Add(id, ids[k], ids[k + 1], ids[k + 2]);
         }
         else
         {
-          addTriangle(cell, ids[k + 1], ids[k], ids[k + 2]);
+          this->Add(id, ids[k + 1], ids[k], ids[k + 2]);
         }
       }
     }
   }
 
-  // Validate the colours of the cells that became triangles.
-  std::vector<Material> cellMaterial(static_cast<std::size_t>(polyData->GetNumberOfCells()));
+  void CheckPoints(vtkIdType id, vtkIdType size, const vtkIdType* ids) const
+  {
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= points_)
+      {
+        throw InputError(source_ + ": cell " + std::to_string(id) + " refers to point " + std::to_string(ids[k]) +
+          ", but there are " + std::to_string(points_) + " points");
+      }
+    }
+  }
+
+  void Add(vtkIdType id, vtkIdType a, vtkIdType b, vtkIdType c)
+  {
+    triangles.push_back(
+      { static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(c) });
+    cell.push_back(id);
+  }
+
+  const std::string& source_;
+  vtkIdType points_;
+};
+
+// The colours of the cells that became triangles, each valid.
+std::vector<Material> cellMaterials(vtkPolyData* polyData, const std::vector<vtkIdType>& triangleCell,
+  vtkDataArray* reflectance, vtkDataArray* emission, const std::string& source)
+{
+  std::vector<Material> materials(static_cast<std::size_t>(polyData->GetNumberOfCells()));
   for (const vtkIdType cell : triangleCell)
   {
-    Material& m = cellMaterial[static_cast<std::size_t>(cell)];
+    Material& m = materials[static_cast<std::size_t>(cell)];
     m.reflectance = tuple3(reflectance, cell);
     m.emission = emission ? tuple3(emission, cell) : glm::dvec3(0.0);
     const std::string problem = colourProblem(m);
@@ -247,9 +257,14 @@ Scene sceneFromPolyData(vtkPolyData* polyData, const std::string& source, bool r
       throw InputError(source + ": cell " + std::to_string(cell) + ": " + problem);
     }
   }
+  return materials;
+}
 
-  // Keep the stored materials (their order and names) when every cell agrees
-  // with its own; otherwise one material per distinct pair of colours.
+// The stored materials (their order and names) when every cell agrees with
+// its own; otherwise one material per distinct pair of colours.
+void assignMaterials(Scene& scene, vtkPolyData* polyData, const std::vector<vtkIdType>& triangleCell,
+  const std::vector<Material>& cellMaterial)
+{
   auto* materialIds = vtkIntArray::SafeDownCast(polyData->GetCellData()->GetArray("material"));
   std::optional<std::vector<Material>> stored = storedMaterials(polyData);
   bool useStored = stored && materialIds && materialIds->GetNumberOfComponents() == 1 &&
@@ -270,26 +285,50 @@ Scene sceneFromPolyData(vtkPolyData* polyData, const std::string& source, bool r
     {
       scene.triangleMaterial[t] = static_cast<std::uint32_t>(materialIds->GetValue(triangleCell[t]));
     }
+    return;
   }
-  else
+  std::map<std::pair<std::array<double, 3>, std::array<double, 3>>, std::uint32_t> materialOf;
+  for (std::size_t t = 0; t < triangleCell.size(); ++t)
   {
-    std::map<std::pair<std::array<double, 3>, std::array<double, 3>>, std::uint32_t> materialOf;
-    for (std::size_t t = 0; t < triangleCell.size(); ++t)
+    const Material& m = cellMaterial[static_cast<std::size_t>(triangleCell[t])];
+    const auto key = std::make_pair(std::array<double, 3>{ m.reflectance.x, m.reflectance.y, m.reflectance.z },
+      std::array<double, 3>{ m.emission.x, m.emission.y, m.emission.z });
+    auto [entry, added] = materialOf.try_emplace(key, static_cast<std::uint32_t>(scene.materials.size()));
+    if (added)
     {
-      const Material& m = cellMaterial[static_cast<std::size_t>(triangleCell[t])];
-      const auto key = std::make_pair(std::array<double, 3>{ m.reflectance.x, m.reflectance.y, m.reflectance.z },
-        std::array<double, 3>{ m.emission.x, m.emission.y, m.emission.z });
-      auto [entry, added] = materialOf.try_emplace(key, static_cast<std::uint32_t>(scene.materials.size()));
-      if (added)
-      {
-        scene.materials.push_back(m);
-        scene.materials.back().name = "material " + std::to_string(entry->second);
-      }
-      scene.triangleMaterial[t] = entry->second;
+      scene.materials.push_back(m);
+      scene.materials.back().name = "material " + std::to_string(entry->second);
     }
+    scene.triangleMaterial[t] = entry->second;
   }
+}
+
+} // namespace
+
+Scene sceneFromPolyData(vtkPolyData* polyData, const std::string& source, bool requireEmitter, LoadReport* report)
+{
+  if (!polyData)
+  {
+    throw InputError(source + ": no polygon data");
+  }
+  if (polyData->GetNumberOfPolys() + polyData->GetNumberOfStrips() == 0)
+  {
+    throw InputError(source + ": no triangles (" + std::to_string(polyData->GetNumberOfPoints()) + " points, " +
+      std::to_string(polyData->GetNumberOfCells()) + " cells, none of them polygons or strips)");
+  }
+  vtkDataArray* reflectance = colourArray(polyData, "reflectance", "the diffuse albedo", true, source);
+  vtkDataArray* emission =
+    colourArray(polyData, "emission", "the emitted radiance of the front side", requireEmitter, source);
+
+  Scene scene;
+  scene.positions = positionsOf(polyData, source);
+  Triangulation triangulation(polyData, source);
+  scene.triangles = std::move(triangulation.triangles);
+  assignMaterials(
+    scene, polyData, triangulation.cell, cellMaterials(polyData, triangulation.cell, reflectance, emission, source));
 
   const std::size_t dropped = dropDegenerateTriangles(scene, source);
+  const vtkIdType ignored = polyData->GetNumberOfVerts() + polyData->GetNumberOfLines();
   if (report)
   {
     report->droppedDegenerate = dropped;
@@ -298,9 +337,9 @@ Scene sceneFromPolyData(vtkPolyData* polyData, const std::string& source, bool r
       report->warnings.push_back(source + ": dropped " + std::to_string(dropped) +
         " degenerate (zero-area) triangles");
     }
-    if (firstPolygon > 0)
+    if (ignored > 0)
     {
-      report->warnings.push_back(source + ": ignored " + std::to_string(firstPolygon) +
+      report->warnings.push_back(source + ": ignored " + std::to_string(ignored) +
         " vertex and line cells (only polygons and strips are surfaces)");
     }
   }
