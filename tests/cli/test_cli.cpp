@@ -23,6 +23,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -63,11 +64,50 @@ std::ostream& operator<<(std::ostream& s, const Outcome& o) {
   return s << " after " << o.seconds << " s; stderr:\n" << o.err << "stdout:\n" << o.out;
 }
 
-// When to send SIGTERM to the child: `after` seconds, or as soon as `appears`
-// holds (polled every millisecond), whichever comes first.
+// When to send SIGTERM to the child: as soon as `reached` holds of it (polled
+// every millisecond), with its standard error `errorFd` (a file when -1).
 struct Interrupt {
-  double after = 0.0;
-  std::function<bool()> appears;
+  std::function<bool(pid_t)> reached;
+  int errorFd = -1;
+};
+
+// Whether a thread of process `pid` is blocked writing to its standard error
+// (/proc/PID/task/TID/syscall: "1 0x2 ..." is write(2, ...)).
+bool blockedWritingToStderr(pid_t pid) {
+  std::error_code error;
+  for (const fs::directory_entry& task : fs::directory_iterator("/proc/" + std::to_string(pid) + "/task", error))
+    if (readBytes(task.path() / "syscall").starts_with("1 0x2 ")) return true;
+  return false;
+}
+
+// A pipe whose buffer is full: a process given its write end blocks at its
+// first write. `filler` is how many bytes fill it.
+struct FullPipe {
+  int read = -1, write = -1;
+  std::size_t filler = 0;
+  FullPipe() {
+    int ends[2];
+    if (pipe2(ends, O_CLOEXEC) != 0) throw std::runtime_error("pipe2 failed");
+    read = ends[0];
+    write = ends[1];
+    fcntl(write, F_SETFL, O_NONBLOCK);
+    const std::string block(4096, 'x');
+    for (ssize_t n; (n = ::write(write, block.data(), block.size())) > 0;) filler += std::size_t(n);
+    fcntl(write, F_SETFL, 0);
+  }
+  // Takes the filler out again: the writer goes on.
+  void drainFiller() {
+    std::string buffer(filler, '\0');
+    for (std::size_t got = 0; got < filler;) {
+      const ssize_t n = ::read(read, buffer.data(), filler - got);
+      if (n <= 0) throw std::runtime_error("the full pipe closed");
+      got += std::size_t(n);
+    }
+  }
+  ~FullPipe() {
+    close(read);
+    close(write);
+  }
 };
 
 class Cli : public ::testing::Test {
@@ -97,8 +137,9 @@ protected:
     return file(name);
   }
 
-  // vlf ARGS, its output captured in files (no pipes to keep drained), with
-  // SIGINT and SIGTERM at their default action whatever ours are.
+  // vlf ARGS, its output captured in files (no pipes to keep drained, except
+  // an interrupt's standard error), with SIGINT and SIGTERM at their default
+  // action whatever ours are.
   Outcome run(const std::vector<std::string>& args, const std::optional<Interrupt>& interrupt = {}) const {
     const fs::path out = file(".stdout"), err = file(".stderr");
     std::vector<std::string> argv{kVlf.string()};
@@ -111,7 +152,10 @@ protected:
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (interrupt && interrupt->errorFd >= 0)
+      posix_spawn_file_actions_adddup2(&actions, interrupt->errorFd, STDERR_FILENO);
+    else
+      posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawnattr_t attributes;
     posix_spawnattr_init(&attributes);
     sigset_t defaults, none;
@@ -143,8 +187,7 @@ protected:
         ADD_FAILURE() << "waitpid: " << std::strerror(errno);
         return outcome;
       }
-      if (interrupt && !interrupted &&
-          (elapsed() >= interrupt->after || (interrupt->appears && interrupt->appears()))) {
+      if (interrupt && !interrupted && interrupt->reached(pid)) {
         kill(pid, SIGTERM);
         interrupted = true;
       }
@@ -649,20 +692,27 @@ TEST_F(CliInspect, ExclusiveDiagnostics) {
 
 // ------------------------------------------------------------------ signals
 
-// SIGTERM while the field is being built: vlf dies by it (or exits, if it
-// handles it so), and neither the field nor a temporary of it is left; a
-// field that was there keeps its bytes.
+// SIGTERM while the field is being built: vlf dies by it (its handler removes
+// the temporaries, then re-raises it), and neither the field nor a temporary
+// of it is left; a
+// field that was there keeps its bytes. The signal is sent at a point the
+// child is held at, not after a time: during the build, its standard error
+// is a full pipe, so that its first progress line (tracing the subfields,
+// before anything is saved) blocks it.
 class CliInterrupt : public Cli {
 protected:
   void expectInterruptedCleanly(const Outcome& outcome) const {
-    EXPECT_TRUE((!outcome.exited && outcome.signal == SIGTERM) || (outcome.exited && outcome.status != 0)) << outcome;
+    EXPECT_TRUE(!outcome.exited && outcome.signal == SIGTERM) << outcome;
+  }
+  Outcome buildHeldAtItsFirstMessage(const fs::path& output) const {
+    FullPipe errors;
+    return run(build(kCornellBox, output, {"--quality", "draft"}), Interrupt{blockedWritingToStderr, errors.write});
   }
 };
 
 TEST_F(CliInterrupt, SigtermDuringBuildLeavesNoField) {
   const fs::path output = file("FIELD.vdb");
-  const Outcome outcome = run(build(kCornellBox, output, {"--quality", "high"}), Interrupt{1.0, {}});
-  expectInterruptedCleanly(outcome);
+  expectInterruptedCleanly(buildHeldAtItsFirstMessage(output));
   EXPECT_FALSE(fs::exists(output));
   EXPECT_TRUE(temporariesOf(output).empty());
 }
@@ -671,26 +721,39 @@ TEST_F(CliInterrupt, SigtermDuringBuildKeepsExistingField) {
   const fs::path output = file("FIELD.vdb");
   const std::string previous = "the field of an earlier build\n";
   writeBytes(output, previous);
-  const Outcome outcome = run(build(kCornellBox, output, {"--quality", "high"}), Interrupt{1.0, {}});
-  expectInterruptedCleanly(outcome);
+  expectInterruptedCleanly(buildHeldAtItsFirstMessage(output));
   EXPECT_EQ(readBytes(output), previous);
   EXPECT_TRUE(temporariesOf(output).empty());
 }
 
 TEST_F(CliInterrupt, SigtermWhileWritingRemovesTemporary) {
-  // Interrupted as soon as the temporary appears: the signal handler, not the
-  // destructor, has to remove it. A draft build writes for long enough to be
-  // caught; if it slipped through, the finished field must then be whole.
+  // The child is held at its first progress line (nothing saved yet) while
+  // its field's temporary (AtomicFile's first name, ".FIELD.vdb.tmp-PID-0")
+  // is made a FIFO; released, it opens that and writes into it until the
+  // pipe is full, where it stays: SIGTERM comes once its bytes are there.
+  // The signal handler, not a destructor, has to remove the temporary.
   const fs::path output = file("FIELD.vdb");
   const std::string previous = "the field of an earlier build\n";
   writeBytes(output, previous);
+  FullPipe errors;
+  int temporary = -1;
+  const auto writingTheTemporary = [&](pid_t pid) {
+    if (temporary < 0) {
+      if (!blockedWritingToStderr(pid)) return false;
+      const fs::path fifo = file(".FIELD.vdb.tmp-" + std::to_string(pid) + "-0");
+      if (mkfifo(fifo.c_str(), 0600) != 0) throw std::runtime_error("mkfifo " + fifo.string() + " failed");
+      temporary = open(fifo.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+      errors.drainFiller();
+    }
+    char byte;
+    return read(temporary, &byte, 1) == 1;
+  };
   const Outcome outcome = run(build(kCornellBox, output, {"--quality", "draft", "--no-compress"}),
-                              Interrupt{kChildTimeLimit, [&] { return !temporariesOf(output).empty(); }});
-  EXPECT_TRUE(temporariesOf(output).empty());
-  if (outcome.exited && outcome.status == 0) {
-    GTEST_SKIP() << "the build wrote its field before the temporary was seen";
-  }
+                              Interrupt{writingTheTemporary, errors.write});
+  ASSERT_GE(temporary, 0) << outcome;
+  close(temporary);
   expectInterruptedCleanly(outcome);
+  EXPECT_TRUE(temporariesOf(output).empty());
   EXPECT_EQ(readBytes(output), previous);
 }
 

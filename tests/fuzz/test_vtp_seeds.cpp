@@ -62,8 +62,11 @@ TEST(VtpSeeds, EachLoadsAsTheSceneItWasWrittenFrom) {
     for (const char* mode : {"ascii", "binary", "appended"}) {
       const fs::path seed = corpus / (std::string(stem) + "-" + mode + ".vtp");
       const Scene scene = cli::loadSceneFile(seed.string());
-      EXPECT_EQ(scene.triangleCount(), expected.triangleCount()) << seed;
-      EXPECT_EQ(scene.materials.size(), expected.materials.size()) << seed;
+      // Geometry and materials, bit for bit (Scene::hash), and the names beside.
+      EXPECT_EQ(scene.hash(), expected.hash()) << seed;
+      ASSERT_EQ(scene.materials.size(), expected.materials.size()) << seed;
+      for (std::size_t m = 0; m < scene.materials.size(); ++m)
+        EXPECT_EQ(scene.materials[m].name, expected.materials[m].name) << seed;
       ++seeds;
     }
   }

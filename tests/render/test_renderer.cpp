@@ -246,7 +246,10 @@ TEST(Renderer, HybridDirectLightConverges) {
 
 TEST(Renderer, ModesAgreeOnTheCornellBoxOnAverage) {
   // Below the light: the lookup blurs the light into the ceiling around it,
-  // which would dominate the means.
+  // which would dominate the means. The modes read the same solution in
+  // different ways: measured, the elements' mean is 1.2% and the lookup's
+  // 2.5% below the hybrid's here (the images are deterministic); the bounds
+  // are about 1.6 times those, a mode 5% off fails.
   const Camera camera = cornellBoxCamera(48, 48);
   auto lowerMean = [&](FieldMode mode) {
     const Image image = cornell().image(camera, withMode(mode, 4, 16));
@@ -256,8 +259,8 @@ TEST(Renderer, ModesAgreeOnTheCornellBoxOnAverage) {
     return sum;
   };
   const double hybrid = lowerMean(FieldMode::Hybrid);
-  EXPECT_NEAR(lowerMean(FieldMode::Elements), hybrid, 0.1 * hybrid);
-  EXPECT_NEAR(lowerMean(FieldMode::Lookup), hybrid, 0.1 * hybrid);
+  EXPECT_NEAR(lowerMean(FieldMode::Elements), hybrid, 0.02 * hybrid);
+  EXPECT_NEAR(lowerMean(FieldMode::Lookup), hybrid, 0.04 * hybrid);
 }
 
 TEST(Renderer, ReportsProgressToTheEnd) {
