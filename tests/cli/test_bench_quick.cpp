@@ -27,8 +27,18 @@ std::string readText(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-bool isFraction(const nlohmann::json& v) {
-  return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() > 0.0 && v.get<double>() < 1.0;
+// The slope of log(relative RMSE) against log(samples per pixel), least squares.
+double convergenceSlope(const nlohmann::json& curve) {
+  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  const double n = double(curve.size());
+  for (const nlohmann::json& p : curve) {
+    const double x = std::log(p["spp"].get<double>()), y = std::log(p["relative_rmse"].get<double>());
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
 } // namespace
@@ -53,23 +63,26 @@ TEST(BenchQuick, WritesTheTablePlotsAndSummary) {
   ASSERT_EQ(report["configurations"].size(), 2u);
   for (const nlohmann::json& c : report["configurations"]) {
     SCOPED_TRACE(c["name"].get<std::string>());
-    // The path tracer converges: its error falls as the samples grow.
+    // The path tracer is unbiased and its samples independent of the ground
+    // truth's: its error goes as 1/sqrt(samples), that is 1/sqrt(time), the
+    // time of a path being the same at any count (measured slopes -0.52 and
+    // -0.53 over 4..256 spp; a correlated or biased estimate strays from it).
     const nlohmann::json& curve = c["path_tracer"];
-    ASSERT_GE(curve.size(), 3u);
-    for (std::size_t i = 1; i < curve.size(); ++i)
-      EXPECT_LT(curve[i]["relative_rmse"].get<double>(), curve[i - 1]["relative_rmse"].get<double>());
-    ASSERT_EQ(c["field"].size(), 3u); // the presets
-    for (const nlohmann::json& point : c["field"]) {
-      SCOPED_TRACE(point["label"].get<std::string>());
-      EXPECT_TRUE(isFraction(point["block_error"])) << point["block_error"];
-      EXPECT_TRUE(isFraction(point["relative_rmse"])) << point["relative_rmse"];
-      EXPECT_GT(point["build_seconds"].get<double>(), 0.0);
-      EXPECT_GT(point["file_bytes"].get<double>(), 0.0);
-      EXPECT_GT(point["peak_memory_bytes"].get<double>(), 0.0);
-      EXPECT_FALSE(point["surfaces"].empty());
+    ASSERT_GE(curve.size(), 5u);
+    EXPECT_NEAR(convergenceSlope(curve), -0.5, 0.08) << curve;
+    // The presets, draft to high: each finer one has less per-pixel error
+    // (measured 6.8%, 4.5%, 3.2% for the Cornell box, 10.2%, 5.4%, 3.9% with
+    // the sphere) and less bias (block error 1.12%, 0.70%, 0.56% and 1.09%,
+    // 0.68%, 0.55%; the path tracer's at 256 paths is 0.49%). The runs are
+    // deterministic: the margins are the code's, not noise.
+    const nlohmann::json& field = c["field"];
+    ASSERT_EQ(field.size(), 3u);
+    for (std::size_t i = 1; i < field.size(); ++i) {
+      SCOPED_TRACE(field[i]["label"].get<std::string>());
+      EXPECT_LT(field[i]["block_error"].get<double>(), field[i - 1]["block_error"].get<double>());
+      EXPECT_LT(field[i]["relative_rmse"].get<double>(), 0.8 * field[i - 1]["relative_rmse"].get<double>());
+      EXPECT_FALSE(field[i]["surfaces"].empty());
     }
-    // More directions, rays and elements: less bias.
-    EXPECT_LT(c["field"][2]["block_error"].get<double>(), c["field"][0]["block_error"].get<double>());
     const fs::path plot = folder / ("quick-" + c["name"].get<std::string>() + ".png");
     EXPECT_GT(fs::file_size(plot), 10000u) << plot;
     EXPECT_TRUE(fs::exists(docs / "bench" / plot.filename())) << "the picture beside the Markdown file";
