@@ -83,7 +83,11 @@ std::string flagOf(const std::string& parameter) {
       {"elementSize", "--element-size"}, {"tolerance", "--tolerance"},   {"samplesPerPixel", "--spp"},
       {"minBounces", "--min-bounces"}, {"eye", "--eye"},                  {"at", "--at"},
       {"up", "--up"},               {"fovDegrees", "--fov"},              {"width", "--size"},
-      {"height", "--size"}};
+      {"height", "--size"},         {"directSamples", "--direct-samples"}, {"maxIterations", "--max-iterations"},
+      {"edgeSamplesPerPixel", "--edge-spp"}, {"lightSamples", "--light-samples"}, {"object", "--object"},
+      {"scale", "--object-scale"},  {"rotationDegrees", "--object-rotate"}, {"translation", "--object-translate"},
+      {"colour", "--object-color"}, {"sampleSpacing", "--object-sample-spacing"},
+      {"shadingMode", "--object-shading"}, {"shadowMode", "--object-shadows"}};
   const auto flag = flags.find(parameter);
   return flag == flags.end() ? parameter : flag->second;
 }

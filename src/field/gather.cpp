@@ -68,21 +68,14 @@ glm::dvec3 FieldGather::incoming(const glm::dvec3& x, std::size_t direction, con
   const SubfieldGrid& g = (*field_.subfields)[pair].grid;
   // Bilinear over the four rays around x; a ray that sees nothing upstream
   // contributes the black background.
-  const glm::dvec2 cell = g.cellPosition(x) - 0.5;
-  const int i0 = int(std::floor(cell.x)), j0 = int(std::floor(cell.y));
-  const double fx = cell.x - i0, fy = cell.y - j0;
   glm::dvec3 sum(0.0);
   double weightSum = 0.0;
-  for (int dj = 0; dj < 2; ++dj)
-    for (int di = 0; di < 2; ++di) {
-      const int i = i0 + di, j = j0 + dj;
-      if (i < 0 || j < 0 || i >= g.resolution || j >= g.resolution) continue;
-      const double w = (di ? fx : 1.0 - fx) * (dj ? fy : 1.0 - fy);
-      glm::dvec3 L(0.0);
-      upstream(pair, std::size_t(j) * g.resolution + i, x, forward, reading, L);
-      sum += w * L;
-      weightSum += w;
-    }
+  for (const SubfieldGrid::RayAround& ray : g.raysAround(x)) {
+    glm::dvec3 L(0.0);
+    upstream(pair, ray.ray, x, forward, reading, L);
+    sum += ray.weight * L;
+    weightSum += ray.weight;
+  }
   return weightSum > 0.0 ? sum / weightSum : glm::dvec3(0.0);
 }
 

@@ -107,48 +107,39 @@ Quality parseQuality(const std::string& name) {
   if (name == "draft") return Quality::Draft;
   if (name == "default") return Quality::Default;
   if (name == "high") return Quality::High;
-  throw InputError("--quality " + name + ": unknown preset (expected draft, default or high)");
+  throw ParameterError("quality", name + ": unknown preset (expected draft, default or high)");
 }
 
 FieldParameters FieldParameters::preset(Quality quality, const Scene& scene) {
-  const double radius = scene.bounds().radius();
+  // Each step up halves the ray spacing and the element size, with 2.3-2.6
+  // times the directions.
+  struct Preset {
+    int directions, resolution;
+    double elementsPerRadius, tolerance;
+  };
+  static constexpr Preset draft{300, 64, 8.0, 1e-3}, standard{768, 128, 16.0, 1e-4}, high{1728, 256, 32.0, 1e-5};
+  const Preset& chosen = quality == Quality::Draft ? draft : quality == Quality::Default ? standard : high;
   FieldParameters p;
-  switch (quality) {
-  case Quality::Draft:
-    p.directions = 300;
-    p.resolution = 64;
-    p.elementSize = radius / 8.0;
-    p.tolerance = 1e-3;
-    break;
-  case Quality::Default:
-    p.directions = 768;
-    p.resolution = 128;
-    p.elementSize = radius / 16.0;
-    p.tolerance = 1e-4;
-    break;
-  case Quality::High:
-    p.directions = 1728;
-    p.resolution = 256;
-    p.elementSize = radius / 32.0;
-    p.tolerance = 1e-5;
-    break;
-  }
+  p.directions = chosen.directions;
+  p.resolution = chosen.resolution;
+  p.elementSize = scene.bounds().radius() / chosen.elementsPerRadius;
+  p.tolerance = chosen.tolerance;
   return p;
 }
 
 void FieldParameters::validate() const {
-  auto bad = [](const std::string& option, const std::string& value, const std::string& why) {
-    throw InputError(option + " " + value + ": " + why);
+  auto bad = [](const std::string& parameter, const std::string& value, const std::string& why) {
+    throw ParameterError(parameter, value + ": " + why);
   };
   if (directions < 12 || directions > 200000)
-    bad("--directions", std::to_string(directions), "must be between 12 and 200000");
-  if (resolution < 1 || resolution > 8192) bad("--resolution", std::to_string(resolution), "must be between 1 and 8192");
+    bad("directions", std::to_string(directions), "must be between 12 and 200000");
+  if (resolution < 1 || resolution > 8192) bad("resolution", std::to_string(resolution), "must be between 1 and 8192");
   if (!(elementSize > 0.0) || !std::isfinite(elementSize))
-    bad("--element-size", std::to_string(elementSize), "must be a positive length");
-  if (!(tolerance > 0.0) || !(tolerance < 1.0)) bad("--tolerance", std::to_string(tolerance), "must be in (0, 1)");
+    bad("elementSize", std::to_string(elementSize), "must be a positive length");
+  if (!(tolerance > 0.0) || !(tolerance < 1.0)) bad("tolerance", std::to_string(tolerance), "must be in (0, 1)");
   if (directSamples < 0 || directSamples > 1 << 20)
-    bad("--direct-samples", std::to_string(directSamples), "must be between 0 and 1048576");
-  if (maxIterations < 1) bad("--max-iterations", std::to_string(maxIterations), "must be at least 1");
+    bad("directSamples", std::to_string(directSamples), "must be between 0 and 1048576");
+  if (maxIterations < 1) bad("maxIterations", std::to_string(maxIterations), "must be at least 1");
 }
 
 nlohmann::json FieldParameters::toJson() const {
@@ -217,10 +208,10 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
   if (needed > limit) {
     // The crossings grow like n^2 and the pairs like N: scale n down to fit.
     const double fit = parameters.resolution * std::sqrt(double(limit) / double(needed)) * 0.95;
-    throw InputError("the field needs about " + formatBytes(double(needed)) + " but " + formatBytes(double(limit)) +
-                     " is available (--resolution " + std::to_string(parameters.resolution) + ", --directions " +
-                     std::to_string(parameters.directions) + "); --resolution " + std::to_string(int(fit)) +
-                     " or fewer directions would fit");
+    throw ParameterError("resolution", std::to_string(parameters.resolution) + ": the field needs about " +
+                                           formatBytes(double(needed)) + " at " + std::to_string(parameters.directions) +
+                                           " directions but " + formatBytes(double(limit)) + " is available; " +
+                                           std::to_string(int(fit)) + ", or fewer directions, would fit");
   }
 
   LightField field;

@@ -76,50 +76,63 @@ LedgerEntry account(int iteration, const TransportMatrix& T, const Field3& sourc
   return e;
 }
 
-} // namespace
+// The system per side x and channel: the unknown U solves C U = C q + rho G U,
+// q = Le with the field carrying everything, q = rho E_direct / pi with the
+// first bounce sampled apart. It is solved as M U = b, b = C q / rho and
+// M = C / rho - G, on the unknowns (sides that reflect and that rays reach),
+// preconditioned by M's diagonal C / rho.
+struct System {
+  Field3 emission, reflectance, q, source, directReceived, diagonal, unknown;
+};
 
-Radiosity propagate(const Scene& scene, const ElementMesh& elements, const TransportMatrix& T,
-                    const PropagationOptions& options, const DirectLight* direct) {
+System setUpSystem(const Scene& scene, const ElementMesh& elements, const TransportMatrix& T,
+                   const DirectLight* direct) {
   const std::size_t n = T.sides();
-  // The unknown U solves C U = C q + rho G U: q = Le with the field carrying
-  // everything, q = rho E_direct / pi with the first bounce sampled apart.
-  Field3 emission(n), reflectance(n), q(n), source(n), directReceived(n, glm::dvec3(0.0));
-  Field3 diagonal(n, glm::dvec3(0.0)), unknown(n, glm::dvec3(0.0));
+  System s{Field3(n), Field3(n), Field3(n), Field3(n), Field3(n, glm::dvec3(0.0)), Field3(n, glm::dvec3(0.0)),
+           Field3(n, glm::dvec3(0.0))};
   for (std::size_t x = 0; x < n; ++x) {
-    emission[x] = sideEmission(scene, elements, x);
-    reflectance[x] = sideReflectance(scene, elements, x);
+    s.emission[x] = sideEmission(scene, elements, x);
+    s.reflectance[x] = sideReflectance(scene, elements, x);
     const double C = T.crossings[x / 2];
     if (direct) {
-      q[x] = reflectance[x] * direct->irradiance[x] / std::numbers::pi;
-      directReceived[x] = C * direct->irradiance[x] / std::numbers::pi;
+      s.q[x] = s.reflectance[x] * direct->irradiance[x] / std::numbers::pi;
+      s.directReceived[x] = C * direct->irradiance[x] / std::numbers::pi;
     } else {
-      q[x] = emission[x];
+      s.q[x] = s.emission[x];
     }
-    source[x] = C * q[x];
+    s.source[x] = C * s.q[x];
     for (int c = 0; c < 3; ++c) {
       // A side that reflects nothing, or that no ray reaches, keeps U = q.
-      if (reflectance[x][c] > 0.0 && C > 0.0) {
-        unknown[x][c] = 1.0;
-        diagonal[x][c] = C / reflectance[x][c];
+      if (s.reflectance[x][c] > 0.0 && C > 0.0) {
+        s.unknown[x][c] = 1.0;
+        s.diagonal[x][c] = C / s.reflectance[x][c];
       }
     }
   }
+  return s;
+}
 
-  Radiosity result;
-  Field3 U = q, GU, Gp, r(n), z(n), p(n, glm::dvec3(0.0)), Mp(n);
+// Preconditioned conjugate gradients from U = q until the ledger's residual
+// is within tolerance; U and GU = G U on return, one ledger entry per
+// iteration in `result`.
+void conjugateGradients(const TransportMatrix& T, const System& s, const PropagationOptions& options,
+                        const DirectLight* direct, Field3& U, Field3& GU, Radiosity& result) {
+  const std::size_t n = T.sides();
+  Field3 Gp, r(n), z(n), p(n, glm::dvec3(0.0)), Mp(n);
+  U = s.q;
   multiplyTransport(T, U, GU);
-  // r = b - M U on the unknowns, with b = C q / rho and M = C / rho - G.
   for (std::size_t x = 0; x < n; ++x)
     for (int c = 0; c < 3; ++c)
-      r[x][c] = unknown[x][c] > 0.0 ? source[x][c] / reflectance[x][c] - diagonal[x][c] * U[x][c] + GU[x][c] : 0.0;
-  result.ledger.push_back(account(0, T, source, directReceived, reflectance, U, GU, direct));
+      r[x][c] = s.unknown[x][c] > 0.0 ? s.source[x][c] / s.reflectance[x][c] - s.diagonal[x][c] * U[x][c] + GU[x][c]
+                                      : 0.0;
+  result.ledger.push_back(account(0, T, s.source, s.directReceived, s.reflectance, U, GU, direct));
 
   glm::dvec3 rz(0.0), rzPrevious(0.0);
   int iteration = 0;
   while (result.ledger.back().residual > options.tolerance && iteration < options.maxIterations) {
     ++iteration;
     for (std::size_t x = 0; x < n; ++x)
-      for (int c = 0; c < 3; ++c) z[x][c] = unknown[x][c] > 0.0 ? r[x][c] / diagonal[x][c] : 0.0;
+      for (int c = 0; c < 3; ++c) z[x][c] = s.unknown[x][c] > 0.0 ? r[x][c] / s.diagonal[x][c] : 0.0;
     rz = dot3(r, z);
     for (std::size_t x = 0; x < n; ++x)
       for (int c = 0; c < 3; ++c) {
@@ -127,7 +140,7 @@ Radiosity propagate(const Scene& scene, const ElementMesh& elements, const Trans
         p[x][c] = z[x][c] + beta * p[x][c];
       }
     multiplyTransport(T, p, Gp);
-    for (std::size_t x = 0; x < n; ++x) Mp[x] = unknown[x] * (diagonal[x] * p[x] - Gp[x]);
+    for (std::size_t x = 0; x < n; ++x) Mp[x] = s.unknown[x] * (s.diagonal[x] * p[x] - Gp[x]);
     const glm::dvec3 pMp = dot3(p, Mp);
     glm::dvec3 alpha(0.0);
     for (int c = 0; c < 3; ++c) alpha[c] = pMp[c] > 0.0 ? rz[c] / pMp[c] : 0.0;
@@ -137,33 +150,49 @@ Radiosity propagate(const Scene& scene, const ElementMesh& elements, const Trans
       GU[x] += alpha * Gp[x];
     }
     rzPrevious = rz;
-    result.ledger.push_back(account(iteration, T, source, directReceived, reflectance, U, GU, direct));
+    result.ledger.push_back(account(iteration, T, s.source, s.directReceived, s.reflectance, U, GU, direct));
   }
   result.iterations = iteration;
+}
 
-  // G U afresh: the running product gathers rounding over the iterations.
-  multiplyTransport(T, U, GU);
-  result.ledger.back() = account(iteration, T, source, directReceived, reflectance, U, GU, direct);
-  result.converged = result.ledger.back().residual <= options.tolerance;
-
+// Radiance and irradiance per side from the solution U and GU = G U.
+void writeSolution(const TransportMatrix& T, const System& s, const Field3& U, const Field3& GU,
+                   const DirectLight* direct, Radiosity& result) {
+  const std::size_t n = T.sides();
   result.radiance.resize(n);
   result.irradiance.resize(n);
   result.directIrradiance.resize(n);
   Field3 GLe;
-  if (!direct) multiplyTransport(T, emission, GLe);
+  if (!direct) multiplyTransport(T, s.emission, GLe);
   for (std::size_t x = 0; x < n; ++x) {
     const double C = T.crossings[x / 2];
     const glm::dvec3 fieldIrradiance = C > 0.0 ? std::numbers::pi * GU[x] / C : glm::dvec3(0.0);
     if (direct) {
       result.directIrradiance[x] = direct->irradiance[x];
       result.irradiance[x] = direct->irradiance[x] + fieldIrradiance;
-      result.radiance[x] = emission[x] + U[x];
+      result.radiance[x] = s.emission[x] + U[x];
     } else {
       result.directIrradiance[x] = C > 0.0 ? std::numbers::pi * GLe[x] / C : glm::dvec3(0.0);
       result.irradiance[x] = fieldIrradiance;
       result.radiance[x] = U[x];
     }
   }
+}
+
+} // namespace
+
+Radiosity propagate(const Scene& scene, const ElementMesh& elements, const TransportMatrix& T,
+                    const PropagationOptions& options, const DirectLight* direct) {
+  const System system = setUpSystem(scene, elements, T, direct);
+  Radiosity result;
+  Field3 U, GU;
+  conjugateGradients(T, system, options, direct, U, GU, result);
+  // G U afresh: the running product gathers rounding over the iterations.
+  multiplyTransport(T, U, GU);
+  result.ledger.back() = account(result.iterations, T, system.source, system.directReceived, system.reflectance, U,
+                                 GU, direct);
+  result.converged = result.ledger.back().residual <= options.tolerance;
+  writeSolution(T, system, U, GU, direct, result);
   return result;
 }
 

@@ -24,6 +24,22 @@ glm::dvec2 SubfieldGrid::cellPosition(const glm::dvec3& point) const {
   return (glm::dvec2(glm::dot(p, u), glm::dot(p, v)) + radius) / spacing();
 }
 
+SubfieldGrid::RaysAround SubfieldGrid::raysAround(const glm::dvec3& point) const {
+  const glm::dvec2 cell = cellPosition(point) - 0.5;
+  const int i0 = int(std::floor(cell.x)), j0 = int(std::floor(cell.y));
+  const double fx = cell.x - i0, fy = cell.y - j0;
+  RaysAround around;
+  for (int dj = 0; dj < 2; ++dj)
+    for (int di = 0; di < 2; ++di) {
+      const int i = i0 + di, j = j0 + dj;
+      if (i < 0 || j < 0 || i >= resolution || j >= resolution) continue;
+      around.rays[std::size_t(around.count++)] = {std::size_t(j) * resolution + i,
+                                                   (di ? fx : 1.0 - fx) * (dj ? fy : 1.0 - fy),
+                                                   ((i - cell.x) * u + (j - cell.y) * v) * spacing()};
+    }
+  return around;
+}
+
 namespace {
 
 constexpr int tileWidth = 4, tileHeight = 2; // one 8-ray packet
@@ -95,18 +111,7 @@ Subfield traceSubfield(const EmbreeScene& embree, const Scene& scene, const Elem
         cellOf[k] = j * n + i;
         if (!valid[k]) continue;
         ++active;
-        const glm::dvec3 o = embree.toLocal(grid.rayOrigin(i, j));
-        packet.ray.org_x[k] = float(o.x);
-        packet.ray.org_y[k] = float(o.y);
-        packet.ray.org_z[k] = float(o.z);
-        packet.ray.dir_x[k] = float(grid.w.x);
-        packet.ray.dir_y[k] = float(grid.w.y);
-        packet.ray.dir_z[k] = float(grid.w.z);
-        packet.ray.tnear[k] = 0.0f;
-        packet.ray.time[k] = 0.0f;
-        packet.ray.mask[k] = ~0u;
-        packet.ray.id[k] = unsigned(k);
-        packet.ray.flags[k] = 0;
+        embree.startRay(packet.ray, k, grid.rayOrigin(i, j), grid.w);
       }
       field.tracedRays += active;
       while (active > 0) {

@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -28,6 +29,22 @@ struct SubfieldGrid {
   glm::dvec3 rayOrigin(int i, int j) const;
   // Grid position (continuous, in cells) of a world point's projection.
   glm::dvec2 cellPosition(const glm::dvec3& point) const;
+
+  // The rays around a point for bilinear interpolation (rays sit at cell
+  // centres): the up to four of them on the grid, with their weights (which
+  // may be 0), and where each passes relative to the point, in the u-v plane.
+  struct RayAround {
+    std::size_t ray; // j * n + i
+    double weight;
+    glm::dvec3 offset;
+  };
+  struct RaysAround {
+    std::array<RayAround, 4> rays;
+    int count = 0;
+    const RayAround* begin() const { return rays.data(); }
+    const RayAround* end() const { return rays.data() + count; }
+  };
+  RaysAround raysAround(const glm::dvec3& point) const;
 };
 
 struct Subfield {

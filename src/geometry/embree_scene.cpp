@@ -24,6 +24,21 @@ std::string lastEmbreeError() {
 }
 } // namespace
 
+void EmbreeScene::startRay(RTCRay8& ray, int k, const glm::dvec3& origin, const glm::dvec3& direction) const {
+  const glm::dvec3 o = toLocal(origin);
+  ray.org_x[k] = float(o.x);
+  ray.org_y[k] = float(o.y);
+  ray.org_z[k] = float(o.z);
+  ray.dir_x[k] = float(direction.x);
+  ray.dir_y[k] = float(direction.y);
+  ray.dir_z[k] = float(direction.z);
+  ray.tnear[k] = 0.0f;
+  ray.time[k] = 0.0f;
+  ray.mask[k] = ~0u;
+  ray.id[k] = unsigned(k);
+  ray.flags[k] = 0;
+}
+
 RTCDevice embreeDevice() {
   static RTCDevice device = [] {
     RTCDevice created = rtcNewDevice(nullptr);

@@ -39,6 +39,10 @@ public:
   // World-space ray with a unit direction; tnear and tfar in world units.
   std::optional<Hit> intersect(const glm::dvec3& origin, const glm::dvec3& direction, double tnear, double tfar) const;
   bool occluded(const glm::dvec3& origin, const glm::dvec3& direction, double tnear, double tfar) const;
+  // Lane k of a packet: a ray from the world point `origin` along the unit
+  // `direction`, starting at the origin, all geometry visible; its tfar is
+  // the caller's (in the local frame).
+  void startRay(RTCRay8& ray, int k, const glm::dvec3& origin, const glm::dvec3& direction) const;
 
 private:
   RTCScene scene_ = nullptr;

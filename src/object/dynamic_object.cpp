@@ -91,26 +91,26 @@ glm::dmat4 ObjectTransform::matrix() const {
 
 void ObjectTransform::validate() const {
   if (!(scale > 0.0) || !std::isfinite(scale))
-    throw InputError("--object-scale " + std::to_string(scale) + ": must be a positive number");
+    throw ParameterError("scale", std::to_string(scale) + ": must be a positive number");
   if (!isFinite(rotationDegrees))
-    throw InputError("--object-rotate " + formatVector(rotationDegrees) + ": must be finite angles in degrees");
+    throw ParameterError("rotationDegrees", formatVector(rotationDegrees) + ": must be finite angles in degrees");
   if (!isFinite(translation))
-    throw InputError("--object-translate " + formatVector(translation) + ": must be a finite position");
+    throw ParameterError("translation", formatVector(translation) + ": must be a finite position");
 }
 
 DynamicObject::DynamicObject(Scene mesh, const std::string& name, const ObjectTransform& transform,
                              std::optional<glm::dvec3> colour, double sampleSpacing)
     : name_(name), local_(std::move(mesh)) {
-  dropDegenerateTriangles(local_, "--object " + name);
+  dropDegenerateTriangles(local_, "object " + name);
   if (colour) {
     if (!isFinite(*colour) || glm::any(glm::lessThan(*colour, glm::dvec3(0.0))) ||
         glm::any(glm::greaterThanEqual(*colour, glm::dvec3(1.0))))
-      throw InputError("--object-color " + formatVector(*colour) + ": each reflectance must be in [0, 1)");
+      throw ParameterError("colour", formatVector(*colour) + ": each reflectance must be in [0, 1)");
     for (Material& m : local_.materials) m.reflectance = *colour;
   }
   for (std::size_t t = 0; t < local_.triangleCount(); ++t) emits_ = emits_ || local_.material(t).emits();
   if (!(sampleSpacing > 0.0) || !std::isfinite(sampleSpacing))
-    throw InputError("--object-sample-spacing " + std::to_string(sampleSpacing) + ": must be a positive fraction of the object's radius");
+    throw ParameterError("sampleSpacing", std::to_string(sampleSpacing) + ": must be a positive fraction of the object's radius");
 
   const Bounds bounds = local_.bounds();
   localCentre_ = bounds.centre();

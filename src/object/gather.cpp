@@ -91,9 +91,6 @@ ObjectGather::Sources ObjectGather::sources(const glm::dvec3& x, std::size_t dir
   // Bilinear over the four rays around x, as FieldGather::incoming; rays off
   // the grid, or behind the surface x lies on, are left out and the others'
   // weights renormalised.
-  const glm::dvec2 cell = g.cellPosition(x) - 0.5;
-  const int i0 = int(std::floor(cell.x)), j0 = int(std::floor(cell.y));
-  const double fx = cell.x - i0, fy = cell.y - j0;
   struct Ray {
     std::size_t cell;
     double weight;
@@ -102,16 +99,11 @@ ObjectGather::Sources ObjectGather::sources(const glm::dvec3& x, std::size_t dir
   std::array<Ray, 4> rays;
   int count = 0;
   bool anyInFront = false;
-  for (int dj = 0; dj < 2; ++dj)
-    for (int di = 0; di < 2; ++di) {
-      const int i = i0 + di, j = j0 + dj;
-      if (i < 0 || j < 0 || i >= g.resolution || j >= g.resolution) continue;
-      // Where this ray passes x, relative to x (rays run through cell centres).
-      const glm::dvec3 offset = ((i - cell.x) * g.u + (j - cell.y) * g.v) * g.spacing();
-      const bool inFront = !surfaceNormal || glm::dot(*surfaceNormal, offset) >= 0.0;
-      anyInFront = anyInFront || inFront;
-      rays[std::size_t(count++)] = {std::size_t(j) * g.resolution + i, (di ? fx : 1.0 - fx) * (dj ? fy : 1.0 - fy), inFront};
-    }
+  for (const SubfieldGrid::RayAround& around : g.raysAround(x)) {
+    const bool inFront = !surfaceNormal || glm::dot(*surfaceNormal, around.offset) >= 0.0;
+    anyInFront = anyInFront || inFront;
+    rays[std::size_t(count++)] = {around.ray, around.weight, inFront};
+  }
   // At a grazing angle all four rays may pass behind the surface: then all count.
   double weightSum = 0.0;
   int used = 0;

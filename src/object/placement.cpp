@@ -11,8 +11,8 @@ ObjectPlacement placeObjectInField(const FieldCoupling& coupling, const DynamicO
   const bool fieldShading = shading.mode == ObjectShadingMode::Field;
   const bool fieldShadows = shadows.mode == ObjectShadowMode::Field;
   if (object.emits() && !(fieldShading && fieldShadows))
-    throw InputError("--object " + object.name() +
-                     ": the object emits light, which only --object-shading field with --object-shadows field carries");
+    throw ParameterError("object", object.name() +
+                         ": the object emits light, which only the field shading and shadow modes carry");
   const ObjectShading& statics = coupling.statics();
   ObjectPlacement placement;
   if (fieldShading || fieldShadows) {

@@ -35,10 +35,10 @@ ObjectShadingMode parseObjectShading(const std::string& name) {
   if (name == "advanced") return ObjectShadingMode::Advanced;
   if (name == "full") return ObjectShadingMode::Full;
   if (name == "field") return ObjectShadingMode::Field;
-  throw InputError("--object-shading " + name + ": unknown mode (expected simple, advanced, full or field)");
+  throw ParameterError("shadingMode", name + ": unknown mode (expected simple, advanced, full or field)");
 }
 
-std::string toString(ObjectShadingMode mode) {
+const char* toString(ObjectShadingMode mode) {
   switch (mode) {
   case ObjectShadingMode::Simple: return "simple";
   case ObjectShadingMode::Advanced: return "advanced";
@@ -157,111 +157,137 @@ ObjectLighting ObjectShading::shadeAdvanced(const DynamicObject& object, const O
   return lighting;
 }
 
-ObjectLighting ObjectShading::shadeFull(const DynamicObject& object, const ObjectShadingSettings& settings,
-                                        const SceneResponse& response) const {
-  const std::size_t sides = 2 * object.sampleCount();
-  const DirectionSet& directions = objectGather_.directions();
-  const double offset = rayOffset * object.radius();
-  // What each sample side receives from outside the object: direct light,
-  // and the field's indirect light past the object as a weighted sum over
-  // static element sides (linear in their radiance, so it can be evaluated
-  // again for changed radiance without tracing again); and its links to the object.
-  struct FieldTerm {
-    std::uint32_t side;
-    double coefficient;
-  };
-  std::vector<glm::dvec3> direct(sides, glm::dvec3(0.0));
-  std::vector<std::vector<FieldTerm>> fieldTerms(sides);
-  std::vector<std::vector<SelfLink>> links(sides);
+namespace {
 
+// A static element side's share of a sample side's irradiance: linear in its
+// radiance, so that the irradiance can be evaluated again for changed
+// radiance without tracing again.
+struct FieldTerm {
+  std::uint32_t side;
+  double coefficient;
+};
+
+// What each sample side 2 s + k receives from outside the object (direct
+// light, and the field's indirect light past the object as field terms), and
+// its links to the object.
+struct ExternalLight {
+  std::vector<glm::dvec3> direct;
+  std::vector<std::vector<FieldTerm>> fieldTerms;
+  std::vector<std::vector<SelfLink>> links;
+};
+
+// E = pi sum L_i cos_i Omega_i / sum cos_i Omega_i over the hemisphere of
+// sample side x at p facing n, L_i from the field or, where the object covers
+// direction i, from the object.
+void gatherSide(const ObjectShading& shading, const DynamicObject& object, const ObjectShadingSettings& settings,
+                const glm::dvec3& p, const glm::dvec3& n, std::vector<FieldTerm>& terms,
+                std::vector<SelfLink>& links) {
+  const ObjectGather& gather = shading.gather();
+  const DirectionSet& directions = gather.directions();
+  const double offset = rayOffset * object.radius();
+  const bool selfOccluding = !object.convex();
+  double cosines = 0.0;
+  for (std::size_t i = 0; i < directions.size(); i += std::size_t(settings.stride)) {
+    const double c = -glm::dot(directions.direction(i), n); // light arrives travelling along direction i
+    if (c <= 0.0) continue;
+    const double w = c * directions.solidAngle(i);
+    cosines += w;
+    ObjectGather::ObjectCover cover;
+    if (selfOccluding) cover = gather.cover(object, p, i, settings.objectRays, offset);
+    const double beyond = selfOccluding ? 1.0 - cover.coverage() : 1.0; // of the sources past the object
+    const ObjectGather::Sources found = gather.sources(p, i, cover.nearest, n);
+    for (int k = 0; k < found.count; ++k) {
+      const ObjectGather::Source& source = found.source[std::size_t(k)];
+      terms.push_back({source.side, w * source.weight * (source.nearer ? 1.0 : beyond)});
+    }
+    if (cover.hitCount == 0 || found.fartherWeight <= 0.0) continue;
+    const double perHit = w * cover.coverage() * found.fartherWeight / cover.hitCount;
+    for (int h = 0; h < cover.hitCount; ++h) {
+      const ObjectGather::ObjectHit& hit = cover.hits[std::size_t(h)];
+      links.push_back({perHit, object.interpolation(hit.triangle, hit.u, hit.v), hit.side});
+    }
+  }
+  if (cosines <= 0.0) {
+    terms.clear();
+    links.clear();
+    return;
+  }
+  for (FieldTerm& term : terms) term.coefficient *= std::numbers::pi / cosines;
+  for (SelfLink& link : links) link.weight *= std::numbers::pi / cosines;
+}
+
+ExternalLight gatherExternal(const ObjectShading& shading, const DynamicObject& object,
+                             const ObjectShadingSettings& settings) {
+  const std::size_t sides = 2 * object.sampleCount();
+  ExternalLight external{std::vector<glm::dvec3>(sides, glm::dvec3(0.0)), std::vector<std::vector<FieldTerm>>(sides),
+                         std::vector<std::vector<SelfLink>>(sides)};
   tbb::parallel_for(std::size_t(0), object.sampleCount(), [&](std::size_t s) {
     for (int side = 0; side < object.sides(); ++side) {
       const std::size_t x = 2 * s + std::size_t(side);
       const glm::dvec3 p = object.samplePosition(s), n = facingNormal(object, s, side);
-      const DynamicObject* selfOccluder = object.convex() ? nullptr : &object;
-      direct[x] = directOnObject(object, p, n, settings.lightSamples, hashMix(s, std::uint64_t(side)));
-      // E = pi sum L_i cos_i Omega_i / sum cos_i Omega_i over the hemisphere,
-      // L_i from the field or, where the object covers direction i, from the object.
-      std::vector<FieldTerm>& terms = fieldTerms[x];
-      double cosines = 0.0;
-      for (std::size_t i = 0; i < directions.size(); i += std::size_t(settings.stride)) {
-        const double c = -glm::dot(directions.direction(i), n); // light arrives travelling along direction i
-        if (c <= 0.0) continue;
-        const double w = c * directions.solidAngle(i);
-        cosines += w;
-        ObjectGather::ObjectCover cover;
-        if (selfOccluder) cover = objectGather_.cover(object, p, i, settings.objectRays, offset);
-        const double beyond = selfOccluder ? 1.0 - cover.coverage() : 1.0; // of the sources past the object
-        const ObjectGather::Sources found = objectGather_.sources(p, i, cover.nearest, n);
-        for (int k = 0; k < found.count; ++k) {
-          const ObjectGather::Source& source = found.source[std::size_t(k)];
-          terms.push_back({source.side, w * source.weight * (source.nearer ? 1.0 : beyond)});
-        }
-        if (cover.hitCount == 0 || found.fartherWeight <= 0.0) continue;
-        const double perHit = w * cover.coverage() * found.fartherWeight / cover.hitCount;
-        for (int h = 0; h < cover.hitCount; ++h) {
-          const ObjectGather::ObjectHit& hit = cover.hits[std::size_t(h)];
-          links[x].push_back({perHit, object.interpolation(hit.triangle, hit.u, hit.v), hit.side});
-        }
-      }
-      if (cosines <= 0.0) {
-        terms.clear();
-        links[x].clear();
-        continue;
-      }
-      for (FieldTerm& term : terms) term.coefficient *= std::numbers::pi / cosines;
-      for (SelfLink& link : links[x]) link.weight *= std::numbers::pi / cosines;
+      external.direct[x] = shading.directOnObject(object, p, n, settings.lightSamples, hashMix(s, std::uint64_t(side)));
+      gatherSide(shading, object, settings, p, n, external.fieldTerms[x], external.links[x]);
     }
   });
+  return external;
+}
 
-  // The lighting for given static radiance: external light, then interreflection.
-  const auto solve = [&](const std::vector<glm::dvec3>& indirect) {
-    std::vector<glm::dvec3> external(sides);
+// The object's lighting for given static radiance: external light, then
+// interreflection by Jacobi iteration, E = external + sum_links w L(hit),
+// L = rho / pi E, which converges like (rho times the fraction of the
+// hemisphere the object sees of itself)^k.
+ObjectLighting interreflect(const DynamicObject& object, const ObjectShadingSettings& settings,
+                            const ExternalLight& light, const std::vector<glm::dvec3>& indirect) {
+  const std::size_t sides = light.direct.size();
+  std::vector<glm::dvec3> external(sides);
+  tbb::parallel_for(std::size_t(0), sides, [&](std::size_t x) {
+    glm::dvec3 sum = light.direct[x];
+    for (const FieldTerm& term : light.fieldTerms[x]) sum += term.coefficient * indirect[term.side];
+    external[x] = sum;
+  });
+  std::vector<glm::dvec3> E = external, next(sides);
+  double largest = 0.0;
+  for (const glm::dvec3& e : external) largest = std::max({largest, e.x, e.y, e.z});
+  int bounce = 0;
+  for (; bounce < settings.maxBounces; ++bounce) {
+    std::vector<double> change(sides, 0.0);
     tbb::parallel_for(std::size_t(0), sides, [&](std::size_t x) {
-      glm::dvec3 sum = direct[x];
-      for (const FieldTerm& term : fieldTerms[x]) sum += term.coefficient * indirect[term.side];
-      external[x] = sum;
+      glm::dvec3 sum = external[x];
+      for (const SelfLink& link : light.links[x])
+        for (int k = 0; k < 3; ++k) {
+          const std::size_t s = link.hit.sample[k];
+          sum += link.weight * link.hit.weight[k] * object.sampleReflectance(s) / std::numbers::pi * E[2 * s + link.side];
+        }
+      next[x] = sum;
+      const glm::dvec3 d = glm::abs(sum - E[x]);
+      change[x] = std::max({d.x, d.y, d.z});
     });
-    ObjectLighting lighting;
-    lighting.directIrradiance = direct;
-    // Interreflection by Jacobi iteration, E = external + sum_links w L(hit),
-    // L = rho / pi E: converges like (rho times the fraction of the hemisphere
-    // the object sees of itself)^k.
-    std::vector<glm::dvec3> E = external, next(sides);
-    double largest = 0.0;
-    for (const glm::dvec3& e : external) largest = std::max({largest, e.x, e.y, e.z});
-    int bounce = 0;
-    for (; bounce < settings.maxBounces; ++bounce) {
-      std::vector<double> change(sides, 0.0);
-      tbb::parallel_for(std::size_t(0), sides, [&](std::size_t x) {
-        glm::dvec3 sum = external[x];
-        for (const SelfLink& link : links[x])
-          for (int k = 0; k < 3; ++k) {
-            const std::size_t s = link.hit.sample[k];
-            sum += link.weight * link.hit.weight[k] * object.sampleReflectance(s) / std::numbers::pi * E[2 * s + link.side];
-          }
-        next[x] = sum;
-        const glm::dvec3 d = glm::abs(sum - E[x]);
-        change[x] = std::max({d.x, d.y, d.z});
-      });
-      std::swap(E, next);
-      if (*std::max_element(change.begin(), change.end()) <= settings.tolerance * largest) {
-        ++bounce;
-        break;
-      }
+    std::swap(E, next);
+    if (*std::max_element(change.begin(), change.end()) <= settings.tolerance * largest) {
+      ++bounce;
+      break;
     }
-    lighting.bounces = bounce;
-    lighting.irradiance = std::move(E);
-    return completed(lighting, object, ObjectShadingMode::Full);
-  };
+  }
+  ObjectLighting lighting;
+  lighting.directIrradiance = light.direct;
+  lighting.bounces = bounce;
+  lighting.irradiance = std::move(E);
+  return completed(lighting, object, ObjectShadingMode::Full);
+}
 
-  ObjectLighting lighting = solve(objectGather_.indirectRadiance());
+} // namespace
+
+ObjectLighting ObjectShading::shadeFull(const DynamicObject& object, const ObjectShadingSettings& settings,
+                                        const SceneResponse& response) const {
+  const ExternalLight external = gatherExternal(*this, object, settings);
+  const std::vector<glm::dvec3>& statics = objectGather_.indirectRadiance();
+  ObjectLighting lighting = interreflect(object, settings, external, statics);
   if (!response) return lighting;
   std::vector<glm::dvec3> changed = response(lighting);
-  if (changed.size() != objectGather_.indirectRadiance().size())
+  if (changed.size() != statics.size())
     throw std::invalid_argument("shade: the scene's response is not one radiance change per static element side");
-  for (std::size_t k = 0; k < changed.size(); ++k) changed[k] += objectGather_.indirectRadiance()[k];
-  return solve(changed);
+  for (std::size_t k = 0; k < changed.size(); ++k) changed[k] += statics[k];
+  return interreflect(object, settings, external, changed);
 }
 
 } // namespace vlf

@@ -42,9 +42,9 @@ namespace vlf {
 // Field: the object's light from the field's own transport with the object
 // in it (object/field_update.h); shade() does not compute it.
 enum class ObjectShadingMode { Simple, Advanced, Full, Field };
-// "simple", "advanced", "full" or "field"; InputError naming --object-shading otherwise.
+// "simple", "advanced", "full" or "field"; ParameterError naming shadingMode otherwise.
 ObjectShadingMode parseObjectShading(const std::string& name);
-std::string toString(ObjectShadingMode mode);
+const char* toString(ObjectShadingMode mode);
 
 struct ObjectShadingSettings {
   ObjectShadingMode mode = ObjectShadingMode::Field;

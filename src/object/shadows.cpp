@@ -18,10 +18,10 @@ ObjectShadowMode parseObjectShadows(const std::string& name) {
   if (name == "soft") return ObjectShadowMode::Soft;
   if (name == "full") return ObjectShadowMode::Full;
   if (name == "field") return ObjectShadowMode::Field;
-  throw InputError("--object-shadows " + name + ": unknown mode (expected none, hard, soft, full or field)");
+  throw ParameterError("shadowMode", name + ": unknown mode (expected none, hard, soft, full or field)");
 }
 
-std::string toString(ObjectShadowMode mode) {
+const char* toString(ObjectShadowMode mode) {
   switch (mode) {
   case ObjectShadowMode::None: return "none";
   case ObjectShadowMode::Hard: return "hard";

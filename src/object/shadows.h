@@ -42,9 +42,9 @@ namespace vlf {
 // Field: the object in the field's own transport (object/field_update.h);
 // its direct part here is soft's, and its element changes come from there.
 enum class ObjectShadowMode { None, Hard, Soft, Full, Field };
-// "none", "hard", "soft", "full" or "field"; InputError naming --object-shadows otherwise.
+// "none", "hard", "soft", "full" or "field"; ParameterError naming shadowMode otherwise.
 ObjectShadowMode parseObjectShadows(const std::string& name);
-std::string toString(ObjectShadowMode mode);
+const char* toString(ObjectShadowMode mode);
 
 struct ObjectShadowSettings {
   // Field by default: every bounce between the object and the scene

@@ -197,33 +197,27 @@ glm::dvec3 FieldShading::lookupRadiance(const SurfacePoint& point, const glm::dv
     // Depth along +w from the window plane, the same for every ray of the grid.
     const double depth = glm::dot(point.position - grid.centre, grid.w) + grid.radius;
     const double tolerance = lookupDepthTolerance * grid.spacing();
-    // Bilinear over the four rays around the point (rays sit at cell centres).
-    const glm::dvec2 cell = grid.cellPosition(point.position) - 0.5;
-    const int i0 = int(std::floor(cell.x)), j0 = int(std::floor(cell.y));
-    const double fx = cell.x - i0, fy = cell.y - j0;
-    for (int dj = 0; dj < 2; ++dj)
-      for (int di = 0; di < 2; ++di) {
-        const int i = i0 + di, j = j0 + dj;
-        if (i < 0 || j < 0 || i >= grid.resolution || j >= grid.resolution) continue;
-        const double weight = direction.weight * (di ? fx : 1.0 - fx) * (dj ? fy : 1.0 - fy);
-        if (weight <= 0.0) continue;
-        const std::size_t ray = std::size_t(j) * grid.resolution + i;
-        // The crossing nearest the point's depth; crossings are sorted along +w.
-        double nearest = tolerance;
-        std::int64_t found = -1;
-        for (std::uint32_t k = subfield.rayStart[ray]; k < subfield.rayStart[ray + 1]; ++k) {
-          const double offset = crossingDepth(scene_, mesh, grid, ray, subfield.crossings[k]) - depth;
-          if (std::abs(offset) <= nearest) {
-            nearest = std::abs(offset);
-            found = k;
-          }
-          if (offset > nearest) break;
+    // Bilinear over the four rays around the point.
+    for (const SubfieldGrid::RayAround& around : grid.raysAround(point.position)) {
+      const double weight = direction.weight * around.weight;
+      if (weight <= 0.0) continue;
+      const std::size_t ray = around.ray;
+      // The crossing nearest the point's depth; crossings are sorted along +w.
+      double nearest = tolerance;
+      std::int64_t found = -1;
+      for (std::uint32_t k = subfield.rayStart[ray]; k < subfield.rayStart[ray + 1]; ++k) {
+        const double offset = crossingDepth(scene_, mesh, grid, ray, subfield.crossings[k]) - depth;
+        if (std::abs(offset) <= nearest) {
+          nearest = std::abs(offset);
+          found = k;
         }
-        if (found < 0) continue; // the ray misses this surface: leave it out
-        const std::uint32_t element = subfield.crossings[std::size_t(found)];
-        sum += weight * field_.radiance(element, sideFacing(scene_, mesh, element, toEye));
-        weightSum += weight;
+        if (offset > nearest) break;
       }
+      if (found < 0) continue; // the ray misses this surface: leave it out
+      const std::uint32_t element = subfield.crossings[std::size_t(found)];
+      sum += weight * field_.radiance(element, sideFacing(scene_, mesh, element, toEye));
+      weightSum += weight;
+    }
   }
   if (weightSum > 0.0) return sum / weightSum;
   // No ray near the point in any of the directions (grazing views of small

@@ -118,14 +118,74 @@ bool anyAround(const std::vector<char>& flags, int width, int height, int x, int
   return false;
 }
 
+// The image in tiles of tileSize pixels, rendered in parallel.
+struct Tiling {
+  int width, height;
+  template <class Work> void forEach(Work&& work) const {
+    const int tilesX = (width + tileSize - 1) / tileSize, tilesY = (height + tileSize - 1) / tileSize;
+    tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY, 1), [&](const tbb::blocked_range<int>& tiles) {
+      for (int tile = tiles.begin(); tile != tiles.end(); ++tile) {
+        const int x0 = tile % tilesX * tileSize, y0 = tile / tilesX * tileSize;
+        work(x0, y0, std::min(x0 + tileSize, width), std::min(y0 + tileSize, height));
+      }
+    });
+  }
+};
+
+// Where the surface seen at a pixel centre differs from a neighbour's: the
+// pixels near geometric edges, known before shading.
+std::vector<char> edgesBetweenCentres(const PixelRenderer& pixels, const Tiling& tiling) {
+  const int width = tiling.width, height = tiling.height;
+  std::vector<std::uint32_t> centre(std::size_t(width) * height);
+  tiling.forEach([&](int x0, int y0, int x1, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) centre[std::size_t(y) * width + x] = pixels.surfaceAt(x + 0.5, y + 0.5);
+  });
+  std::vector<char> edge(centre.size(), 0);
+  tiling.forEach([&](int x0, int y0, int x1, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) {
+        const std::uint32_t own = centre[std::size_t(y) * width + x];
+        for (int ny = std::max(0, y - 1); ny <= std::min(height - 1, y + 1); ++ny)
+          for (int nx = std::max(0, x - 1); nx <= std::min(width - 1, x + 1); ++nx)
+            if (centre[std::size_t(ny) * width + nx] != own) edge[std::size_t(y) * width + x] = 1;
+      }
+  });
+  return edge;
+}
+
+// A pixel's renderings: the first, and the penumbra's, each with more
+// samples on geometric edges. Adaptive shadow rays (hybrid shading with a
+// shader that reports what its rays saw) start with a quarter of
+// RenderOptions::lightSamples and take twice that in penumbrae; an edge
+// pixel's shadow rays are the same total, spread over its samples.
+struct Passes {
+  bool adaptiveLight;
+  Pass first, edgeFirst, penumbra, edgePenumbra;
+};
+
+Passes passesFor(const RenderOptions& options, const SurfaceShader& shader) {
+  const bool adaptiveLight = options.mode == FieldMode::Hybrid && shader.reportsVisibility();
+  const int firstLight = adaptiveLight ? std::max(1, options.lightSamples / 4) : options.lightSamples;
+  const int penumbraLight = 2 * options.lightSamples;
+  const auto perEdgeSample = [&](int perSample) {
+    return std::max(1, perSample * options.samplesPerPixel / std::max(1, options.edgeSamplesPerPixel));
+  };
+  return {adaptiveLight,
+          {options.samplesPerPixel, {options.mode, firstLight}, 0},
+          {options.edgeSamplesPerPixel, {options.mode, perEdgeSample(firstLight)}, edgeKey},
+          {options.samplesPerPixel, {options.mode, penumbraLight}, penumbraKey},
+          {options.edgeSamplesPerPixel, {options.mode, perEdgeSample(penumbraLight)}, edgeKey | penumbraKey}};
+}
+
 } // namespace
 
 void RenderOptions::validate() const {
-  if (samplesPerPixel < 1) throw InputError("--spp " + std::to_string(samplesPerPixel) + ": must be at least 1");
+  if (samplesPerPixel < 1) throw ParameterError("samplesPerPixel", std::to_string(samplesPerPixel) + ": must be at least 1");
   if (edgeSamplesPerPixel < 1)
-    throw InputError("--edge-spp " + std::to_string(edgeSamplesPerPixel) + ": must be at least 1");
+    throw ParameterError("edgeSamplesPerPixel", std::to_string(edgeSamplesPerPixel) + ": must be at least 1");
   if (lightSamples < 1)
-    throw InputError("--light-samples " + std::to_string(lightSamples) + ": must be at least 1");
+    throw ParameterError("lightSamples", std::to_string(lightSamples) + ": must be at least 1");
 }
 
 Image render(const Scene& scene, const EmbreeScene& embree, const SurfaceShader& shader, const Camera& camera,
@@ -135,61 +195,26 @@ Image render(const Scene& scene, const EmbreeScene& embree, const SurfaceShader&
 
   Image image(camera.width, camera.height);
   const PixelRenderer pixels(scene, embree, shader, camera);
-  const int tilesX = (camera.width + tileSize - 1) / tileSize, tilesY = (camera.height + tileSize - 1) / tileSize;
-  const auto forEachTile = [&](auto&& work) {
-    tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY, 1), [&](const tbb::blocked_range<int>& tiles) {
-      for (int tile = tiles.begin(); tile != tiles.end(); ++tile) {
-        const int x0 = tile % tilesX * tileSize, y0 = tile / tilesX * tileSize;
-        work(x0, y0, std::min(x0 + tileSize, camera.width), std::min(y0 + tileSize, camera.height));
-      }
-    });
-  };
-  // The surface at each pixel centre, to find edges between pixels.
+  const Tiling tiling{camera.width, camera.height};
   const bool adaptive = options.edgeSamplesPerPixel > options.samplesPerPixel;
-  std::vector<std::uint32_t> centre(adaptive ? std::size_t(camera.width) * camera.height : 0);
-  if (adaptive)
-    forEachTile([&](int x0, int y0, int x1, int y1) {
-      for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) centre[std::size_t(y) * camera.width + x] = pixels.surfaceAt(x + 0.5, y + 0.5);
-    });
-  const auto nearEdge = [&](int x, int y) {
-    const std::uint32_t own = centre[std::size_t(y) * camera.width + x];
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int nx = x + dx, ny = y + dy;
-        if (nx >= 0 && ny >= 0 && nx < camera.width && ny < camera.height &&
-            centre[std::size_t(ny) * camera.width + nx] != own)
-          return true;
-      }
-    return false;
-  };
-  // A pixel's first shadow rays, and a penumbra's (RenderOptions::lightSamples).
-  const bool adaptiveLight = options.mode == FieldMode::Hybrid && shader.reportsVisibility();
-  const int firstLight = adaptiveLight ? std::max(1, options.lightSamples / 4) : options.lightSamples;
-  const int penumbraLight = 2 * options.lightSamples;
-  // An edge pixel's shadow rays: the same total, spread over its samples.
-  const auto perEdgeSample = [&](int perSample) {
-    return std::max(1, perSample * options.samplesPerPixel / std::max(1, options.edgeSamplesPerPixel));
-  };
-  const Pass first{options.samplesPerPixel, {options.mode, firstLight}, 0},
-      edgeFirst{options.edgeSamplesPerPixel, {options.mode, perEdgeSample(firstLight)}, edgeKey},
-      penumbra{options.samplesPerPixel, {options.mode, penumbraLight}, penumbraKey},
-      edgePenumbra{options.edgeSamplesPerPixel, {options.mode, perEdgeSample(penumbraLight)}, edgeKey | penumbraKey};
+  const std::vector<char> knownEdges = adaptive ? edgesBetweenCentres(pixels, tiling) : std::vector<char>();
+  const Passes passes = passesFor(options, shader);
   const std::size_t pixelCount = std::size_t(camera.width) * camera.height;
-  std::vector<char> edge(adaptiveLight ? pixelCount : 0), shadowEdge(adaptiveLight ? pixelCount : 0);
-  Progress progress("rendering", (adaptiveLight ? 2 : 1) * pixelCount, "pixels", options.quiet, options.observer);
-  forEachTile([&](int x0, int y0, int x1, int y1) {
+  std::vector<char> edge(passes.adaptiveLight ? pixelCount : 0), shadowEdge(passes.adaptiveLight ? pixelCount : 0);
+  Progress progress("rendering", (passes.adaptiveLight ? 2 : 1) * pixelCount, "pixels", options.quiet,
+                    options.observer);
+  tiling.forEach([&](int x0, int y0, int x1, int y1) {
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
         // An edge seen from the centres is known before shading; one that only
         // the pixel's own samples find takes it again.
-        const bool knownEdge = adaptive && nearEdge(x, y);
-        PixelValue value = pixels.radiance(x, y, knownEdge ? edgeFirst : first);
+        const std::size_t i = std::size_t(y) * camera.width + x;
+        const bool knownEdge = adaptive && knownEdges[i];
+        PixelValue value = pixels.radiance(x, y, knownEdge ? passes.edgeFirst : passes.first);
         const bool foundEdge = adaptive && !knownEdge && value.severalSurfaces;
-        if (foundEdge) value = pixels.radiance(x, y, edgeFirst);
+        if (foundEdge) value = pixels.radiance(x, y, passes.edgeFirst);
         image.at(x, y) = glm::vec3(value.radiance);
-        if (adaptiveLight) {
-          const std::size_t i = std::size_t(y) * camera.width + x;
+        if (passes.adaptiveLight) {
           edge[i] = knownEdge || foundEdge;
           shadowEdge[i] = value.shadowEdge;
         }
@@ -200,13 +225,13 @@ Image render(const Scene& scene, const EmbreeScene& embree, const SurfaceShader&
   // neighbours catch a penumbra's faint fringe, where a pixel's few first
   // rays can all agree by chance. An edge pixel whose share of the
   // penumbra's rays is no more than it had keeps its first rendering.
-  if (adaptiveLight)
-    forEachTile([&](int x0, int y0, int x1, int y1) {
+  if (passes.adaptiveLight)
+    tiling.forEach([&](int x0, int y0, int x1, int y1) {
       for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x) {
           const bool onEdge = edge[std::size_t(y) * camera.width + x];
-          const Pass& again = onEdge ? edgePenumbra : penumbra;
-          if (again.settings.lightSamples > (onEdge ? edgeFirst : first).settings.lightSamples &&
+          const Pass& again = onEdge ? passes.edgePenumbra : passes.penumbra;
+          if (again.settings.lightSamples > (onEdge ? passes.edgeFirst : passes.first).settings.lightSamples &&
               anyAround(shadowEdge, camera.width, camera.height, x, y))
             image.at(x, y) = glm::vec3(pixels.radiance(x, y, again).radiance);
         }

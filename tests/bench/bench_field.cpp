@@ -66,19 +66,9 @@ void EmbreePacketFirstHit(benchmark::State& state) {
     for (int tj = 0; tj < n; tj += 2)
       for (int ti = 0; ti < n; ti += 4) {
         for (int k = 0; k < 8; ++k) {
-          const glm::dvec3 o = embree.toLocal(grid.rayOrigin(ti + k % 4, tj + k / 4));
           valid[k] = -1;
-          packet.ray.org_x[k] = float(o.x);
-          packet.ray.org_y[k] = float(o.y);
-          packet.ray.org_z[k] = float(o.z);
-          packet.ray.dir_x[k] = float(grid.w.x);
-          packet.ray.dir_y[k] = float(grid.w.y);
-          packet.ray.dir_z[k] = float(grid.w.z);
-          packet.ray.tnear[k] = 0.0f;
+          embree.startRay(packet.ray, k, grid.rayOrigin(ti + k % 4, tj + k / 4), grid.w);
           packet.ray.tfar[k] = 2.0f;
-          packet.ray.time[k] = 0.0f;
-          packet.ray.mask[k] = ~0u;
-          packet.ray.flags[k] = 0;
           packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
         }
         rtcInitIntersectContext(&context);

@@ -115,7 +115,7 @@ TEST(LightField, TheMemoryGuardRefusesAbsurdResolutionsAtOnce) {
     buildLightField(scene, p, quiet());
     FAIL() << "expected the memory guard to refuse";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--resolution 8000"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("resolution 8000"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("would fit"), std::string::npos) << e.what();
   }
 }

@@ -26,7 +26,8 @@ if(VTK_FOUND)
   add_library(vlf_vtp_scene OBJECT
     ${PROJECT_SOURCE_DIR}/pipelines/scene_vtk.cpp
     ${PROJECT_SOURCE_DIR}/vtkmodules/IOLightField/vtkVLFSceneFile.cxx
-    ${PROJECT_SOURCE_DIR}/vtkmodules/FiltersLightField/vtkVLFSceneConversion.cxx)
+    ${PROJECT_SOURCE_DIR}/vtkmodules/FiltersLightField/vtkVLFSceneConversion.cxx
+    ${PROJECT_SOURCE_DIR}/vtkmodules/FiltersLightField/vtkLightFieldArrays.cxx)
   target_include_directories(vlf_vtp_scene PUBLIC ${vlf_vtp_exports} ${PROJECT_SOURCE_DIR}/pipelines
     ${PROJECT_SOURCE_DIR}/vtkmodules/IOLightField ${PROJECT_SOURCE_DIR}/vtkmodules/FiltersLightField)
   target_link_libraries(vlf_vtp_scene PUBLIC vlfcore VTK::CommonCore VTK::CommonDataModel

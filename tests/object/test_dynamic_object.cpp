@@ -54,14 +54,14 @@ TEST(ObjectTransform, ScalesThenRotatesAboutXThenYThenZThenTranslates) {
   EXPECT_NEAR(q.y, 1.0, 1e-12);
 }
 
-TEST(ObjectTransform, RejectsBadValuesNamingTheOption) {
+TEST(ObjectTransform, RejectsBadValuesNamingTheParameter) {
   ObjectTransform t;
   t.scale = 0.0;
   try {
     t.validate();
     FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--object-scale"), std::string::npos);
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.parameter(), "scale");
   }
   t.scale = 1.0;
   t.translation.x = std::nan("");

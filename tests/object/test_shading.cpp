@@ -69,15 +69,15 @@ ObjectTransform at(const glm::dvec3& position, double scale = 1.0) {
 
 } // namespace
 
-TEST(ObjectShading, ParsesModeNamesAndNamesTheOptionOtherwise) {
+TEST(ObjectShading, ParsesModeNamesAndNamesTheParameterOtherwise) {
   EXPECT_EQ(parseObjectShading("simple"), ObjectShadingMode::Simple);
   EXPECT_EQ(parseObjectShading("advanced"), ObjectShadingMode::Advanced);
   EXPECT_EQ(parseObjectShading("full"), ObjectShadingMode::Full);
   try {
     parseObjectShading("fancy");
     FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--object-shading"), std::string::npos);
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.parameter(), "shadingMode");
   }
   for (ObjectShadingMode m : {ObjectShadingMode::Simple, ObjectShadingMode::Advanced, ObjectShadingMode::Full})
     EXPECT_EQ(parseObjectShading(toString(m)), m);

@@ -69,7 +69,7 @@ const Placed& cubeOverFloor() {
 
 } // namespace
 
-TEST(ObjectShadows, ParsesModeNamesAndNamesTheOptionOtherwise) {
+TEST(ObjectShadows, ParsesModeNamesAndNamesTheParameterOtherwise) {
   EXPECT_EQ(parseObjectShadows("none"), ObjectShadowMode::None);
   EXPECT_EQ(parseObjectShadows("hard"), ObjectShadowMode::Hard);
   EXPECT_EQ(parseObjectShadows("soft"), ObjectShadowMode::Soft);
@@ -77,8 +77,8 @@ TEST(ObjectShadows, ParsesModeNamesAndNamesTheOptionOtherwise) {
   try {
     parseObjectShadows("dark");
     FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--object-shadows"), std::string::npos);
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.parameter(), "shadowMode");
   }
 }
 

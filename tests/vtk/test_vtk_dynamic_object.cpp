@@ -1,6 +1,7 @@
 // vtkLightFieldDynamicObject on the draft Cornell box: its outputs, the
 // shadow it casts, that moving it re-executes it alone, and the field mode's
 // coupled ledger.
+#include "vtk_observers.h"
 #include "vtkLightFieldBuilder.h"
 #include "vtkLightFieldDataObject.h"
 #include "vtkLightFieldDynamicObject.h"
@@ -30,22 +31,6 @@ namespace
 {
 
 const std::string cornellBoxPath = VLF_DATA_DIR "/scenes/cornell-box.obj";
-
-class EventCounter
-{
-public:
-  EventCounter(vtkObject* object, unsigned long event)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback([](vtkObject*, unsigned long, void* self, void*)
-      { ++static_cast<EventCounter*>(self)->Count; });
-    object->AddObserver(event, this->Callback);
-  }
-  int Count = 0;
-
-private:
-  vtkNew<vtkCallbackCommand> Callback;
-};
 
 // A unit icosphere without a reflectance array: the filter's default is used.
 vtkSmartPointer<vtkPolyData> ball()
@@ -350,6 +335,33 @@ TEST_F(DynamicObject, AnEmittingObjectNeedsTheFieldModesAndAMissingOneIsAnError)
   noObject->Update();
   EXPECT_EQ(noObject->GetObjectMesh()->GetNumberOfCells(), 0);
   vtkObject::GlobalWarningDisplayOn();
+}
+
+// The core names its parameters as its own API does (rotationDegrees,
+// colour); the filter's errors name them as its properties.
+TEST_F(DynamicObject, ABadParameterIsAnErrorNamingTheProperty)
+{
+  ErrorRecorder errors(filter); // and none printed
+  filter->SetRotation(0.0, std::nan(""), 0.0);
+  filter->Update();
+  filter->SetRotation(0.0, 0.0, 0.0);
+  filter->UseColorOn();
+  filter->SetColor(0.5, 1.5, 0.5);
+  filter->Update();
+  filter->UseColorOff();
+  filter->SetScale(-1.0);
+  filter->Update();
+  ASSERT_EQ(errors.Messages.size(), 3u);
+  EXPECT_NE(errors.Messages[0].find("Rotation "), std::string::npos) << errors.Messages[0];
+  EXPECT_NE(errors.Messages[1].find("Color "), std::string::npos) << errors.Messages[1];
+  EXPECT_NE(errors.Messages[2].find("Scale -1"), std::string::npos) << errors.Messages[2];
+  for (const std::string& message : errors.Messages)
+  {
+    EXPECT_EQ(message.find("rotationDegrees"), std::string::npos) << message;
+    EXPECT_EQ(message.find("colour"), std::string::npos) << message;
+    EXPECT_EQ(message.find("--object"), std::string::npos) << message;
+  }
+  EXPECT_EQ(filter->GetObjectMesh()->GetNumberOfCells(), 0);
 }
 
 TEST_F(DynamicObject, ByDefaultTheObjectIsInTheFieldAndItsLedgerCloses)

@@ -1,4 +1,5 @@
 // The VTK filters on the Cornell box and the white furnace, at draft quality.
+#include "vtk_observers.h"
 #include "vtkLightFieldBuilder.h"
 #include "vtkLightFieldDataObject.h"
 #include "vtkLightFieldEnergy.h"
@@ -56,41 +57,6 @@ namespace
 {
 
 const std::string cornellBoxPath = VLF_DATA_DIR "/scenes/cornell-box.obj";
-
-// Counts the events of one kind an object invokes; for StartEvent, that is
-// how many times its RequestData ran.
-class EventCounter
-{
-public:
-  EventCounter(vtkObject* object, unsigned long event)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback([](vtkObject*, unsigned long, void* self, void*)
-      { ++static_cast<EventCounter*>(self)->Count; });
-    object->AddObserver(event, this->Callback);
-  }
-  int Count = 0;
-
-private:
-  vtkNew<vtkCallbackCommand> Callback;
-};
-
-// Records the error messages of an object instead of printing them.
-class ErrorRecorder
-{
-public:
-  explicit ErrorRecorder(vtkObject* object)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback([](vtkObject*, unsigned long, void* self, void* message)
-      { static_cast<ErrorRecorder*>(self)->Messages.emplace_back(static_cast<const char*>(message)); });
-    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-  }
-  std::vector<std::string> Messages;
-
-private:
-  vtkNew<vtkCallbackCommand> Callback;
-};
 
 glm::dvec3 tuple3(vtkDataArray* array, vtkIdType i)
 {

@@ -9,7 +9,9 @@ vtk_module_add_module(VLF::FiltersLightField
     vtkLightFieldSlice
     vtkLightFieldToneMap
   SOURCES
+    vtkLightFieldArrays.cxx
     vtkVLFSceneConversion.cxx
   NOWRAP_HEADERS
+    vtkLightFieldArrays.h
     vtkVLFSceneConversion.h)
 vtk_module_link(VLF::FiltersLightField PUBLIC vlfcore PRIVATE "-Wl,--exclude-libs,libvlfcore.a")

@@ -130,10 +130,7 @@ int vtkLightFieldAlgorithm::RunCore(const std::function<void()>& work)
   }
   catch (const vlf::ParameterError& e)
   {
-    // The core's names are the properties' with a small first letter.
-    std::string property = e.parameter();
-    property[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(property[0])));
-    vtkErrorMacro(<< e.namedAs(property));
+    vtkErrorMacro(<< e.namedAs(this->PropertyOf(e.parameter())));
     return 0;
   }
   catch (const std::exception& e)
@@ -142,6 +139,16 @@ int vtkLightFieldAlgorithm::RunCore(const std::function<void()>& work)
     return 0;
   }
   return 1;
+}
+
+std::string vtkLightFieldAlgorithm::PropertyOf(const std::string& parameter) const
+{
+  std::string property = parameter;
+  if (!property.empty())
+  {
+    property[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(property[0])));
+  }
+  return property;
 }
 
 void vtkLightFieldAlgorithm::PrintSelf(ostream& os, vtkIndent indent)

@@ -17,6 +17,7 @@
 #include "vtkAlgorithm.h"
 
 #include <functional>
+#include <string>
 
 class vtkLightFieldDataObject;
 
@@ -81,10 +82,17 @@ protected:
    * Runs `work`, the part of RequestData that calls vlf's core, and returns
    * 1; when the core throws, reports its message with vtkErrorMacro and
    * returns 0 (Aborted returns 1, the outputs as `work` left them). A bad
-   * parameter (vlf::ParameterError) is named as this filter's property: the
-   * core's "elementSize" is ElementSize.
+   * parameter (vlf::ParameterError) is named as this filter's property
+   * (PropertyOf).
    */
   int RunCore(const std::function<void()>& work);
+
+  /**
+   * The property a parameter of the core is set through. The core's names
+   * are the properties' with a small first letter ("elementSize" is
+   * ElementSize); a filter whose properties are named otherwise says so.
+   */
+  virtual std::string PropertyOf(const std::string& parameter) const;
 
 private:
   vtkLightFieldAlgorithm(const vtkLightFieldAlgorithm&) = delete;

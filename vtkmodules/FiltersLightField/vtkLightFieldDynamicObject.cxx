@@ -1,4 +1,5 @@
 #include "vtkLightFieldDynamicObject.h"
+#include "vtkLightFieldArrays.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -53,27 +54,6 @@ using Clock = std::chrono::steady_clock;
 double millisecondsSince(Clock::time_point start)
 {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-vtkSmartPointer<vtkDoubleArray> tripleArray(const char* name, vtkIdType tuples)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(3);
-  array->SetNumberOfTuples(tuples);
-  return array;
-}
-
-void setTuple(vtkDoubleArray* array, vtkIdType i, const glm::dvec3& v)
-{
-  array->SetTuple3(i, v.x, v.y, v.z);
-}
-
-glm::dvec3 getTuple(vtkDataArray* array, vtkIdType i)
-{
-  double t[3];
-  array->GetTuple(i, t);
-  return { t[0], t[1], t[2] };
 }
 
 // M = T * Rz * Ry * Rx * s: the scale from the columns' mean length, the
@@ -166,18 +146,18 @@ vtkSmartPointer<vtkDoubleArray> pointMean(
   for (polys->InitTraversal(); polys->GetNextCell(npts, pts); ++e)
   {
     const double area = cellArea[static_cast<std::size_t>(e)];
-    const glm::dvec3 value = getTuple(cellValues, e);
+    const glm::dvec3 value = vlf::tuple3(cellValues, e);
     for (vtkIdType k = 0; k < npts; ++k)
     {
       sum[static_cast<std::size_t>(pts[k])] += area * value;
       weight[static_cast<std::size_t>(pts[k])] += area;
     }
   }
-  auto mean = tripleArray(name, pointCount);
+  auto mean = vlf::newDoubleArray(name, 3, pointCount);
   for (vtkIdType p = 0; p < pointCount; ++p)
   {
     const auto i = static_cast<std::size_t>(p);
-    setTuple(mean, p, weight[i] > 0.0 ? sum[i] / weight[i] : glm::dvec3(0.0));
+    vlf::setTuple3(mean, p, weight[i] > 0.0 ? sum[i] / weight[i] : glm::dvec3(0.0));
   }
   return mean;
 }
@@ -257,34 +237,12 @@ vtkMTimeType vtkLightFieldDynamicObject::GetMTime()
 
 const char* vtkLightFieldDynamicObject::GetShadingModeAsString() const
 {
-  switch (this->ShadingMode)
-  {
-    case SHADING_SIMPLE:
-      return "simple";
-    case SHADING_ADVANCED:
-      return "advanced";
-    case SHADING_FULL:
-      return "full";
-    default:
-      return "field";
-  }
+  return vlf::toString(static_cast<vlf::ObjectShadingMode>(this->ShadingMode));
 }
 
 const char* vtkLightFieldDynamicObject::GetShadowModeAsString() const
 {
-  switch (this->ShadowMode)
-  {
-    case SHADOWS_NONE:
-      return "none";
-    case SHADOWS_HARD:
-      return "hard";
-    case SHADOWS_SOFT:
-      return "soft";
-    case SHADOWS_FULL:
-      return "full";
-    default:
-      return "field";
-  }
+  return vlf::toString(static_cast<vlf::ObjectShadowMode>(this->ShadowMode));
 }
 
 void vtkLightFieldDynamicObject::SetObjectData(vtkPolyData* object)
@@ -436,7 +394,7 @@ void vtkLightFieldDynamicObject::UpdateObject(vtkPolyData* objectIn)
   withReflectance->ShallowCopy(objectIn);
   if (!objectIn->GetCellData()->GetArray("reflectance"))
   {
-    auto reflectance = tripleArray("reflectance", objectIn->GetNumberOfCells());
+    auto reflectance = vlf::newDoubleArray("reflectance", 3, objectIn->GetNumberOfCells());
     for (vtkIdType i = 0; i < objectIn->GetNumberOfCells(); ++i)
     {
       reflectance->SetTuple(i, this->DefaultReflectance);
@@ -505,10 +463,10 @@ void vtkLightFieldDynamicObject::FillObjectOutput(vtkPolyData* output)
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(triangles * pointsPerTriangle);
-  auto pointIrradiance = tripleArray("irradiance", triangles * pointsPerTriangle);
-  auto pointRadiance = tripleArray("radiance", triangles * pointsPerTriangle);
-  auto cellIrradiance = tripleArray("irradiance", triangles * n * n);
-  auto cellRadiance = tripleArray("radiance", triangles * n * n);
+  auto pointIrradiance = vlf::newDoubleArray("irradiance", 3, triangles * pointsPerTriangle);
+  auto pointRadiance = vlf::newDoubleArray("radiance", 3, triangles * pointsPerTriangle);
+  auto cellIrradiance = vlf::newDoubleArray("irradiance", 3, triangles * n * n);
+  auto cellRadiance = vlf::newDoubleArray("radiance", 3, triangles * n * n);
   auto triangleId = vtkSmartPointer<vtkIdTypeArray>::New();
   triangleId->SetName("triangle_id");
   triangleId->SetNumberOfTuples(triangles * n * n);
@@ -532,8 +490,8 @@ void vtkLightFieldDynamicObject::FillObjectOutput(vtkPolyData* output)
         const vtkIdType id = first + latticeIndex(i, j);
         points->SetPoint(id, p.x, p.y, p.z);
         objectLightAt(object, lighting, tri, u, v, e, l);
-        setTuple(pointIrradiance, id, e);
-        setTuple(pointRadiance, id, l);
+        vlf::setTuple3(pointIrradiance, id, e);
+        vlf::setTuple3(pointRadiance, id, l);
       }
     }
     auto addCell = [&](vtkIdType p0, vtkIdType p1, vtkIdType p2, double u, double v)
@@ -541,8 +499,8 @@ void vtkLightFieldDynamicObject::FillObjectOutput(vtkPolyData* output)
       const vtkIdType ids[3] = { first + p0, first + p1, first + p2 };
       cells->InsertNextCell(3, ids);
       objectLightAt(object, lighting, tri, u, v, e, l);
-      setTuple(cellIrradiance, cell, e);
-      setTuple(cellRadiance, cell, l);
+      vlf::setTuple3(cellIrradiance, cell, e);
+      vlf::setTuple3(cellRadiance, cell, l);
       triangleId->SetValue(cell, t);
       ++cell;
     };
@@ -583,11 +541,11 @@ void vtkLightFieldDynamicObject::FillElementOutput(vtkPolyData* output)
   vtkDataArray* baseFront = base->GetCellData()->GetArray("radiance_front");
   vtkDataArray* baseBack = base->GetCellData()->GetArray("radiance_back");
   vtkDataArray* baseIrradiance = base->GetCellData()->GetArray("irradiance_front");
-  auto front = tripleArray("radiance_front", cells);
-  auto back = tripleArray("radiance_back", cells);
-  auto changeFront = tripleArray("radiance_change_front", cells);
-  auto changeBack = tripleArray("radiance_change_back", cells);
-  auto irradiance = tripleArray("irradiance_front", cells);
+  auto front = vlf::newDoubleArray("radiance_front", 3, cells);
+  auto back = vlf::newDoubleArray("radiance_back", 3, cells);
+  auto changeFront = vlf::newDoubleArray("radiance_change_front", 3, cells);
+  auto changeBack = vlf::newDoubleArray("radiance_change_back", 3, cells);
+  auto irradiance = vlf::newDoubleArray("irradiance_front", 3, cells);
   const bool changed = !changes.radiance.empty();
   for (vtkIdType e = 0; e < cells; ++e)
   {
@@ -596,13 +554,13 @@ void vtkLightFieldDynamicObject::FillElementOutput(vtkPolyData* output)
     const glm::dvec3 db = changed ? changes.radiance[2 * i + 1] : glm::dvec3(0.0);
     const glm::dvec3 de =
       changed ? changes.directIrradiance[2 * i] + changes.indirectIrradiance[2 * i] : glm::dvec3(0.0);
-    setTuple(irradiance, e, glm::max(getTuple(baseIrradiance, e) + de, glm::dvec3(0.0)));
+    vlf::setTuple3(irradiance, e, glm::max(vlf::tuple3(baseIrradiance, e) + de, glm::dvec3(0.0)));
     // The shadow rays of the change and of the build's direct light
     // differ: never darker than black.
-    setTuple(front, e, glm::max(getTuple(baseFront, e) + df, glm::dvec3(0.0)));
-    setTuple(back, e, glm::max(getTuple(baseBack, e) + db, glm::dvec3(0.0)));
-    setTuple(changeFront, e, df);
-    setTuple(changeBack, e, db);
+    vlf::setTuple3(front, e, glm::max(vlf::tuple3(baseFront, e) + df, glm::dvec3(0.0)));
+    vlf::setTuple3(back, e, glm::max(vlf::tuple3(baseBack, e) + db, glm::dvec3(0.0)));
+    vlf::setTuple3(changeFront, e, df);
+    vlf::setTuple3(changeBack, e, db);
   }
   output->GetCellData()->AddArray(front);
   output->GetCellData()->AddArray(back);
@@ -661,6 +619,24 @@ void vtkLightFieldDynamicObject::FillEnergyOutput(vtkTable* output)
   column("cut_ms", this->LastCutMs);
   column("direct_ms", this->LastDirectMs);
   column("solve_ms", this->LastSolveMs);
+}
+
+std::string vtkLightFieldDynamicObject::PropertyOf(const std::string& parameter) const
+{
+  // The core's object transform is in degrees and spells colour the British way.
+  if (parameter == "rotationDegrees")
+  {
+    return "Rotation";
+  }
+  if (parameter == "colour")
+  {
+    return "Color";
+  }
+  if (parameter == "object")
+  {
+    return "the object (input port 1)";
+  }
+  return this->Superclass::PropertyOf(parameter);
 }
 
 void vtkLightFieldDynamicObject::PrintSelf(ostream& os, vtkIndent indent)

@@ -190,6 +190,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  std::string PropertyOf(const std::string& parameter) const override;
 
   int ShadingMode = SHADING_FIELD; // the constructor reads the core's defaults
   int ShadowMode = SHADOWS_FIELD;

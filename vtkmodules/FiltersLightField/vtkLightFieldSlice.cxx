@@ -1,4 +1,5 @@
 #include "vtkLightFieldSlice.h"
+#include "vtkLightFieldArrays.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -25,15 +26,6 @@ vtkStandardNewMacro(vtkLightFieldSlice);
 
 namespace
 {
-vtkSmartPointer<vtkDoubleArray> newDoubleArray(const char* name, int components, vtkIdType tuples)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(tuples);
-  return array;
-}
-
 // The direction the slice looks along: Direction, else the one nearest
 // DirectionNear; nothing after reporting a bad property.
 std::optional<std::size_t> chosenDirection(vtkLightFieldSlice* self, const vlf::DirectionSet& directions)
@@ -79,9 +71,9 @@ void placeOnWindow(vtkImageData* image, const vlf::SubfieldGrid& grid, bool forw
 struct CrossingArrays
 {
   explicit CrossingArrays(vtkIdType cells)
-    : radiance(newDoubleArray("radiance", 3, cells))
-    , reverse(newDoubleArray("radiance_reverse", 3, cells))
-    , depth(newDoubleArray("depth", 1, cells))
+    : radiance(vlf::newDoubleArray("radiance", 3, cells))
+    , reverse(vlf::newDoubleArray("radiance_reverse", 3, cells))
+    , depth(vlf::newDoubleArray("depth", 1, cells))
   {
     element->SetName("element");
     element->SetNumberOfTuples(cells);
@@ -118,7 +110,7 @@ void addDirection(vtkImageData* image, std::size_t direction, const glm::dvec3& 
   auto directionId = vtkSmartPointer<vtkIdTypeArray>::New();
   directionId->SetName("direction_id");
   directionId->InsertNextValue(static_cast<vtkIdType>(direction));
-  auto directionVector = newDoubleArray("direction", 3, 1);
+  auto directionVector = vlf::newDoubleArray("direction", 3, 1);
   directionVector->SetTypedTuple(0, &d.x);
   image->GetFieldData()->AddArray(directionId);
   image->GetFieldData()->AddArray(directionVector);

@@ -1,4 +1,5 @@
 #include "vtkVLFSceneConversion.h"
+#include "vtkLightFieldArrays.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -39,28 +40,6 @@ std::string formatTriple(const glm::dvec3& v)
 bool isFinite(const glm::dvec3& v)
 {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-
-glm::dvec3 tuple3(vtkDataArray* array, vtkIdType i)
-{
-  double value[3];
-  array->GetTuple(i, value);
-  return { value[0], value[1], value[2] };
-}
-
-vtkSmartPointer<vtkDoubleArray> newTripleArray(const char* name, vtkIdType tuples)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(3);
-  array->SetNumberOfTuples(tuples);
-  return array;
-}
-
-void setTuple3(vtkDoubleArray* array, vtkIdType i, const glm::dvec3& v)
-{
-  const double value[3] = { v.x, v.y, v.z };
-  array->SetTypedTuple(i, value);
 }
 
 // A cell array of 3 components and one tuple per cell; nullptr when absent
@@ -363,8 +342,8 @@ vtkSmartPointer<vtkPolyData> polyDataFromScene(const Scene& scene)
   const auto triangleCount = static_cast<vtkIdType>(scene.triangleCount());
   auto triangles = vtkSmartPointer<vtkCellArray>::New();
   triangles->AllocateExact(triangleCount, 3 * triangleCount);
-  auto reflectance = newTripleArray("reflectance", triangleCount);
-  auto emission = newTripleArray("emission", triangleCount);
+  auto reflectance = newDoubleArray("reflectance", 3, triangleCount);
+  auto emission = newDoubleArray("emission", 3, triangleCount);
   auto material = vtkSmartPointer<vtkIntArray>::New();
   material->SetName("material");
   material->SetNumberOfTuples(triangleCount);
@@ -382,8 +361,8 @@ vtkSmartPointer<vtkPolyData> polyDataFromScene(const Scene& scene)
   auto names = vtkSmartPointer<vtkStringArray>::New();
   names->SetName("material_name");
   names->SetNumberOfValues(materialCount);
-  auto materialReflectance = newTripleArray("material_reflectance", materialCount);
-  auto materialEmission = newTripleArray("material_emission", materialCount);
+  auto materialReflectance = newDoubleArray("material_reflectance", 3, materialCount);
+  auto materialEmission = newDoubleArray("material_emission", 3, materialCount);
   for (vtkIdType m = 0; m < materialCount; ++m)
   {
     const Material& material_ = scene.materials[static_cast<std::size_t>(m)];
@@ -465,9 +444,9 @@ vtkSmartPointer<vtkPolyData> elementMeshPolyData(const Scene& scene, const Light
 
   auto triangles = vtkSmartPointer<vtkCellArray>::New();
   triangles->AllocateExact(elementCount, 3 * elementCount);
-  auto radianceFront = newTripleArray("radiance_front", elementCount);
-  auto radianceBack = newTripleArray("radiance_back", elementCount);
-  auto irradianceFront = newTripleArray("irradiance_front", elementCount);
+  auto radianceFront = newDoubleArray("radiance_front", 3, elementCount);
+  auto radianceBack = newDoubleArray("radiance_back", 3, elementCount);
+  auto irradianceFront = newDoubleArray("irradiance_front", 3, elementCount);
   auto elementId = vtkSmartPointer<vtkIdTypeArray>::New();
   elementId->SetName("element_id");
   elementId->SetNumberOfTuples(elementCount);
@@ -506,7 +485,7 @@ vtkSmartPointer<vtkPolyData> elementMeshPolyData(const Scene& scene, const Light
     triangleId->SetValue(e, parent);
   }
 
-  auto radiance = newTripleArray("radiance", points->GetNumberOfPoints());
+  auto radiance = newDoubleArray("radiance", 3, points->GetNumberOfPoints());
   for (std::size_t i = 0; i < weight.size(); ++i)
   {
     setTuple3(radiance, static_cast<vtkIdType>(i),

@@ -7,11 +7,12 @@ find_package(VTK 9.1 QUIET COMPONENTS CommonCore CommonDataModel CommonExecution
 if(NOT VTK_FOUND)
   return()
 endif()
-# vtkVLFSceneConversion.cxx is compiled in outside its module, which would
+# vtkVLFSceneConversion.cxx and its arrays are compiled in outside their module, which would
 # generate its export header: a stand-in exports nothing.
 set(exports ${CMAKE_CURRENT_BINARY_DIR}/exports)
 file(WRITE ${exports}/vlfFiltersLightFieldModule.h "#pragma once\n#define VLFFILTERSLIGHTFIELD_EXPORT\n")
-add_executable(vlf-read-vtp vlf_read_vtp.cxx ${PROJECT_SOURCE_DIR}/vtkmodules/FiltersLightField/vtkVLFSceneConversion.cxx)
+add_executable(vlf-read-vtp vlf_read_vtp.cxx ${PROJECT_SOURCE_DIR}/vtkmodules/FiltersLightField/vtkVLFSceneConversion.cxx
+  ${PROJECT_SOURCE_DIR}/vtkmodules/FiltersLightField/vtkLightFieldArrays.cxx)
 target_include_directories(vlf-read-vtp PRIVATE ${exports} ${PROJECT_SOURCE_DIR}/vtkmodules/FiltersLightField)
 target_link_libraries(vlf-read-vtp PRIVATE vlfcore
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
