@@ -26,10 +26,15 @@ struct ObjectHit {
 
 using Link = CutTransport::Link;
 
-// A point on a grid: ray (i, j) at (i, j), and the depth along +w from the window plane.
+// A point on a grid: ray (i, j) at (i, j), and the depth along +w from the
+// window plane; and the nearest ray columns and rows on either side of it
+// (ceil and floor of q, q first clamped to [-1, n] so that they fit an int and
+// say the same about the lattice 0 .. n - 1): a triangle's lattice bounding box
+// is then integer minima and maxima of its corners'.
 struct Projected {
   glm::dvec2 q;
   double depth;
+  glm::ivec2 ceil, floor;
 };
 
 // A grid's projection as one affine map, three dot products per point.
@@ -39,13 +44,13 @@ public:
       : u_(grid.u / grid.spacing()), v_(grid.v / grid.spacing()), w_(grid.w),
         offset_((grid.radius - glm::dot(grid.centre, grid.u)) / grid.spacing() - 0.5,
                 (grid.radius - glm::dot(grid.centre, grid.v)) / grid.spacing() - 0.5,
-                grid.radius - glm::dot(grid.centre, grid.w)) {}
-  Projected operator()(const glm::dvec3& p) const {
-    return {{glm::dot(p, u_) + offset_.x, glm::dot(p, v_) + offset_.y}, glm::dot(p, w_) + offset_.z};
-  }
+                grid.radius - glm::dot(grid.centre, grid.w)),
+        n_(grid.resolution) {}
+  Projected operator()(const glm::dvec3& p) const;
 
 private:
   glm::dvec3 u_, v_, w_, offset_;
+  int n_;
 };
 
 // Per pair, the changes it makes: couplings, escapes, object crossings.
@@ -74,6 +79,14 @@ int floorToInt(double x) {
   return i - (x < i);
 }
 
+Projected GridProjection::operator()(const glm::dvec3& p) const {
+  Projected r{{glm::dot(p, u_) + offset_.x, glm::dot(p, v_) + offset_.y}, glm::dot(p, w_) + offset_.z, {}, {}};
+  const glm::dvec2 clamped = glm::clamp(r.q, glm::dvec2(-1.0), glm::dvec2(double(n_)));
+  r.ceil = {ceilToInt(clamped.x), ceilToInt(clamped.y)};
+  r.floor = {floorToInt(clamped.x), floorToInt(clamped.y)};
+  return r;
+}
+
 double edgeFunction(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& p) {
   return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
 }
@@ -92,15 +105,15 @@ struct ObjectTriangle {
 // the object's vertices on the grid.
 void rasterise(int n, const glm::dvec3& w, const Projected* projected, const ObjectTriangle& triangle,
                std::uint32_t index, const ElementMesh& cells, std::size_t staticSides, std::vector<ObjectHit>& hits) {
-  std::array<Projected, 3> corner{projected[triangle.corners[0]], projected[triangle.corners[1]],
-                                  projected[triangle.corners[2]]};
-  // Most triangles hold one ray centre or none: the bounding box first.
-  const glm::dvec2 lo = glm::min(corner[0].q, glm::min(corner[1].q, corner[2].q));
-  const glm::dvec2 hi = glm::max(corner[0].q, glm::max(corner[1].q, corner[2].q));
-  if (hi.x < 0.0 || hi.y < 0.0 || lo.x > n - 1 || lo.y > n - 1) return;
-  const int i0 = std::max(0, ceilToInt(lo.x)), i1 = std::min(n - 1, floorToInt(hi.x));
-  const int j0 = std::max(0, ceilToInt(lo.y)), j1 = std::min(n - 1, floorToInt(hi.y));
-  if (i0 > i1 || j0 > j1) return; // between the rays
+  // Most triangles hold one ray centre or none: the lattice bounding box
+  // first, in integers.
+  const Projected &a = projected[triangle.corners[0]], &b = projected[triangle.corners[1]],
+                  &c = projected[triangle.corners[2]];
+  const glm::ivec2 first = glm::max(glm::ivec2(0), glm::min(a.ceil, glm::min(b.ceil, c.ceil)));
+  const glm::ivec2 last = glm::min(glm::ivec2(n - 1), glm::max(a.floor, glm::max(b.floor, c.floor)));
+  if (first.x > last.x || first.y > last.y) return; // between the rays, or off the grid
+  const int i0 = first.x, i1 = last.x, j0 = first.y, j1 = last.y;
+  std::array<Projected, 3> corner{a, b, c};
   // Barycentric (u, v) of the mesh's corners 1 and 2: swapping the corners to
   // make the projection counter-clockwise swaps them too.
   bool swapped = false;
