@@ -6,7 +6,9 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
+#include <tuple>
 
 namespace vlf {
 
@@ -134,6 +136,22 @@ std::size_t dropDegenerateTriangles(Scene& scene, const std::string& source) {
   scene.triangles.resize(kept);
   scene.triangleMaterial.resize(kept);
   return total - kept;
+}
+
+std::vector<std::uint32_t> planarSurfaces(const Scene& scene) {
+  const Bounds bounds = scene.bounds();
+  const double scale = std::max(bounds.radius(), 1e-300);
+  const auto quantise = [](double v) { return std::int64_t(std::llround(v * 1e6)); };
+  std::map<std::tuple<std::uint32_t, std::int64_t, std::int64_t, std::int64_t, std::int64_t>, std::uint32_t> ids;
+  std::vector<std::uint32_t> surface(scene.triangleCount());
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
+    const glm::dvec3 n = scene.normal(t);
+    const double offset = glm::dot(n, scene.vertex(t, 0) - bounds.centre()) / scale;
+    const auto key =
+        std::make_tuple(scene.triangleMaterial[t], quantise(n.x), quantise(n.y), quantise(n.z), quantise(offset));
+    surface[t] = ids.try_emplace(key, std::uint32_t(ids.size())).first->second;
+  }
+  return surface;
 }
 
 } // namespace vlf

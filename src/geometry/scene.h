@@ -51,4 +51,11 @@ struct Scene {
 // scene's unit. Throws InputError naming `source` when no triangle is left.
 std::size_t dropDegenerateTriangles(Scene& scene, const std::string& source);
 
+// Which surface each triangle belongs to, numbered from 0: triangles of one
+// material in one plane (a quad's two halves, a wall cut into strips) are one
+// surface. Planes agree when their normals do to 1e-6 and their offsets to
+// 1e-6 of the bounding radius, so the grouping does not depend on the
+// scene's unit or position.
+std::vector<std::uint32_t> planarSurfaces(const Scene& scene);
+
 } // namespace vlf

@@ -7,8 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <tuple>
 #include <vector>
 #include <limits>
 #include <string>
@@ -18,23 +16,6 @@ namespace vlf {
 namespace {
 
 constexpr int tileSize = 16;
-
-// Which surface each triangle belongs to: triangles of one material in one
-// plane (a quad's two halves, a wall cut into strips) are one surface, so
-// that the diagonal of a quad is not taken for an edge.
-std::vector<std::uint32_t> surfaceIds(const Scene& scene) {
-  std::map<std::tuple<std::uint32_t, std::int64_t, std::int64_t, std::int64_t, std::int64_t>, std::uint32_t> ids;
-  const double scale = std::max(scene.bounds().radius(), 1e-300);
-  std::vector<std::uint32_t> result(scene.triangleCount());
-  auto quantise = [](double v) { return std::int64_t(std::llround(v * 1e6)); };
-  for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
-    const glm::dvec3 n = scene.normal(t);
-    const double offset = glm::dot(n, scene.vertex(t, 0) - scene.bounds().centre()) / scale;
-    const auto key = std::make_tuple(scene.triangleMaterial[t], quantise(n.x), quantise(n.y), quantise(n.z), quantise(offset));
-    result[t] = ids.try_emplace(key, std::uint32_t(ids.size())).first->second;
-  }
-  return result;
-}
 
 constexpr std::uint32_t background = std::numeric_limits<std::uint32_t>::max();
 // Sample keys of a pixel's renderings: the first from 0, the edge samples and
@@ -58,7 +39,7 @@ struct PixelValue {
 class PixelRenderer {
 public:
   PixelRenderer(const Scene& scene, const EmbreeScene& embree, const SurfaceShader& shader, const Camera& camera)
-      : scene_(scene), embree_(embree), shader_(shader), camera_(camera), surface_(surfaceIds(scene)) {}
+      : scene_(scene), embree_(embree), shader_(shader), camera_(camera), surface_(planarSurfaces(scene)) {}
 
   // The surface seen through (px, py), or background.
   std::uint32_t surfaceAt(double px, double py) const {

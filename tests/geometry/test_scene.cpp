@@ -207,3 +207,32 @@ TEST(DropDegenerateTriangles, NoTrianglesIsAnInputError) {
 }
 
 } // namespace
+
+// A floor quad in two halves, a strip beside it in the same plane, a strip
+// 1e-3 of the radius above it, one of another material, and a wall.
+Scene floorAndWall() {
+  Scene scene;
+  scene.positions = {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}, {2, 0, 0}, {2, 0, 1},
+                     {0, 0.002, 2}, {1, 0.002, 2}, {0, 0.002, 3}, {0, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  scene.triangles = {{0, 2, 1}, {0, 3, 2}, {1, 2, 5}, {1, 5, 4}, {6, 8, 7}, {1, 5, 4}, {9, 10, 11}};
+  scene.triangleMaterial = {0, 0, 0, 0, 0, 1, 0};
+  scene.materials = {Material{"floor", glm::dvec3(0.5), glm::dvec3(0.0)},
+                     Material{"paint", glm::dvec3(0.2), glm::dvec3(0.0)}};
+  return scene;
+}
+
+TEST(Scene, PlanarSurfacesJoinOneMaterialInOnePlaneWhereverTheSceneIs) {
+  const Scene scene = floorAndWall();
+  const std::vector<std::uint32_t> surface = vlf::planarSurfaces(scene);
+  ASSERT_EQ(surface.size(), 7u);
+  EXPECT_EQ(surface[0], surface[1]); // a quad's halves
+  EXPECT_EQ(surface[0], surface[2]); // a strip beside it
+  EXPECT_EQ(surface[0], surface[3]);
+  EXPECT_NE(surface[4], surface[0]); // a parallel plane a little above
+  EXPECT_NE(surface[5], surface[3]); // the same triangle in another material
+  EXPECT_NE(surface[6], surface[0]); // a wall
+  // The grouping follows the geometry, not its unit or position.
+  Scene moved = scene;
+  for (glm::dvec3& p : moved.positions) p = 1000.0 * p + glm::dvec3(-3e4, 5e5, 7.0);
+  EXPECT_EQ(vlf::planarSurfaces(moved), surface);
+}

@@ -411,22 +411,6 @@ struct CornerKeyHash
   }
 };
 
-// Triangles of one material whose planes agree get one surface number.
-std::vector<std::uint32_t> surfaceOfTriangles(const Scene& scene, double quantum)
-{
-  std::map<std::array<std::int64_t, 5>, std::uint32_t> surfaces;
-  std::vector<std::uint32_t> surface(scene.triangleCount());
-  for (std::size_t t = 0; t < scene.triangleCount(); ++t)
-  {
-    const glm::dvec3 n = scene.normal(t);
-    const double offset = glm::dot(n, scene.vertex(t, 0));
-    const std::array<std::int64_t, 5> key = { std::llround(n.x * 1e6), std::llround(n.y * 1e6),
-      std::llround(n.z * 1e6), std::llround(offset / (1e3 * quantum)), scene.triangleMaterial[t] };
-    surface[t] = surfaces.try_emplace(key, static_cast<std::uint32_t>(surfaces.size())).first->second;
-  }
-  return surface;
-}
-
 } // namespace
 
 vtkSmartPointer<vtkPolyData> elementMeshPolyData(const Scene& scene, const LightField& field)
@@ -434,7 +418,7 @@ vtkSmartPointer<vtkPolyData> elementMeshPolyData(const Scene& scene, const Light
   const ElementMesh& elements = field.elements;
   const auto elementCount = static_cast<vtkIdType>(elements.size());
   const double quantum = std::max(scene.bounds().radius(), 1e-300) * mergeTolerance;
-  const std::vector<std::uint32_t> surface = surfaceOfTriangles(scene, quantum);
+  const std::vector<std::uint32_t> surface = planarSurfaces(scene);
 
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
