@@ -11,8 +11,6 @@ namespace vlf {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 constexpr auto redrawInterval = std::chrono::milliseconds(100);
 // Plain lines (logs, CI) should stay few: one per tenth of the work at most,
 // and never closer together than this.
@@ -57,9 +55,9 @@ void print(const std::string& text) { std::fwrite(text.data(), 1, text.size(), s
 
 } // namespace
 
-Progress::Progress(std::string label, std::size_t total, std::string unit, bool quiet, Observer observer)
+Progress::Progress(std::string label, std::size_t total, std::string unit, bool quiet, Observer observer, Clock clock)
     : label_(std::move(label)), unit_(std::move(unit)), total_(total), quiet_(quiet),
-      tty_(!quiet && isatty(STDERR_FILENO)), observer_(std::move(observer)), start_(Clock::now()),
+      tty_(!quiet && isatty(STDERR_FILENO)), observer_(std::move(observer)), clock_(std::move(clock)), start_(clock_()),
       lastLinePrinted_(start_) {
   std::lock_guard lock(mutex_);
   draw(0, false);
@@ -70,11 +68,11 @@ Progress::~Progress() { finish(); }
 
 void Progress::advance(std::size_t count) {
   done_.fetch_add(count, std::memory_order_relaxed);
-  const auto now = Clock::now().time_since_epoch().count();
+  const auto now = clock_().time_since_epoch().count();
   if (now < nextDrawTicks_.load(std::memory_order_relaxed)) return;
   std::unique_lock lock(mutex_, std::try_to_lock);
   if (!lock.owns_lock() || finished_) return;
-  nextDrawTicks_ = now + std::chrono::duration_cast<Clock::duration>(redrawInterval).count();
+  nextDrawTicks_ = now + std::chrono::duration_cast<TimePoint::duration>(redrawInterval).count();
   // Loaded under the lock so that successive reports never go backwards.
   draw(done_.load(), false);
 }
@@ -92,7 +90,7 @@ void Progress::draw(std::size_t done, bool final) {
   if (observer_) observer_(fraction);
   if (quiet_) return;
 
-  const auto now = Clock::now();
+  const auto now = clock_();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const bool measurable = done > 0 && elapsed > 0.0;
   const double rate = measurable ? double(done) / elapsed : 0.0;

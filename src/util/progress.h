@@ -1,7 +1,8 @@
 #pragma once
 // Progress of long work: on a terminal a bar with rate and time left; when
 // stderr is not a terminal, sparse plain lines. Observers (a VTK filter's
-// ProgressEvent) receive the fraction done. Thread-safe.
+// ProgressEvent) receive the fraction done. Thread-safe. The clock is
+// injectable so that tests drive time instead of sleeping.
 #include <atomic>
 #include <chrono>
 #include <cstddef>
@@ -14,8 +15,14 @@ namespace vlf {
 class Progress {
 public:
   using Observer = std::function<void(double fraction)>;
+  using TimePoint = std::chrono::steady_clock::time_point;
+  // Must be callable from several threads at once.
+  using Clock = std::function<TimePoint()>;
+  static TimePoint steadyNow() { return std::chrono::steady_clock::now(); }
+
   // quiet: report to the observer only, print nothing.
-  Progress(std::string label, std::size_t total, std::string unit = "items", bool quiet = false, Observer observer = {});
+  Progress(std::string label, std::size_t total, std::string unit = "items", bool quiet = false, Observer observer = {},
+           Clock clock = steadyNow);
   ~Progress();
   void advance(std::size_t count = 1);
   void finish();
@@ -29,12 +36,13 @@ private:
   std::size_t total_;
   bool quiet_, tty_;
   Observer observer_;
+  Clock clock_;
   std::atomic<std::size_t> done_{0};
   std::atomic<bool> aborted_{false};
   std::mutex mutex_;
   // advance() compares the clock with this, without locking, before drawing.
-  std::atomic<std::chrono::steady_clock::rep> nextDrawTicks_{0};
-  std::chrono::steady_clock::time_point start_, lastLinePrinted_;
+  std::atomic<TimePoint::rep> nextDrawTicks_{0};
+  TimePoint start_, lastLinePrinted_;
   double lastFractionPrinted_ = 0.0;
   bool finished_ = false;
 };

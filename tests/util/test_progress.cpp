@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -57,7 +59,48 @@ std::string joined(const std::vector<std::string>& lines) {
   return out.str();
 }
 
-TEST(Progress, ObserverSeesNonDecreasingFractionsFromZeroToOne) {
+// Time as the test sets it; `tick` is added at every reading (0: it stands
+// still between the test's own steps). Safe to read from several threads.
+class TestClock {
+public:
+  explicit TestClock(std::chrono::nanoseconds tick = {}) : tick_(tick.count()) {}
+  void advance(std::chrono::nanoseconds by) { ticks_ += by.count(); }
+  vlf::Progress::Clock clock() {
+    return [this] { return vlf::Progress::TimePoint(std::chrono::nanoseconds(ticks_.fetch_add(tick_))); };
+  }
+
+private:
+  std::atomic<std::int64_t> ticks_{0};
+  const std::int64_t tick_;
+};
+
+TEST(Progress, ObserverHearsOncePerRedrawIntervalFromZeroToOne) {
+  TestClock time;
+  std::vector<double> fractions;
+  {
+    vlf::Progress progress("trace", 40 * 1000, "rays", true, [&](double fraction) { fractions.push_back(fraction); },
+                           time.clock());
+    for (int step = 1; step <= 40; ++step) {
+      progress.advance(999);
+      time.advance(100ms);
+      progress.advance(1);
+      // Work between redraws, however much, is not reported.
+      time.advance(99ms);
+      progress.advance(0);
+    }
+    time.advance(1ms);
+  }
+  // The start, one report per 100 ms at each step's last ray, and the end.
+  ASSERT_EQ(fractions.size(), 42u);
+  EXPECT_EQ(fractions.front(), 0.0);
+  for (int step = 1; step <= 40; ++step) EXPECT_DOUBLE_EQ(fractions[step], step / 40.0) << "step " << step;
+  EXPECT_EQ(fractions.back(), 1.0);
+}
+
+TEST(Progress, ObserverSeesNonDecreasingFractionsFromSeveralThreads) {
+  // Every reading of the clock moves it on by 1 ms: about one report per
+  // 100 advances, the threads racing for each.
+  TestClock time(1ms);
   std::mutex mutex;
   std::vector<double> fractions;
   std::size_t reportsAtFinish = 0;
@@ -65,14 +108,11 @@ TEST(Progress, ObserverSeesNonDecreasingFractionsFromZeroToOne) {
     vlf::Progress progress("trace", 4 * 40 * 1000, "rays", true, [&](double fraction) {
       std::lock_guard lock(mutex);
       fractions.push_back(fraction);
-    });
+    }, time.clock());
     std::vector<std::thread> workers;
     for (int t = 0; t < 4; ++t)
       workers.emplace_back([&] {
-        for (int step = 0; step < 40; ++step) {
-          for (int ray = 0; ray < 1000; ++ray) progress.advance();
-          std::this_thread::sleep_for(10ms);
-        }
+        for (int ray = 0; ray < 40 * 1000; ++ray) progress.advance();
       });
     for (auto& worker : workers) worker.join();
     progress.finish();
@@ -80,7 +120,10 @@ TEST(Progress, ObserverSeesNonDecreasingFractionsFromZeroToOne) {
     progress.finish();
   }
   EXPECT_EQ(fractions.size(), reportsAtFinish) << "finish() again, and the destructor's, must not report";
-  ASSERT_GE(fractions.size(), 3u) << "expected reports while working, over about 0.4 s";
+  // 160 s of the clock: 1600 redraws are due; a few may be lost to readings
+  // taken before the last redraw's lock.
+  EXPECT_GE(fractions.size(), 800u);
+  EXPECT_LE(fractions.size(), 1602u);
   EXPECT_EQ(fractions.front(), 0.0);
   EXPECT_EQ(fractions.back(), 1.0);
   for (std::size_t i = 1; i < fractions.size(); ++i) EXPECT_LE(fractions[i - 1], fractions[i]) << "report " << i;
@@ -88,34 +131,55 @@ TEST(Progress, ObserverSeesNonDecreasingFractionsFromZeroToOne) {
 
 TEST(Progress, FastWorkPrintsOnlyTheFinalLine) {
   CapturedStderr captured;
+  TestClock time;
   {
-    vlf::Progress progress("trace", 1000000, "rays");
-    for (int i = 0; i < 1000; ++i) progress.advance(1000);
+    vlf::Progress progress("trace", 1000000, "rays", false, {}, time.clock());
+    for (int i = 0; i < 1000; ++i) {
+      time.advance(90us);
+      progress.advance(1000);
+    }
   }
   const auto lines = captured.stop();
   ASSERT_EQ(lines.size(), 1u) << joined(lines);
-  EXPECT_NE(lines[0].find("trace: done, 1.00M rays in "), std::string::npos) << lines[0];
-  EXPECT_NE(lines[0].find("rays/s"), std::string::npos) << lines[0];
-  EXPECT_EQ(lines[0].find('\r'), std::string::npos) << "no terminal control on a plain stream";
+  EXPECT_EQ(lines[0], "trace: done, 1.00M rays in 0.1s (11.1M rays/s)");
 }
 
 TEST(Progress, SlowWorkPrintsSparseLinesThenTheTotal) {
   CapturedStderr captured;
+  TestClock time;
   {
-    vlf::Progress progress("bake", 100, "voxels");
+    vlf::Progress progress("bake", 100, "voxels", false, {}, time.clock());
     for (int i = 0; i < 100; ++i) {
-      std::this_thread::sleep_for(25ms);
+      time.advance(25ms);
       progress.advance();
     }
   }
-  const auto lines = captured.stop();
-  // About 2.5 s of work: lines at least 2 s apart, then the total.
-  ASSERT_GE(lines.size(), 2u) << joined(lines);
-  ASSERT_LE(lines.size(), 3u) << joined(lines);
-  EXPECT_EQ(lines.front().rfind("bake: ", 0), 0u) << lines.front();
-  EXPECT_NE(lines.front().find("% ("), std::string::npos) << lines.front();
-  EXPECT_NE(lines.front().find(" left)"), std::string::npos) << lines.front();
-  EXPECT_NE(lines.back().find("bake: done, 100 voxels in "), std::string::npos) << lines.back();
+  // 2.5 s of work: a line once 2 s have passed, then the total.
+  EXPECT_EQ(joined(captured.stop()), "bake: 80% (80 of 100 voxels, 40 voxels/s, 0.5s left)\n"
+                                     "bake: done, 100 voxels in 2.5s (40 voxels/s)\n");
+}
+
+TEST(Progress, PlainLinesComeAtMostOncePerTenthAndOncePerTwoSeconds) {
+  CapturedStderr captured;
+  TestClock time;
+  {
+    vlf::Progress progress("bake", 1000, "voxels", false, {}, time.clock());
+    // A tenth of the work in 1 s: a line every 2 s, at 20% and 40%.
+    for (int i = 0; i < 400; ++i) {
+      time.advance(10ms);
+      progress.advance();
+    }
+    // Then a tenth in 100 s: a line once that tenth is done, at 50%.
+    for (int i = 0; i < 150; ++i) {
+      time.advance(1s);
+      progress.advance();
+    }
+  }
+  // Counts under 1000 are whole: 500 in 104 s is "5 voxels/s".
+  EXPECT_EQ(joined(captured.stop()), "bake: 20% (200 of 1.00k voxels, 100 voxels/s, 8.0s left)\n"
+                                     "bake: 40% (400 of 1.00k voxels, 100 voxels/s, 6.0s left)\n"
+                                     "bake: 50% (500 of 1.00k voxels, 5 voxels/s, 1m44s left)\n"
+                                     "bake: stopped at 55%, 550 voxels in 2m34s (4 voxels/s)\n");
 }
 
 TEST(Progress, FinishingEarlySaysWhereItStopped) {
