@@ -215,13 +215,14 @@ TEST_F(DynamicObject, MovingTheObjectReExecutesItAlone)
     filterRuns(filter, vtkCommand::StartEvent);
   filter->Update();
   EXPECT_EQ(filterRuns.Count, 1);
+  EXPECT_EQ(filter->GetPlacementCount(), 1);
   filter->Update();
   EXPECT_EQ(filterRuns.Count, 1);
 
   filter->SetTranslation(300.0, 120.0, 150.0);
   filter->Update();
   EXPECT_EQ(filterRuns.Count, 2);
-  EXPECT_GT(filter->GetLastShadingTime(), 0.0);
+  EXPECT_EQ(filter->GetPlacementCount(), 2);
   double bounds[6];
   filter->GetObjectMesh()->GetBounds(bounds);
   EXPECT_NEAR(0.5 * (bounds[0] + bounds[1]), 300.0, 1.0);
@@ -230,27 +231,29 @@ TEST_F(DynamicObject, MovingTheObjectReExecutesItAlone)
   filter->SetShadowMode(vtkLightFieldDynamicObject::SHADOWS_HARD);
   filter->Update();
   EXPECT_EQ(filterRuns.Count, 3);
-  EXPECT_GT(filter->GetLastShadingTime(), 0.0);
+  EXPECT_EQ(filter->GetPlacementCount(), 3);
   EXPECT_EQ(filter->GetLastIterations(), -1);
   // What neither moves the object nor changes a mode redraws, but keeps the
   // placement.
+  const vtkIdType cellsAtTwo = filter->GetObjectMesh()->GetNumberOfCells();
   filter->SetSubdivisions(3);
   filter->Update();
   EXPECT_EQ(filterRuns.Count, 4);
+  EXPECT_EQ(filter->GetPlacementCount(), 3);
   EXPECT_EQ(filter->GetLastShadingTime(), 0.0);
-  EXPECT_GT(filter->GetLastShadowTime(), 0.0);
+  EXPECT_EQ(filter->GetObjectMesh()->GetNumberOfCells() * 4, cellsAtTwo * 9) << "each triangle in 3x3, not 2x2";
   // The same in the field modes, whose update reports its split.
   filter->SetShadingMode(vtkLightFieldDynamicObject::SHADING_FIELD);
   filter->SetShadowMode(vtkLightFieldDynamicObject::SHADOWS_FIELD);
   filter->Update();
   EXPECT_EQ(filterRuns.Count, 5);
-  EXPECT_GT(filter->GetLastShadingTime(), 0.0);
-  EXPECT_GT(filter->GetLastSolveTime(), 0.0);
+  EXPECT_EQ(filter->GetPlacementCount(), 4);
   EXPECT_GT(filter->GetLastIterations(), 0);
   const int iterations = filter->GetLastIterations();
   filter->SetSubdivisions(2);
   filter->Update();
   EXPECT_EQ(filterRuns.Count, 6);
+  EXPECT_EQ(filter->GetPlacementCount(), 4);
   EXPECT_EQ(filter->GetLastShadingTime(), 0.0);
   EXPECT_EQ(filter->GetLastSolveTime(), 0.0);
   EXPECT_EQ(filter->GetLastIterations(), iterations);
@@ -265,13 +268,14 @@ TEST_F(DynamicObject, MovingTheObjectReExecutesItAlone)
   filter->SetTransform(transform);
   filter->Update();
   EXPECT_EQ(filterRuns.Count, 7);
+  EXPECT_EQ(filter->GetPlacementCount(), 5);
   transform->Identity();
   transform->Translate(250.0, 80.0, 150.0);
   transform->RotateZ(30.0);
   transform->Scale(40.0, 40.0, 40.0);
   filter->Update();
   EXPECT_EQ(filterRuns.Count, 8);
-  EXPECT_GT(filter->GetLastShadingTime(), 0.0);
+  EXPECT_EQ(filter->GetPlacementCount(), 6);
   filter->GetObjectMesh()->GetBounds(bounds);
   EXPECT_NEAR(0.5 * (bounds[0] + bounds[1]), 250.0, 1.0);
   EXPECT_NEAR(bounds[3] - bounds[2], 80.0, 4.0);

@@ -474,6 +474,7 @@ void vtkLightFieldDynamicObject::PlaceObject()
     const Clock::time_point start = Clock::now();
     c.placement = vlf::placeObjectInField(*c.coupling, *c.object, shading, shadows);
     this->LastShadingMs = millisecondsSince(start);
+    ++this->PlacementCount;
     c.placed = c.placedNow = true;
     c.placedAt = c.transform;
     c.placedShading = this->ShadingMode;
@@ -688,4 +689,5 @@ void vtkLightFieldDynamicObject::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastIterations: " << this->LastIterations << "\n";
   os << indent << "LastEvaluatedSides: " << this->LastEvaluated << "\n";
   os << indent << "LastSkippedSides: " << this->LastSkipped << "\n";
+  os << indent << "PlacementCount: " << this->PlacementCount << "\n";
 }

@@ -168,6 +168,13 @@ public:
   vtkIdType GetLastSkippedSides() const { return this->LastSkipped; }
   ///@}
 
+  /**
+   * How many times this filter has placed the object (worked out its light
+   * and its changes to the scene): an execution that reuses the placement
+   * leaves it as it was.
+   */
+  vtkIdType GetPlacementCount() const { return this->PlacementCount; }
+
   ///@{
   /**
    * With a field mode, the split of the placement's time (the links the
@@ -222,6 +229,7 @@ private:
   double LastCutMs = 0.0, LastDirectMs = 0.0, LastSolveMs = 0.0;
   int LastIterations = -1;
   vtkIdType LastEvaluated = 0, LastSkipped = 0;
+  vtkIdType PlacementCount = 0;
 };
 
 #endif
