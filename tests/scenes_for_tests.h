@@ -1,6 +1,7 @@
 #pragma once
 // Small scenes with known answers, built in code.
 #include "geometry/scene.h"
+#include "geometry/shapes.h"
 
 #include <glm/glm.hpp>
 
@@ -41,6 +42,32 @@ inline Scene furnaceBox(double rho, double Le, double size = 1.0) {
       else addQuad(s, c[0], c[3], c[2], c[1], 0);
     }
   return s;
+}
+
+// The inside of a unit icosphere (1280 triangles facing inwards) reflecting
+// rho, its cap above y = capLevel emitting Le. Inside a sphere the form
+// factor from any point to a patch is the patch's share of the whole area,
+// so the irradiance E is the same everywhere: E = pi (Le f + rho E / pi) with
+// f the cap's share, and every bounce counts:
+//     B = rho Le f / (1 - rho) (+ Le on the cap).
+inline Scene integratingSphere(glm::dvec3 rho, double Le, double capLevel) {
+  Scene s = makeSphere(3);
+  s.materials = {{"wall", rho, glm::dvec3(0.0)}, {"cap", rho, glm::dvec3(Le)}};
+  for (std::size_t t = 0; t < s.triangleCount(); ++t) {
+    std::swap(s.triangles[t][1], s.triangles[t][2]);
+    const glm::dvec3 centroid = (s.vertex(t, 0) + s.vertex(t, 1) + s.vertex(t, 2)) / 3.0;
+    s.triangleMaterial[t] = centroid.y > capLevel ? 1 : 0;
+  }
+  return s;
+}
+
+inline double emittingAreaShare(const Scene& s) {
+  double emitting = 0.0, total = 0.0;
+  for (std::size_t t = 0; t < s.triangleCount(); ++t) {
+    total += s.area(t);
+    if (s.material(t).emits()) emitting += s.area(t);
+  }
+  return emitting / total;
 }
 
 // A square emitter of half side s at height h above the origin, facing down,

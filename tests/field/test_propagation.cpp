@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 
 using namespace vlf;
@@ -48,6 +49,40 @@ TEST(Propagation, WhiteFurnaceAtHighAlbedoConvergesInBoundedIterations) {
     EXPECT_LT(furnaceError(field, 1.0 / (1.0 - rho)), 0.01) << rho;
     EXPECT_LT(field.solution.iterations, 400) << rho;
   }
+}
+
+TEST(Propagation, IntegratingSphereGathersEveryBounceOfItsCap) {
+  // Three albedos at once: light bounces about 1.4, 2 and 5 times on average;
+  // the first bounce alone would give 70%, 50% and 20% of the answer.
+  const glm::dvec3 rho(0.3, 0.5, 0.8);
+  const Scene scene = scenes::integratingSphere(rho, 1.0, 0.8);
+  const double f = scenes::emittingAreaShare(scene);
+  ASSERT_GT(f, 0.05);
+  ASSERT_LT(f, 0.15);
+  const LightField field = build(scene, 300, 64, 0.2, 1e-8);
+  EXPECT_TRUE(field.solution.converged);
+  glm::dvec3 wallSum(0.0);
+  std::size_t walls = 0;
+  std::vector<double> errors; // relative, per element side and channel
+  for (std::uint32_t e = 0; e < field.elements.size(); ++e) {
+    const bool cap = scene.material(field.elements.parent(e)).emits();
+    const glm::dvec3 reflected = field.radiance(e, Front) - (cap ? glm::dvec3(1.0) : glm::dvec3(0.0));
+    for (int c = 0; c < 3; ++c) errors.push_back(std::abs(reflected[c] / (rho[c] * f / (1.0 - rho[c])) - 1.0));
+    if (!cap) {
+      wallSum += reflected;
+      ++walls;
+    }
+  }
+  // Measured: the walls' mean within 0.08%, half the sides within 0.2%, 90%
+  // within 1%, the worst (a cap side, its neighbours sampled at grazing
+  // angles by the direct light's shadow rays) 10%.
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(wallSum[c] / double(walls), rho[c] * f / (1.0 - rho[c]), 0.003 * rho[c] * f / (1.0 - rho[c]))
+        << "albedo " << rho[c];
+  std::sort(errors.begin(), errors.end());
+  EXPECT_LT(errors[errors.size() / 2], 0.005);
+  EXPECT_LT(errors[errors.size() * 9 / 10], 0.02);
+  EXPECT_LT(errors.back(), 0.15);
 }
 
 TEST(Propagation, LedgerBalancesAtEveryIteration) {
