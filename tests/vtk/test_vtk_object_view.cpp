@@ -28,6 +28,7 @@
 #include "vtkWindowToImageFilter.h"
 
 #include "geometry/shapes.h"
+#include "render/camera.h"
 
 #include <gtest/gtest.h>
 
@@ -286,17 +287,29 @@ vtkSmartPointer<vtkImageData> readPng(const fs::path& path)
 
 } // namespace
 
-TEST(ViewCommand, AnimateWritesFramesThatDifferAndAnEnergyRowEach)
+TEST(ViewCommand, AnimateChangesOnlyThePixelsTheObjectCoversAndWritesAnEnergyRowEach)
 {
   const fs::path folder = fs::temp_directory_path() / ("vlf_animate_" + std::to_string(::getpid()));
   fs::remove_all(folder);
   fs::create_directories(folder);
   const fs::path keyframes = folder / "path.json";
-  std::ofstream(keyframes) << R"([{"translate":[200,100,150],"scale":50},)"
-                              R"( {"translate":[400,150,150],"rotate":[0,90,0],"scale":60}])";
+  // Above the short block, then above the tall one: in front of the back
+  // wall all the way, nothing hiding it.
+  std::ofstream(keyframes) << R"([{"translate":[150,260,150],"scale":50},)"
+                              R"( {"translate":[400,420,150],"rotate":[0,90,0],"scale":60}])";
+  // The object neither shadows the box nor changes its light (shadows none,
+  // advanced shading): from frame to frame exactly the pixels it covers in
+  // one frame or the other may change.
+  const int size = 160;
+  vlf::Camera camera;
+  camera.eye = { 278.0, 273.0, -800.0 };
+  camera.at = { 278.0, 273.0, 0.0 };
+  camera.fovDegrees = 39.3077;
+  camera.width = camera.height = size;
   std::string output;
   const int status = runVlf("view " + std::string(VLF_DATA_DIR "/scenes/cornell-box.obj") +
-      " --quality draft --size 160x160 --object sphere --object-shading advanced --object-shadows soft"
+      " --quality draft --size 160x160 --eye 278,273,-800 --at 278,273,0 --fov 39.3077"
+      " --object sphere --object-shading advanced --object-shadows none"
       " --animate " + keyframes.string() + " --frames 3 -o " + (folder / "frames").string(), &output);
   ASSERT_EQ(status, 0) << output;
   std::vector<vtkSmartPointer<vtkImageData>> frames;
@@ -306,32 +319,67 @@ TEST(ViewCommand, AnimateWritesFramesThatDifferAndAnEnergyRowEach)
     std::snprintf(name, sizeof name, "frame_%04d.png", f);
     ASSERT_TRUE(fs::exists(folder / "frames" / name)) << name << "\n" << output;
     frames.push_back(readPng(folder / "frames" / name));
+    ASSERT_EQ(frames.back()->GetDimensions()[0], size);
+    ASSERT_EQ(frames.back()->GetDimensions()[1], size);
   }
   EXPECT_FALSE(fs::exists(folder / "frames" / "frame_0003.png"));
-  // What changes from frame to frame is the object and its surroundings: a
-  // part of the picture, which follows the object's path (200 mm across the
-  // box in world x over the two steps; the changed region's centre moves 10 pixels a step at this size).
-  double centroid[2] = { 0.0, 0.0 };
+
+  // The unit sphere along the keyframes, halfway at frame 1: its picture is a
+  // disc (the view is narrow) around its projected centre.
+  struct Disc
+  {
+    glm::dvec2 centre;
+    double radius;
+  };
+  auto footprint = [&](const glm::dvec3& centre, double radius)
+  {
+    const glm::dvec2 middle = *camera.project(centre);
+    const glm::dvec2 side = *camera.project(centre + glm::dvec3(radius, 0.0, 0.0));
+    return Disc{ middle, glm::length(side - middle) };
+  };
+  const Disc discs[3] = { footprint({ 150.0, 260.0, 150.0 }, 50.0), footprint({ 275.0, 340.0, 150.0 }, 55.0),
+    footprint({ 400.0, 420.0, 150.0 }, 60.0) };
+  // Signed distance in pixels from a pixel's centre (VTK's rows go up) to a disc's rim.
+  auto beyond = [&](const Disc& disc, vtkIdType p)
+  {
+    const glm::dvec2 pixel(double(p % size) + 0.5, double(size - 1 - p / size) + 0.5);
+    return glm::length(pixel - disc.centre) - disc.radius;
+  };
+  // Within this of a rim, pixels are partly covered (and the icosphere's rim
+  // lies up to 1.2% of the radius inside the sphere's).
+  const double edge = 1.5;
   for (int f = 0; f + 1 < 3; ++f)
   {
+    SCOPED_TRACE("frames " + std::to_string(f) + " and " + std::to_string(f + 1));
     vtkDataArray* a = frames[f]->GetPointData()->GetScalars();
     vtkDataArray* b = frames[f + 1]->GetPointData()->GetScalars();
-    ASSERT_EQ(a->GetNumberOfTuples(), b->GetNumberOfTuples());
-    int changed = 0;
-    double sumX = 0.0;
-    const int width = frames[f]->GetDimensions()[0];
+    int outside = 0, uncovered = 0, uncoveredChanged = 0;
     for (vtkIdType p = 0; p < a->GetNumberOfTuples(); ++p)
     {
-      const bool differs =
-        a->GetComponent(p, 0) != b->GetComponent(p, 0) || a->GetComponent(p, 1) != b->GetComponent(p, 1);
-      changed += differs;
-      sumX += differs ? double(p % width) : 0.0;
+      double difference = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        difference = std::max(difference, std::abs(a->GetComponent(p, c) - b->GetComponent(p, c)));
+      }
+      const double before = beyond(discs[f], p), after = beyond(discs[f + 1], p);
+      if (before > edge && after > edge)
+      {
+        outside += difference > 0.0;
+      }
+      // Covered in one frame and not in the other: the object or the box
+      // behind it shows instead.
+      if ((before < -edge) != (after < -edge) && std::abs(before) > edge && std::abs(after) > edge)
+      {
+        ++uncovered;
+        uncoveredChanged += difference > 0.0;
+      }
     }
-    ASSERT_GT(changed, 50) << "frames " << f << " and " << f + 1;
-    EXPECT_LT(changed, a->GetNumberOfTuples() / 2) << "frames " << f << " and " << f + 1;
-    centroid[f] = sumX / changed;
+    EXPECT_EQ(outside, 0) << "pixels changed away from the object";
+    // Measured: all of them (744 and 914 pixels); a pixel where the object
+    // looks exactly like what is behind it may stay.
+    ASSERT_GT(uncovered, 500);
+    EXPECT_GE(uncoveredChanged, 0.99 * uncovered) << "of the " << uncovered << " pixels the object came to or left";
   }
-  EXPECT_GT(std::abs(centroid[1] - centroid[0]), 5.0) << centroid[0] << " then " << centroid[1];
   std::ifstream table(folder / "frames" / "energy.csv");
   std::string header, row;
   std::getline(table, header);
