@@ -33,6 +33,10 @@ SCENE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "da
 PATH_CENTRE = (370.0, 230.0, 130.0)
 PATH_RADIUS = 100.0
 BALL_RADIUS = 45.0
+# The Cornell box's own camera (tests/vtk/check_animation.py projects the ball with it).
+CAMERA_POSITION = (278.0, 273.0, -800.0)
+CAMERA_FOCAL_POINT = (278.0, 273.0, 0.0)
+CAMERA_VIEW_ANGLE = 39.3077  # vertical, degrees
 SHADING = ["simple", "advanced", "full", "field"]
 SHADOWS = ["none", "hard", "soft", "full", "field"]
 
@@ -113,10 +117,10 @@ def make_viewer(builder, dynamic, width, height):
 
     window.AddObserver("ErrorEvent", keep_error)
     camera = viewer.GetRenderer().GetActiveCamera()
-    camera.SetPosition(278.0, 273.0, -800.0)
-    camera.SetFocalPoint(278.0, 273.0, 0.0)
+    camera.SetPosition(CAMERA_POSITION)
+    camera.SetFocalPoint(CAMERA_FOCAL_POINT)
     camera.SetViewUp(0.0, 1.0, 0.0)
-    camera.SetViewAngle(39.3077)
+    camera.SetViewAngle(CAMERA_VIEW_ANGLE)
     return viewer, errors
 
 
