@@ -1,6 +1,7 @@
 # Image regression tests (label regression): regression_compare renders fixed
 # views through the built vlf at draft quality and compares them in linear
-# space with data/baselines/*.exr; the vtk entry compares the VTK window with
+# space with data/baselines/*.exr (regression_truth_*: the baselines against the
+# path tracer, or the furnace's against its value); the vtk entry compares the VTK window with
 # the CPU render of the same view. All draw with no X server (VLF_WITHOUT_X),
 # but regression_window (label window), which compares VTK's X window with
 # the EGL one and needs an X display. Renders go to build/tests/regression/out.
@@ -19,13 +20,16 @@ if(TARGET vlf)
   foreach(case ${cases})
     add_test(NAME regression_${case}
       COMMAND regression_compare run ${case} --vlf $<TARGET_FILE:vlf> --out ${out})
+    add_test(NAME regression_truth_${case}
+      COMMAND regression_compare truth ${case} --vlf $<TARGET_FILE:vlf> --out ${out})
     list(APPEND update_commands
       COMMAND regression_compare run ${case} --vlf $<TARGET_FILE:vlf> --out ${out} --update)
   endforeach()
   add_test(NAME regression_vtk_window COMMAND regression_compare vtk --vlf $<TARGET_FILE:vlf> --out ${out})
   set_tests_properties(regression_vtk_window PROPERTIES LABELS "regression;vtk" ${VLF_WITHOUT_X} TIMEOUT 120)
   foreach(case ${cases})
-    set_tests_properties(regression_${case} PROPERTIES LABELS regression ${VLF_WITHOUT_X} TIMEOUT 120)
+    set_tests_properties(regression_${case} regression_truth_${case} PROPERTIES LABELS regression ${VLF_WITHOUT_X}
+      TIMEOUT 120)
   endforeach()
   # Skipped without an X display: ./vlf test runs `ctest -L window` under xvfb-run.
   add_test(NAME regression_window COMMAND regression_compare window --vlf $<TARGET_FILE:vlf> --out ${out})

@@ -4,6 +4,10 @@
 //       renders CASE with `vlf render` into DIR and compares it with
 //       data/baselines/CASE.exr; --update writes the baseline instead (the
 //       only way baselines change: `cmake --build B --target regression_update_baselines`).
+//   regression_compare truth CASE --vlf VLF --out DIR [--threads N]
+//       data/baselines/CASE.exr against the path tracer's image of the same
+//       view (the furnace's: against its analytic value), within the draft
+//       field's measured error: the baseline is right, not only ours.
 //   regression_compare vtk --vlf VLF --out DIR
 //       the Cornell box through `vlf view --offscreen` and `vlf render
 //       --shading elements --png`, same field, camera, size and exposure:
@@ -59,27 +63,36 @@ constexpr double blockTolerance = 0.01;  // largest relative error of one block 
 constexpr double blockFloor = 0.05;     // dark blocks: error relative to this fraction of the image mean
 constexpr double furnaceValue = 2.0, furnaceTolerance = 0.005;
 constexpr double srgbTolerance = 6.0;   // mean |difference| per channel, 8-bit levels
-constexpr int srgbBlack = 8;            // a pixel is "black" when all its channels are at most this
+constexpr int srgbBlack = 8;
+constexpr int truthPaths = 64, truthBlockSize = 16;            // a pixel is "black" when all its channels are at most this
 
 struct Case {
   const char* name;
   const char* scene; // relative to VLF_DATA_DIR
   std::vector<std::string> arguments;
-  bool furnace = false; // also: every pixel is 2.0 within 0.5%
+  bool furnace = false; // also: every pixel is 2.0 within 0.5%, the baseline's as well (its truth)
+  // Otherwise the baseline's truth: against the path tracer, the image mean, the relative mean error of
+  // 16x16 block means and the worst block's (relative tolerances).
+  double truthMeanTolerance = 0.0, truthBlockMeanTolerance = 0.0, truthBlockTolerance = 0.0;
 };
 
 const std::vector<Case>& cases() {
   static const std::vector<Case> all = {
+      // Against the path tracer, measured: mean 0.39%, blocks 1.0%, worst 39% (a dark block by the short
+      // block's foot, 22% off in itself); the reference's noise alone: 0.1%, 0.46%, 7.9%.
       {"cornell", "scenes/cornell-box.obj",
        {"--eye", "278,273,-800", "--at", "278,273,0", "--up", "0,1,0", "--fov", "39.3077", "--size", "200x200",
-        "--spp", "2", "--light-samples", "2"}},
+        "--spp", "2", "--light-samples", "2"},
+       false, 0.01, 0.015, 0.5},
       {"furnace", "scenes/furnace.obj",
        {"--eye", "0.5,0.5,0.3", "--at", "0.6,0.45,1", "--up", "0,1,0", "--fov", "100", "--size", "96x96", "--spp",
         "2"},
        true},
+      // Measured: mean 0.02%, blocks 1.3%, worst 13%.
       {"pillar-room", "scenes/pillar-room.obj",
        {"--eye", "0.3,2.0,3.7", "--at", "3.0,0.9,2.2", "--up", "0,1,0", "--fov", "70", "--size", "240x180",
-        "--spp", "2", "--light-samples", "2"}},
+        "--spp", "2", "--light-samples", "2"},
+       false, 0.01, 0.02, 0.2},
   };
   return all;
 }
@@ -344,6 +357,47 @@ int runCase(const Arguments& a) {
   return pass ? 0 : 1;
 }
 
+// The baseline against the unbiased path tracer (`vlf reference`, fixed
+// seed) of the same view: a check that the baseline is right, not only what
+// an earlier build rendered. The draft field's own error and the reference's
+// noise bound it: per 16x16 block (about 1% noise at 64 paths per pixel) and
+// over the whole image. The furnace's baseline is checked against its
+// analytic value instead.
+int runTruth(const Arguments& a) {
+  requireRunOptions(a);
+  if (a.positional.size() != 1) throw UsageError("truth CASE: one case name (see `list`)");
+  const auto found = std::find_if(cases().begin(), cases().end(),
+                                  [&](const Case& c) { return a.positional[0] == c.name; });
+  if (found == cases().end()) throw UsageError("unknown case " + a.positional[0]);
+  const Case& c = *found;
+  const fs::path data = VLF_DATA_DIR;
+  const fs::path reference = fs::path(a.out) / (std::string(c.name) + "-reference.exr");
+  const fs::path baselinePath = data / "baselines" / (std::string(c.name) + ".exr");
+  if (c.furnace) return checkConstant(baselinePath, furnaceValue, furnaceTolerance) ? 0 : 1;
+  std::vector<std::string> argv = {a.vlf, "reference", (data / c.scene).string(), "--spp", std::to_string(truthPaths),
+                                   "--seed", "1", "-o", reference.string()};
+  // The view, without the field renderer's own sampling options.
+  for (std::size_t i = 0; i + 1 < c.arguments.size(); i += 2)
+    if (c.arguments[i] != "--spp" && c.arguments[i] != "--light-samples")
+      argv.insert(argv.end(), {c.arguments[i], c.arguments[i + 1]});
+  if (!a.threads.empty()) argv.insert(argv.end(), {"--threads", a.threads});
+  mustRun(argv);
+  const vlf::Image truth = vlf::readExr(reference), baseline = vlf::readExr(baselinePath);
+  const vlf::BlockError blocks = vlf::blockError(truth, baseline, truthBlockSize, blockFloor);
+  const double meanError = std::abs(vlf::meanValue(baseline) / vlf::meanValue(truth) - 1.0);
+  const bool pass = meanError < c.truthMeanTolerance && blocks.relativeMeanError < c.truthBlockMeanTolerance &&
+                    blocks.maxBlockError < c.truthBlockTolerance;
+  std::printf("%s: %s vs the path tracer (%d paths per pixel): image mean %.3g%% off (< %.3g%%), relative mean "
+              "error of %dx%d block means %.3g%% (< %.3g%%), max block error %.3g%% (< %.3g%%) at pixel %d,%d\n",
+              pass ? "PASS" : "FAIL", baselinePath.string().c_str(), truthPaths, 100.0 * meanError,
+              100.0 * c.truthMeanTolerance, truthBlockSize, truthBlockSize, 100.0 * blocks.relativeMeanError,
+              100.0 * c.truthBlockMeanTolerance, 100.0 * blocks.maxBlockError, 100.0 * c.truthBlockTolerance,
+              blocks.worstX, blocks.worstY);
+  std::fflush(stdout);
+  if (!pass) writeLinearDiff(truth, baseline, fs::path(a.out) / (std::string(c.name) + "-truth-diff.png"));
+  return pass ? 0 : 1;
+}
+
 int runVtk(const Arguments& a) {
   requireRunOptions(a);
   const fs::path data = VLF_DATA_DIR, out = a.out;
@@ -413,6 +467,7 @@ int main(int argc, char** argv) {
     const std::string command = argc > 1 ? argv[1] : "";
     const Arguments a = parse(argc, argv);
     if (command == "run") return runCase(a);
+    if (command == "truth") return runTruth(a);
     if (command == "vtk") return runVtk(a);
     if (command == "window") return runWindow(a);
     if (command == "list") {
@@ -426,10 +481,11 @@ int main(int argc, char** argv) {
                  ? 0
                  : 1;
     }
-    throw UsageError("expected a command: run CASE, vtk, window, exr, list");
+    throw UsageError("expected a command: run CASE, truth CASE, vtk, window, exr, list");
   } catch (const UsageError& e) {
     std::cerr << "regression_compare: " << e.what() << "\n"
               << "usage: regression_compare run CASE --vlf VLF --out DIR [--update] [--threads N]\n"
+                 "       regression_compare truth CASE --vlf VLF --out DIR [--threads N]\n"
                  "       regression_compare vtk --vlf VLF --out DIR\n"
                  "       regression_compare window --vlf VLF --out DIR\n"
                  "       regression_compare exr BASELINE.exr IMAGE.exr [--diff D.png]\n"
