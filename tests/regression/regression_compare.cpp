@@ -326,13 +326,18 @@ void requireRunOptions(const Arguments& a) {
   fs::create_directories(a.out);
 }
 
-int runCase(const Arguments& a) {
-  requireRunOptions(a);
-  if (a.positional.size() != 1) throw UsageError("run CASE: one case name (see `list`)");
+// The case the one positional argument names.
+const Case& caseNamed(const Arguments& a, const std::string& command) {
+  if (a.positional.size() != 1) throw UsageError(command + " CASE: one case name (see `list`)");
   const auto found = std::find_if(cases().begin(), cases().end(),
                                   [&](const Case& c) { return a.positional[0] == c.name; });
   if (found == cases().end()) throw UsageError("unknown case " + a.positional[0]);
-  const Case& c = *found;
+  return *found;
+}
+
+int runCase(const Arguments& a) {
+  requireRunOptions(a);
+  const Case& c = caseNamed(a, "run");
   const fs::path data = VLF_DATA_DIR;
   const fs::path image = fs::path(a.out) / (std::string(c.name) + ".exr");
   const fs::path baseline = data / "baselines" / (std::string(c.name) + ".exr");
@@ -365,11 +370,7 @@ int runCase(const Arguments& a) {
 // analytic value instead.
 int runTruth(const Arguments& a) {
   requireRunOptions(a);
-  if (a.positional.size() != 1) throw UsageError("truth CASE: one case name (see `list`)");
-  const auto found = std::find_if(cases().begin(), cases().end(),
-                                  [&](const Case& c) { return a.positional[0] == c.name; });
-  if (found == cases().end()) throw UsageError("unknown case " + a.positional[0]);
-  const Case& c = *found;
+  const Case& c = caseNamed(a, "truth");
   const fs::path data = VLF_DATA_DIR;
   const fs::path reference = fs::path(a.out) / (std::string(c.name) + "-reference.exr");
   const fs::path baselinePath = data / "baselines" / (std::string(c.name) + ".exr");
