@@ -21,6 +21,12 @@
 namespace fs = std::filesystem;
 using namespace vlf;
 
+#if defined(__SANITIZE_ADDRESS__)
+#define VLF_UNDER_ASAN 1
+#else
+#define VLF_UNDER_ASAN 0
+#endif
+
 namespace {
 
 const fs::path corpus = fs::path(VLF_FUZZ_DIR) / "corpus" / "vtp_scene";
@@ -87,11 +93,16 @@ TEST(VtpReader, DamagedFilesAreErrorsNamingThem) {
   const std::string cut = readError(truncated);
   EXPECT_EQ(cut.rfind(truncated.string() + ": cannot read the VTK XML PolyData: ", 0), 0u) << cut;
 
+#if !VLF_UNDER_ASAN
+  // VTK's reader (not instrumented) crashes on this file with the system's
+  // allocator; with ASan's, whose heap is laid out otherwise, it reads the
+  // file without crashing, so the crash is checked in plain builds only.
   const fs::path crashing = fs::path(VLF_FUZZ_DIR) / "regressions" / "vtp_scene" / "vtk-reader-segfault";
   fs::copy_file(crashing, folder / "crashing.vtp");
   const std::string crash = readError(folder / "crashing.vtp");
   EXPECT_EQ(crash.rfind((folder / "crashing.vtp").string() + ": VTK's XML reader ", 0), 0u) << crash;
   EXPECT_NE(crash.find("the file is damaged or not VTK PolyData"), std::string::npos) << crash;
+#endif
   fs::remove_all(folder);
 }
 

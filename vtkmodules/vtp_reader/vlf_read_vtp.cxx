@@ -195,6 +195,19 @@ rlim_t baselineAddressSpace()
 }
 #endif
 
+#if VLF_UNDER_SANITIZER
+// A sanitizer's shadow memory reserves terabytes of address space, so the
+// cap below cannot be set: ASan refuses any one allocation over 2 GiB
+// instead, the size a crafted header asks for (malloc returns null, which
+// becomes an error naming the file; new aborts the helper, which the caller
+// reports as the reader failing), where it would otherwise fill it for
+// minutes.
+extern "C" const char* __asan_default_options()
+{
+  return "max_allocation_size_mb=2048:allocator_may_return_null=1";
+}
+#endif
+
 // Without a sanitizer (which reserves address space of its own), the memory
 // is capped: a scene's arrays take a few times the file's bytes (compressed
 // data more), so 256 times the file, at least 2 GiB and at most the
