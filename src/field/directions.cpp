@@ -96,6 +96,11 @@ DirectionSet::DirectionSet(int nside) : nside_(nside) {
     }
   }
   rings_[static_cast<std::size_t>(lastRing)] = {directions_.size(), 0, 0.0, kPi};
+  pairOf_.resize(directions_.size());
+  for (std::size_t p = 0; p < pairCount(); ++p) {
+    const std::size_t d = pairDirection(p);
+    pairOf_[d] = pairOf_[antipode(d)] = static_cast<std::uint32_t>(p);
+  }
 }
 
 DirectionSet DirectionSet::withCount(std::size_t count) {

@@ -40,6 +40,10 @@ public:
   // run from north to south, these are exactly the first size() / 2 indices.
   std::size_t pairCount() const { return size() / 2; }
   std::size_t pairDirection(std::size_t pair) const { return pair; }
+  // The pair carrying direction i (its subfield), and whether i is the
+  // pair's own direction, the one its rays run along, rather than its antipode.
+  std::size_t pairOf(std::size_t i) const { return pairOf_[i]; }
+  bool isForward(std::size_t i) const { return i < pairCount(); }
 
   // Constant time: the direction whose HEALPix cell contains d (d need not be
   // unit). Usually, not always, the nearest centre: cells are not Voronoi
@@ -80,6 +84,7 @@ private:
   int nside_;
   std::vector<Ring> rings_;
   std::vector<glm::dvec3> directions_;
+  std::vector<std::uint32_t> pairOf_;
 };
 
 } // namespace vlf

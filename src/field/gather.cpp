@@ -18,15 +18,7 @@ double crossingDepth(const Scene& scene, const ElementMesh& elements, const Subf
 }
 
 FieldGather::FieldGather(const Scene& scene, const LightField& field)
-    : scene_(scene), field_(field), pairOf_(field.directions.size()), forward_(field.directions.size()) {
-  for (std::size_t p = 0; p < field.directions.pairCount(); ++p) {
-    const std::size_t d = field.directions.pairDirection(p);
-    pairOf_[d] = p;
-    forward_[d] = true;
-    pairOf_[field.directions.antipode(d)] = p;
-    forward_[field.directions.antipode(d)] = false;
-  }
-}
+    : scene_(scene), field_(field) {}
 
 bool FieldGather::upstream(std::size_t pair, std::size_t cell, const glm::dvec3& x, bool forward,
                            const Reading& reading, glm::dvec3& radiance) const {
@@ -63,8 +55,8 @@ bool FieldGather::upstream(std::size_t pair, std::size_t cell, const glm::dvec3&
 glm::dvec3 FieldGather::incoming(const glm::dvec3& x, std::size_t direction) const { return incoming(x, direction, {}); }
 
 glm::dvec3 FieldGather::incoming(const glm::dvec3& x, std::size_t direction, const Reading& reading) const {
-  const std::size_t pair = pairOf_[direction];
-  const bool forward = forward_[direction];
+  const std::size_t pair = field_.directions.pairOf(direction);
+  const bool forward = field_.directions.isForward(direction);
   const SubfieldGrid& g = (*field_.subfields)[pair].grid;
   // Bilinear over the four rays around x; a ray that sees nothing upstream
   // contributes the black background.

@@ -36,10 +36,6 @@ public:
   // Incoming radiance from every direction, for the probe view.
   std::vector<glm::dvec3> incomingAll(const glm::dvec3& x) const;
 
-  // The pair (subfield) holding direction i, and whether i is its +w member.
-  std::size_t pairOf(std::size_t direction) const { return pairOf_[direction]; }
-  bool isForward(std::size_t direction) const { return forward_[direction]; }
-
 private:
   // How a gather reads its sources: where upstream ends on each ray (at x's
   // depth, or where the ray meets the plane through x normal to `plane`), and
@@ -57,8 +53,6 @@ private:
 
   const Scene& scene_;
   const LightField& field_;
-  std::vector<std::size_t> pairOf_;
-  std::vector<bool> forward_;
 };
 
 // Depth along +w, from the subfield's window plane, at which ray `cell` of

@@ -11,16 +11,10 @@
 namespace vlf {
 
 ObjectGather::ObjectGather(const Scene& scene, const LightField& field)
-    : scene_(scene), field_(field), pairOf_(field.directions.size()), forward_(field.directions.size()) {
+    : scene_(scene), field_(field) {
   const std::size_t sides = 2 * field.elements.size();
   if (field.sceneHash != scene.hash() || field.solution.radiance.size() != sides)
     throw InputError("the light field was built for another scene, or holds no solution");
-  for (std::size_t p = 0; p < field.directions.pairCount(); ++p) {
-    const std::size_t d = field.directions.pairDirection(p);
-    pairOf_[d] = pairOf_[field.directions.antipode(d)] = p;
-    forward_[d] = true;
-    forward_[field.directions.antipode(d)] = false;
-  }
   planes_.reserve(scene.triangleCount());
   for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
     const glm::dvec3 n = scene.normal(t);
@@ -85,8 +79,8 @@ ObjectGather::Incoming ObjectGather::incoming(const glm::dvec3& x, std::size_t d
 
 ObjectGather::Sources ObjectGather::sources(const glm::dvec3& x, std::size_t direction, double obstruction,
                                             const std::optional<glm::dvec3>& surfaceNormal) const {
-  const std::size_t pair = pairOf_[direction];
-  const bool forward = forward_[direction];
+  const std::size_t pair = field_.directions.pairOf(direction);
+  const bool forward = field_.directions.isForward(direction);
   const SubfieldGrid& g = (*field_.subfields)[pair].grid;
   // Bilinear over the four rays around x, as FieldGather::incoming; rays off
   // the grid, or behind the surface x lies on, are left out and the others'

@@ -108,8 +108,6 @@ private:
 
   const Scene& scene_;
   const LightField& field_;
-  std::vector<std::size_t> pairOf_;
-  std::vector<bool> forward_;
   std::vector<Plane> planes_; // per static triangle
   std::vector<glm::dvec3> indirect_;
   std::vector<std::vector<glm::dvec2>> spirals_; // spirals_[k]: the k ray offsets over the unit disk

@@ -80,7 +80,7 @@ std::uint64_t latticeVertexIndex(std::uint64_t m, std::uint64_t a, std::uint64_t
 } // namespace
 
 FieldShading::FieldShading(const Scene& scene, const LightField& field)
-    : scene_(scene), field_(field), light_(scene), pairOf_(field.directions.size()) {
+    : scene_(scene), field_(field), light_(scene) {
   const std::size_t sides = 2 * field.elements.size();
   if (field.sceneHash != scene.hash())
     throw InputError("the light field was built for another scene");
@@ -89,11 +89,6 @@ FieldShading::FieldShading(const Scene& scene, const LightField& field)
     throw InputError("the light field holds no complete solution (radiance, irradiance and direct irradiance per side)");
   normals_.reserve(scene.triangleCount());
   for (std::size_t t = 0; t < scene.triangleCount(); ++t) normals_.push_back(scene.normal(t));
-  for (std::size_t p = 0; p < field.directions.pairCount(); ++p) {
-    const std::size_t d = field.directions.pairDirection(p);
-    pairOf_[d] = std::uint32_t(p);
-    pairOf_[field.directions.antipode(d)] = std::uint32_t(p);
-  }
   computeVertexValues();
 }
 
@@ -192,7 +187,7 @@ glm::dvec3 FieldShading::lookupRadiance(const SurfacePoint& point, const glm::dv
   double weightSum = 0.0;
   for (const DirectionSet::Weight& direction : field_.directions.interpolation(toEye)) {
     if (direction.weight <= 0.0) continue;
-    const Subfield& subfield = (*field_.subfields)[pairOf_[direction.index]];
+    const Subfield& subfield = (*field_.subfields)[field_.directions.pairOf(direction.index)];
     const SubfieldGrid& grid = subfield.grid;
     // Depth along +w from the window plane, the same for every ray of the grid.
     const double depth = glm::dot(point.position - grid.centre, grid.w) + grid.radius;

@@ -109,7 +109,6 @@ private:
   std::vector<std::array<std::uint32_t, 3>> elementVertices_; // welded vertex of each corner
   std::vector<double> vertexArea_; // of the elements around each welded vertex
   VertexField radiance_, indirectIrradiance_; // the solution's, smoothed
-  std::vector<std::uint32_t> pairOf_; // direction -> the pair (subfield) carrying it
 };
 
 } // namespace vlf

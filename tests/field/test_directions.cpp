@@ -141,6 +141,11 @@ TEST(DirectionSet, PairsCoverEveryDirectionOnce) {
       }
       ++seen[i];
       ++seen[j];
+      // Each of the two finds its pair; the pair's rays run along i.
+      EXPECT_EQ(set.pairOf(i), p);
+      EXPECT_EQ(set.pairOf(j), p);
+      EXPECT_TRUE(set.isForward(i));
+      EXPECT_FALSE(set.isForward(j));
     }
     EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int s) { return s == 1; }));
   }

@@ -173,11 +173,10 @@ int vtkLightFieldSlice::RequestData(
   return this->RunCore(
     [&]
     {
-      const vlf::FieldGather gather(*input->GetScene(), field);
       // A loaded field decodes its subfields on first use: a file whose
       // pair grids are inconsistent is refused here.
-      const vlf::Subfield& subfield = (*field.subfields)[gather.pairOf(*direction)];
-      const bool forward = gather.isForward(*direction);
+      const vlf::Subfield& subfield = (*field.subfields)[field.directions.pairOf(*direction)];
+      const bool forward = field.directions.isForward(*direction);
       const glm::dvec3 d = forward ? subfield.grid.w : -subfield.grid.w;
       placeOnWindow(image, subfield.grid, forward, d);
       this->FillCrossings(image, *input->GetScene(), field, subfield, forward);
