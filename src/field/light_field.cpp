@@ -37,8 +37,8 @@ std::uint64_t availableMemoryBytes() {
 }
 
 // Irradiance straight from the emitters on both sides of every element: the
-// emitter samples split over four points of the element (the centroids of its
-// midpoint subdivision), seeds fixed per side so any thread count agrees.
+// emitter samples split over the element's four quadrature points, seeds
+// fixed per side so any thread count agrees.
 DirectLight sampleDirectLight(const Scene& scene, const ElementMesh& elements, const EmbreeScene& embree, int samples) {
   const Emitters emitters(scene);
   DirectLight direct;
@@ -46,16 +46,15 @@ DirectLight sampleDirectLight(const Scene& scene, const ElementMesh& elements, c
   direct.irradiance.assign(2 * elements.size(), glm::dvec3(0.0));
   const int perPoint = std::max(1, samples / 4);
   tbb::parallel_for(std::size_t(0), elements.size(), [&](std::size_t e) {
-    const auto c = elements.corners(scene, e);
+    const auto points = elements.quadrature(scene, e);
     const glm::dvec3 n = scene.normal(elements.parent(e));
-    const glm::dvec3 points[4] = {(4.0 * c[0] + c[1] + c[2]) / 6.0, (c[0] + 4.0 * c[1] + c[2]) / 6.0,
-                                  (c[0] + c[1] + 4.0 * c[2]) / 6.0, (c[0] + c[1] + c[2]) / 3.0};
     for (std::uint32_t side = 0; side < 2; ++side) {
       const glm::dvec3 facing = side == Front ? n : -n;
       glm::dvec3 sum(0.0);
       for (int k = 0; k < 4; ++k)
-        sum += emitters.irradiance(embree, points[k], facing, perPoint, hashMix(2 * e + side, std::uint64_t(k)));
-      direct.irradiance[2 * e + side] = sum / 4.0;
+        sum += points[k].weight *
+               emitters.irradiance(embree, points[k].position, facing, perPoint, hashMix(2 * e + side, std::uint64_t(k)));
+      direct.irradiance[2 * e + side] = sum;
     }
   });
   return direct;

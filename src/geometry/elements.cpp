@@ -1,9 +1,13 @@
 #include "geometry/elements.h"
 
+#include "geometry/contacts.h"
 #include "util/error.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <string>
 
 namespace vlf {
@@ -17,9 +21,70 @@ std::uint32_t localIndex(std::uint32_t m, std::uint32_t a, std::uint32_t b, bool
 }
 
 constexpr std::uint32_t maxSubdivision = 4096; // 16.7 M elements in one triangle
+constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+// A contact within this fraction of the element size of a triangle's plane
+// lies on it (the Cornell emitter hangs 0.5 mm below the ceiling; the default
+// element there is 30 mm).
+constexpr double contactTolerance = 1.0 / 8.0;
+// A part of a cut cell smaller than this fraction of the cell is rounding.
+constexpr double emptyPart = 1e-9;
+// A contact touches a cell when it comes this close, in lattice units.
+constexpr double touching = 1e-7;
+
+double signedArea(const ElementOutline& outline) {
+  double twice = 0.0;
+  for (int i = 0; i < outline.count; ++i) {
+    const glm::dvec2 &p = outline.points[i], &q = outline.points[(i + 1) % outline.count];
+    twice += p.x * q.y - p.y * q.x;
+  }
+  return 0.5 * twice;
+}
+
+double lineValue(const glm::dvec3& line, const glm::dvec2& p) { return line.x + line.y * p.x + line.z * p.y; }
+
+// The part of a convex outline where the line's sign is `positive` (Sutherland-Hodgman).
+ElementOutline clip(const ElementOutline& outline, const glm::dvec3& line, bool positive) {
+  ElementOutline result;
+  const double sign = positive ? 1.0 : -1.0;
+  for (int i = 0; i < outline.count; ++i) {
+    const glm::dvec2 &p = outline.points[i], &q = outline.points[(i + 1) % outline.count];
+    const double fp = sign * lineValue(line, p), fq = sign * lineValue(line, q);
+    if (fp >= 0.0) result.points[result.count++] = p;
+    if ((fp >= 0.0) != (fq >= 0.0)) result.points[result.count++] = p + fp / (fp - fq) * (q - p);
+  }
+  return result;
+}
+
+// The length of segment ab inside a lattice triangle grown by `touching`, in
+// lattice units, or a negative number when it misses the cell.
+double lengthInside(const std::array<glm::dvec2, 3>& cell, const glm::dvec2& a, const glm::dvec2& b) {
+  double t0 = 0.0, t1 = 1.0;
+  const glm::dvec2 d = b - a;
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec2 p = cell[k], q = cell[(k + 1) % 3], r = cell[(k + 2) % 3];
+    // Inward normal of edge pq, scaled so that it reads lattice units.
+    glm::dvec2 n(p.y - q.y, q.x - p.x);
+    if (glm::dot(n, r - p) < 0.0) n = -n;
+    n /= glm::length(n);
+    const double f = glm::dot(n, a - p) + touching, df = glm::dot(n, d);
+    if (df == 0.0) {
+      if (f < 0.0) return -1.0;
+    } else if (df > 0.0) {
+      t0 = std::max(t0, -f / df);
+    } else {
+      t1 = std::min(t1, -f / df);
+    }
+  }
+  return t0 <= t1 ? (t1 - t0) * glm::length(d) : -1.0;
+}
+
+struct CellContact {
+  std::uint32_t contact;
+  double length; // inside the cell, lattice units
+};
 } // namespace
 
-ElementMesh::ElementMesh(const Scene& scene, double elementSize) : elementSize_(elementSize) {
+ElementMesh::ElementMesh(const Scene& scene, double elementSize, ContactCuts cuts) : elementSize_(elementSize) {
   if (!(elementSize > 0.0) || !std::isfinite(elementSize))
     throw ParameterError("elementSize", std::to_string(elementSize) + ": must be a positive length");
   const double targetArea = std::sqrt(3.0) / 4.0 * elementSize * elementSize;
@@ -44,6 +109,122 @@ ElementMesh::ElementMesh(const Scene& scene, double elementSize) : elementSize_(
     std::fill_n(parent_.begin() + firstElement_[t], std::size_t(m) * m, std::uint32_t(t));
     std::fill_n(area_.begin() + firstElement_[t], std::size_t(m) * m, a);
   }
+  latticeCells_ = parent_.size();
+  if (cuts == ContactCuts::Cut) cutAlongContacts(scene);
+}
+
+void ElementMesh::cutAlongContacts(const Scene& scene) {
+  const std::vector<Contact> contacts = findContacts(scene, contactTolerance * elementSize_);
+  // The cells each contact touches, walked row by row of its triangle's lattice.
+  std::map<std::uint32_t, std::vector<CellContact>> touched;
+  for (std::uint32_t c = 0; c < contacts.size(); ++c) {
+    const Contact& contact = contacts[c];
+    const std::uint32_t m = subdivision_[contact.triangle];
+    const glm::dvec2 a = contact.fromUV * double(m), b = contact.toUV * double(m);
+    const auto row = [&](double y) { return std::clamp(int(std::floor(y)), 0, int(m) - 1); };
+    for (int r = row(std::min(a.y, b.y) - touching); r <= row(std::max(a.y, b.y) + touching); ++r) {
+      // The segment's x range within the row's band.
+      double x0 = std::min(a.x, b.x), x1 = std::max(a.x, b.x);
+      if (a.y != b.y) {
+        const double s0 = std::clamp((r - touching - a.y) / (b.y - a.y), 0.0, 1.0);
+        const double s1 = std::clamp((r + 1 + touching - a.y) / (b.y - a.y), 0.0, 1.0);
+        x0 = std::min(a.x + s0 * (b.x - a.x), a.x + s1 * (b.x - a.x));
+        x1 = std::max(a.x + s0 * (b.x - a.x), a.x + s1 * (b.x - a.x));
+      }
+      const int last = int(m) - 1 - r;
+      for (int col = std::max(0, int(std::floor(x0)) - 1); col <= std::min(last, int(std::floor(x1)) + 1); ++col)
+        for (bool down : {false, true}) {
+          if (down && col + r + 2 > int(m)) continue;
+          const std::uint32_t cell = firstElement_[contact.triangle] + localIndex(m, col, r, down);
+          std::array<glm::dvec2, 3> corners = latticeCorners(cell);
+          for (glm::dvec2& p : corners) p *= double(m);
+          const double length = lengthInside(corners, a, b);
+          if (length >= 0.0) touched[cell].push_back({c, length});
+        }
+    }
+  }
+
+  cutOf_.assign(latticeCells_, none);
+  for (auto& [cell, list] : touched) {
+    const std::uint32_t t = parent_[cell];
+    // The longest first; ties (and the order of equal lines) by contact number.
+    std::stable_sort(list.begin(), list.end(), [](const CellContact& x, const CellContact& y) { return x.length > y.length; });
+    Cut cut;
+    for (const CellContact& entry : list) {
+      if (cut.lineCount == maxCuts) break;
+      const Contact& contact = contacts[entry.contact];
+      const glm::dvec2 d = contact.toUV - contact.fromUV;
+      const glm::dvec3 line = glm::dvec3(d.y * contact.fromUV.x - d.x * contact.fromUV.y, -d.y, d.x) / glm::length(d);
+      // Collinear contacts (a wall cut in strips) make one line.
+      bool repeated = false;
+      for (int i = 0; i < cut.lineCount; ++i)
+        repeated |= glm::length(line - cut.lines[i]) < 1e-9 || glm::length(line + cut.lines[i]) < 1e-9;
+      if (repeated) continue;
+      const glm::dvec3 normal = glm::normalize(glm::cross(contact.to - contact.from, scene.normal(t)));
+      cut.planes[cut.lineCount] = {normal, glm::dot(normal, contact.from)};
+      cut.lines[cut.lineCount++] = line;
+    }
+    // One part per sign pattern that holds area.
+    ElementOutline whole;
+    for (const glm::dvec2& p : latticeCorners(cell)) whole.points[whole.count++] = p;
+    const double cellArea = std::abs(signedArea(whole));
+    const int patterns = 1 << cut.lineCount;
+    std::array<ElementOutline, 1 << maxCuts> parts;
+    std::array<double, 1 << maxCuts> partArea{};
+    int nonEmpty = 0;
+    for (int s = 0; s < patterns; ++s) {
+      parts[s] = whole;
+      for (int i = 0; i < cut.lineCount && parts[s].count > 0; ++i) parts[s] = clip(parts[s], cut.lines[i], (s >> i) & 1);
+      partArea[s] = parts[s].count >= 3 ? std::abs(signedArea(parts[s])) : 0.0;
+      if (partArea[s] > emptyPart * cellArea) ++nonEmpty;
+    }
+    cut.elementOf.fill(none);
+    const double wholeArea = area_[cell];
+    bool first = true;
+    for (int s = 0; s < patterns; ++s) {
+      if (!(partArea[s] > emptyPart * cellArea)) continue;
+      std::uint32_t element = cell;
+      if (!first) {
+        element = std::uint32_t(parent_.size());
+        parent_.push_back(t);
+        area_.push_back(0.0);
+        partCell_.push_back(cell);
+      }
+      first = false;
+      cut.elementOf[s] = element;
+      area_[element] = wholeArea * partArea[s] / cellArea;
+      if (nonEmpty > 1) {
+        if (outlineOf_.size() < parent_.size()) outlineOf_.resize(parent_.size(), none);
+        outlineOf_[element] = std::uint32_t(outlines_.size());
+        outlines_.push_back(parts[s]);
+      }
+    }
+    // A point on a line may read a pattern with no area: give it the part
+    // that differs from it in the fewest lines (the larger on a tie).
+    for (int s = 0; s < patterns; ++s) {
+      if (cut.elementOf[s] != none) continue;
+      int best = -1;
+      for (int q = 0; q < patterns; ++q) {
+        if (!(partArea[q] > emptyPart * cellArea)) continue;
+        if (best < 0 || std::popcount(unsigned(q ^ s)) < std::popcount(unsigned(best ^ s)) ||
+            (std::popcount(unsigned(q ^ s)) == std::popcount(unsigned(best ^ s)) && partArea[q] > partArea[best]))
+          best = q;
+      }
+      cut.elementOf[s] = cut.elementOf[best];
+    }
+    cutOf_[cell] = std::uint32_t(cuts_.size());
+    cuts_.push_back(cut);
+  }
+  if (parent_.size() >= (1ull << 31))
+    throw ParameterError("elementSize", std::to_string(elementSize_) + ": more than 2^31 elements; use a larger size");
+  outlineOf_.resize(parent_.size(), none);
+}
+
+std::uint32_t ElementMesh::signature(const Cut& cut, double u, double v) const {
+  std::uint32_t s = 0;
+  for (int i = 0; i < cut.lineCount; ++i)
+    if (lineValue(cut.lines[i], {u, v}) >= 0.0) s |= 1u << i;
+  return s;
 }
 
 std::uint32_t ElementMesh::elementAt(std::size_t triangle, double u, double v) const {
@@ -54,13 +235,21 @@ std::uint32_t ElementMesh::elementAt(std::size_t triangle, double u, double v) c
   const auto b = std::min(std::uint32_t(y), m - 1);
   const auto a = std::min(std::uint32_t(x), m - 1 - b);
   const bool down = (x - a) + (y - b) > 1.0 && a + b + 2 <= m;
-  return firstElement_[triangle] + localIndex(m, a, b, down);
+  const std::uint32_t cell = firstElement_[triangle] + localIndex(m, a, b, down);
+  if (cutOf_.empty() || cutOf_[cell] == none) return cell;
+  const Cut& cut = cuts_[cutOf_[cell]];
+  return cut.elementOf[signature(cut, u, v)];
+}
+
+std::uint32_t ElementMesh::cell(std::size_t element) const {
+  return element < latticeCells_ ? std::uint32_t(element) : partCell_[element - latticeCells_];
 }
 
 std::array<glm::dvec2, 3> ElementMesh::latticeCorners(std::size_t element) const {
-  const std::uint32_t t = parent_[element];
+  const std::uint32_t c = cell(element);
+  const std::uint32_t t = parent_[c];
   const std::uint32_t m = subdivision_[t];
-  const std::uint32_t local = std::uint32_t(element) - firstElement_[t];
+  const std::uint32_t local = c - firstElement_[t];
   // Invert the row start 2 m b - b^2 <= local: b is the largest such row.
   auto b = std::uint32_t(std::floor(m - std::sqrt(double(m) * m - local)));
   while (b > 0 && 2 * m * b - b * b > local) --b;
@@ -72,18 +261,103 @@ std::array<glm::dvec2, 3> ElementMesh::latticeCorners(std::size_t element) const
   return {glm::dvec2((a + 1) * s, b * s), glm::dvec2((a + 1) * s, (b + 1) * s), glm::dvec2(a * s, (b + 1) * s)};
 }
 
-std::array<glm::dvec3, 3> ElementMesh::corners(const Scene& scene, std::size_t element) const {
+ElementOutline ElementMesh::outline(std::size_t element) const {
+  if (!outlineOf_.empty() && outlineOf_[element] != none) return outlines_[outlineOf_[element]];
+  ElementOutline result;
+  for (const glm::dvec2& p : latticeCorners(element)) result.points[result.count++] = p;
+  return result;
+}
+
+std::vector<glm::dvec3> ElementMesh::corners(const Scene& scene, std::size_t element) const {
+  const ElementOutline o = outline(element);
   const std::uint32_t t = parent_[element];
   const glm::dvec3 p0 = scene.vertex(t, 0), e1 = scene.vertex(t, 1) - p0, e2 = scene.vertex(t, 2) - p0;
-  std::array<glm::dvec3, 3> result;
-  const auto lattice = latticeCorners(element);
-  for (int c = 0; c < 3; ++c) result[c] = p0 + lattice[c].x * e1 + lattice[c].y * e2;
+  std::vector<glm::dvec3> result;
+  for (int i = 0; i < o.count; ++i) result.push_back(p0 + o.points[i].x * e1 + o.points[i].y * e2);
   return result;
 }
 
 glm::dvec3 ElementMesh::centroid(const Scene& scene, std::size_t element) const {
-  const auto c = corners(scene, element);
-  return (c[0] + c[1] + c[2]) / 3.0;
+  const std::uint32_t t = parent_[element];
+  const glm::dvec3 p0 = scene.vertex(t, 0), e1 = scene.vertex(t, 1) - p0, e2 = scene.vertex(t, 2) - p0;
+  const glm::dvec2 uv = centroidUV(element);
+  return p0 + uv.x * e1 + uv.y * e2;
+}
+
+glm::dvec2 ElementMesh::centroidUV(std::size_t element) const {
+  const ElementOutline o = outline(element);
+  glm::dvec2 sum(0.0);
+  if (o.count == 3) {
+    sum = (o.points[0] + o.points[1] + o.points[2]) / 3.0;
+  } else {
+    // Fan triangles' centroids weighted by their areas.
+    double weight = 0.0;
+    for (int i = 1; i + 1 < o.count; ++i) {
+      const glm::dvec2 d1 = o.points[i] - o.points[0], d2 = o.points[i + 1] - o.points[0];
+      const double a = std::abs(d1.x * d2.y - d1.y * d2.x);
+      sum += a * (o.points[0] + o.points[i] + o.points[i + 1]) / 3.0;
+      weight += a;
+    }
+    sum /= weight;
+  }
+  return sum;
+}
+
+std::array<QuadraturePoint, 4> ElementMesh::quadrature(const Scene& scene, std::size_t element) const {
+  const ElementOutline o = outline(element);
+  const std::uint32_t t = parent_[element];
+  const glm::dvec3 p0 = scene.vertex(t, 0), e1 = scene.vertex(t, 1) - p0, e2 = scene.vertex(t, 2) - p0;
+  const auto at = [&](const glm::dvec2& uv) { return p0 + uv.x * e1 + uv.y * e2; };
+  std::array<QuadraturePoint, 4> result;
+  if (o.count == 3) {
+    const glm::dvec3 c[3] = {at(o.points[0]), at(o.points[1]), at(o.points[2])};
+    result = {{{(4.0 * c[0] + c[1] + c[2]) / 6.0, 0.25},
+               {(c[0] + 4.0 * c[1] + c[2]) / 6.0, 0.25},
+               {(c[0] + c[1] + 4.0 * c[2]) / 6.0, 0.25},
+               {(c[0] + c[1] + c[2]) / 3.0, 0.25}}};
+    return result;
+  }
+  // The fan, then the largest piece halved through its longest edge until
+  // there are four (a cut cell has at most 3 + maxCuts = 6 corners).
+  struct Piece {
+    std::array<glm::dvec2, 3> p;
+    double area;
+  };
+  const auto piece = [](const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+    const glm::dvec2 d1 = b - a, d2 = c - a;
+    return Piece{{a, b, c}, 0.5 * std::abs(d1.x * d2.y - d1.y * d2.x)};
+  };
+  std::vector<Piece> pieces;
+  for (int i = 1; i + 1 < o.count; ++i) pieces.push_back(piece(o.points[0], o.points[i], o.points[i + 1]));
+  // Ties (halves of one piece) go to the first, beyond rounding, so that the
+  // choice does not depend on the scene's scale or position.
+  const auto clearlyMore = [](double a, double b) { return a > b * (1.0 + 1e-9); };
+  while (pieces.size() < 4) {
+    auto largest = pieces.begin();
+    for (auto p = pieces.begin(); p != pieces.end(); ++p)
+      if (clearlyMore(p->area, largest->area)) largest = p;
+    const Piece split = *largest;
+    int longest = 0; // the edge from corner k to k + 1
+    for (int k = 1; k < 3; ++k)
+      if (clearlyMore(glm::distance(split.p[k], split.p[(k + 1) % 3]),
+                      glm::distance(split.p[longest], split.p[(longest + 1) % 3])))
+        longest = k;
+    const glm::dvec2 &a = split.p[longest], &b = split.p[(longest + 1) % 3], &c = split.p[(longest + 2) % 3];
+    const glm::dvec2 middle = 0.5 * (a + b);
+    *largest = piece(a, middle, c);
+    pieces.push_back(piece(middle, b, c));
+  }
+  double total = 0.0;
+  for (const Piece& p : pieces) total += p.area;
+  for (int k = 0; k < 4; ++k)
+    result[k] = {at((pieces[k].p[0] + pieces[k].p[1] + pieces[k].p[2]) / 3.0), pieces[k].area / total};
+  return result;
+}
+
+std::vector<ContactPlane> ElementMesh::contactsOf(std::size_t cell) const {
+  if (cutOf_.empty() || cell >= latticeCells_ || cutOf_[cell] == none) return {};
+  const Cut& cut = cuts_[cutOf_[cell]];
+  return {cut.planes.begin(), cut.planes.begin() + cut.lineCount};
 }
 
 } // namespace vlf

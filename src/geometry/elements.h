@@ -1,7 +1,11 @@
 #pragma once
 // Surface elements: each triangle is cut into m x m congruent sub-triangles on
 // a barycentric lattice, so that a hit (triangle, u, v) maps to its element in
-// constant time. The diffuse radiance of each element side is the solution.
+// constant time. Lattice cells that a contact line crosses (geometry/contacts:
+// a wall standing on a floor, an emitter just below the ceiling) are cut
+// along it into one element per side, so that no element averages light
+// from both sides of a contact. The diffuse radiance of each element side is
+// the solution.
 #include "geometry/scene.h"
 
 #include <glm/glm.hpp>
@@ -16,13 +20,43 @@ enum Side : std::uint32_t { Front = 0, Back = 1 };
 // Element sides are numbered 2 * element + side.
 inline std::uint32_t sideIndex(std::uint32_t element, Side side) { return 2 * element + side; }
 
+// Whether the lattice cells are cut along contact lines: the field's
+// elements are; a dynamic object's sample lattice is not.
+enum class ContactCuts { Cut, Ignore };
+
+// The line through a contact, perpendicular to its triangle: a point p is on
+// its positive side when dot(normal, p) > offset.
+struct ContactPlane {
+  glm::dvec3 normal;
+  double offset;
+  double side(const glm::dvec3& p) const { return glm::dot(normal, p) - offset; }
+};
+
+// An element's outline in its triangle's barycentric coordinates: the lattice
+// cell, or the part of it on one side of each line cutting it.
+struct ElementOutline {
+  static constexpr int capacity = 8;
+  std::array<glm::dvec2, capacity> points;
+  int count = 0;
+};
+
+// A point of an element's direct-light quadrature and its share of the area.
+struct QuadraturePoint {
+  glm::dvec3 position;
+  double weight;
+};
+
 class ElementMesh {
 public:
+  // At most this many contact lines cut one lattice cell (the longest kept).
+  static constexpr int maxCuts = 3;
+
   ElementMesh() = default;
   // Subdivides every triangle so that its elements have about the area of an
   // equilateral triangle of side elementSize (by area rather than edge length,
-  // so slivers are not cut into thousands of slivers).
-  ElementMesh(const Scene& scene, double elementSize);
+  // so slivers are not cut into thousands of slivers), then cuts the cells
+  // along contacts found within elementSize / 8 of each triangle.
+  ElementMesh(const Scene& scene, double elementSize, ContactCuts cuts = ContactCuts::Cut);
 
   std::size_t size() const { return parent_.size(); }
   double elementSize() const { return elementSize_; }
@@ -32,19 +66,52 @@ public:
   double area(std::size_t element) const { return area_[element]; }
   // Triangles that needed no subdivision (one element each).
   std::size_t unsubdividedTriangles() const { return unsubdivided_; }
+  // Lattice cells cut along contacts, and the elements they became.
+  std::size_t cutCells() const { return cuts_.size(); }
+  std::size_t latticeCells() const { return latticeCells_; }
 
   // The element containing barycentric position (u, v) of a triangle.
   std::uint32_t elementAt(std::size_t triangle, double u, double v) const;
-  // Barycentric lattice corners (u, v) of an element within its triangle.
+  // The lattice cell an element lies in: itself, unless it is one part of a
+  // cut cell (elements from latticeCells() on are such parts).
+  std::uint32_t cell(std::size_t element) const;
+  // Barycentric corners (u, v) of the element's lattice cell within its triangle.
   std::array<glm::dvec2, 3> latticeCorners(std::size_t element) const;
-  std::array<glm::dvec3, 3> corners(const Scene& scene, std::size_t element) const;
+  ElementOutline outline(std::size_t element) const;
+  // The outline's corners in space, counter-clockwise like the triangle.
+  std::vector<glm::dvec3> corners(const Scene& scene, std::size_t element) const;
+  glm::dvec2 centroidUV(std::size_t element) const; // of the outline's area, barycentric
   glm::dvec3 centroid(const Scene& scene, std::size_t element) const;
+  // Four points that split the element into pieces of known area: the
+  // centroids of a triangle's midpoint subdivision's corner triangles and its
+  // own centroid (a quarter each); a cut polygon's fan, each fan triangle cut
+  // in two through its longest edge, weighted by area.
+  std::array<QuadraturePoint, 4> quadrature(const Scene& scene, std::size_t element) const;
+  // The contact planes that cut or touch a lattice cell (empty for most).
+  std::vector<ContactPlane> contactsOf(std::size_t cell) const;
 
 private:
+  // A cut cell: its lines (a + b u + c v > 0 is the positive side), the
+  // element of each sign pattern (bit i set: positive of line i), and the
+  // lines' planes for the renderer.
+  struct Cut {
+    int lineCount = 0;
+    std::array<glm::dvec3, maxCuts> lines;
+    std::array<ContactPlane, maxCuts> planes;
+    std::array<std::uint32_t, 1 << maxCuts> elementOf;
+  };
+  void cutAlongContacts(const Scene& scene);
+  std::uint32_t signature(const Cut& cut, double u, double v) const;
+
   double elementSize_ = 0.0;
   std::vector<std::uint32_t> subdivision_, firstElement_, parent_;
   std::vector<double> area_;
-  std::size_t unsubdivided_ = 0;
+  std::size_t unsubdivided_ = 0, latticeCells_ = 0;
+  std::vector<std::uint32_t> cutOf_;       // per lattice cell: index into cuts_, or none
+  std::vector<Cut> cuts_;
+  std::vector<std::uint32_t> partCell_;    // per element from latticeCells_ on: its cell
+  std::vector<std::uint32_t> outlineOf_;   // per element: index into outlines_, or none (whole cell)
+  std::vector<ElementOutline> outlines_;
 };
 
 } // namespace vlf

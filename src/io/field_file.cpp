@@ -40,7 +40,7 @@ namespace {
 namespace fs = std::filesystem;
 using openvdb::Coord;
 
-constexpr int kFormatVersion = 2;
+constexpr int kFormatVersion = 3;
 const std::string kSolutionGrids[3] = {"radiance", "irradiance", "direct_irradiance"};
 
 using PairLeaf = openvdb::Int32Tree::LeafNodeType;
@@ -81,10 +81,13 @@ private:
   std::uint64_t state_ = 0xcbf29ce484222325ull;
 };
 
-// The subdivision of every triangle fixes the element numbering.
+// The subdivision of every triangle and the cells cut along contacts fix
+// the element numbering.
 std::uint64_t elementMeshChecksum(const Scene& scene, const ElementMesh& elements) {
   Checksum checksum;
   for (std::size_t t = 0; t < scene.triangleCount(); ++t) checksum.add(elements.subdivision(t));
+  checksum.add(elements.cutCells());
+  for (std::size_t e = elements.latticeCells(); e < elements.size(); ++e) checksum.add(elements.cell(e));
   return checksum.value();
 }
 

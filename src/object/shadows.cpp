@@ -183,16 +183,13 @@ ElementChanges ObjectInfluence::elementChanges() const {
   std::vector<unsigned char> evaluated(sides, 0);
   const int perPoint = std::max(1, settings_.lightSamples / 4);
   tbb::parallel_for(std::size_t(0), elements.size(), [&](std::size_t e) {
-    const auto c = elements.corners(scene, e);
-    const glm::dvec3 centroid = (c[0] + c[1] + c[2]) / 3.0;
+    const glm::dvec3 centroid = elements.centroid(scene, e);
     double reach = 0.0; // the element's circumradius about its centroid
-    for (const glm::dvec3& corner : c) reach = std::max(reach, glm::distance(corner, centroid));
+    for (const glm::dvec3& corner : elements.corners(scene, e)) reach = std::max(reach, glm::distance(corner, centroid));
     const glm::dvec3 normal = scene.normal(elements.parent(e));
     const glm::dvec3 rho = scene.material(elements.parent(e)).reflectance;
-    // The build's four direct-light points: the centroids of the element's
-    // midpoint subdivision.
-    const glm::dvec3 points[4] = {(4.0 * c[0] + c[1] + c[2]) / 6.0, (c[0] + 4.0 * c[1] + c[2]) / 6.0,
-                                  (c[0] + c[1] + 4.0 * c[2]) / 6.0, centroid};
+    // The build's four direct-light points.
+    const auto points = elements.quadrature(scene, e);
     const bool shadowable = mayShadow(centroid, reach);
     for (Side side : {Front, Back}) {
       const std::uint32_t x = sideIndex(std::uint32_t(e), side);
@@ -202,8 +199,9 @@ ElementChanges ObjectInfluence::elementChanges() const {
       evaluated[x] = 1;
       if (shadowable) {
         glm::dvec3 sum(0.0);
-        for (int k = 0; k < 4; ++k) sum += directChange(points[k], n, perPoint, hashMix(x, std::uint64_t(k)));
-        result.directIrradiance[x] = sum / 4.0;
+        for (int k = 0; k < 4; ++k)
+          sum += points[k].weight * directChange(points[k].position, n, perPoint, hashMix(x, std::uint64_t(k)));
+        result.directIrradiance[x] = sum;
       }
       result.indirectIrradiance[x] = indirectChange(centroid, n);
       result.radiance[x] = rho / std::numbers::pi * (result.directIrradiance[x] + result.indirectIrradiance[x]);

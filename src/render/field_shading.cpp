@@ -19,6 +19,7 @@ namespace {
 constexpr double weldTolerance = 1e-6;
 // Normals of triangles whose shared vertices are welded agree this closely.
 constexpr double weldCosine = 0.999;
+constexpr std::uint32_t noPart = std::numeric_limits<std::uint32_t>::max();
 // Lookup: a ray's crossing belongs to the shaded surface if its depth is this
 // close to the point's, in ray spacings.
 constexpr double lookupDepthTolerance = 1.5;
@@ -115,40 +116,99 @@ void FieldShading::computeVertexValues() {
             welder.weld(p0 + (double(a) / m) * e1 + (double(b) / m) * e2, normals_[t], scene_.triangleMaterial[t]);
   }
 
-  // Each element's corners as welded vertices, and the area around each vertex.
+  // Each element's corners as welded vertices (a cut cell's parts share
+  // the cell's corners), then split along contacts, then the area around each.
   elementVertices_.resize(mesh.size());
-  vertexArea_.assign(welder.size(), 0.0);
   for (std::uint32_t e = 0; e < mesh.size(); ++e) {
     const std::uint32_t t = mesh.parent(e), m = mesh.subdivision(t);
     const auto corners = mesh.latticeCorners(e);
     for (int c = 0; c < 3; ++c) {
       const auto a = std::uint64_t(std::lround(corners[c].x * m)), b = std::uint64_t(std::lround(corners[c].y * m));
-      const std::uint32_t vertex = welded[firstVertex[t] + latticeVertexIndex(m, a, b)];
-      elementVertices_[e][c] = vertex;
-      vertexArea_[vertex] += mesh.area(e);
+      elementVertices_[e][c] = welded[firstVertex[t] + latticeVertexIndex(m, a, b)];
     }
   }
+  const std::size_t vertexCount = splitVerticesAtContacts(welder.size());
+  partOf_.assign(mesh.size(), noPart);
+  for (std::uint32_t e = 0; e < mesh.size(); ++e)
+    if (!mesh.contactsOf(mesh.cell(e)).empty()) {
+      partOf_[e] = std::uint32_t(partCentroids_.size());
+      partCentroids_.push_back({e, cellWeights(e, mesh.centroidUV(e))});
+    }
+  vertexArea_.assign(vertexCount, 0.0);
+  for (std::uint32_t e = 0; e < mesh.size(); ++e)
+    for (int c = 0; c < 3; ++c) vertexArea_[elementVertices_[e][c]] += mesh.area(e);
   std::vector<glm::dvec3> indirect(solution.irradiance.size());
   for (std::size_t x = 0; x < indirect.size(); ++x) indirect[x] = solution.irradiance[x] - solution.directIrradiance[x];
   radiance_ = smoothed(solution.radiance);
   indirectIrradiance_ = smoothed(indirect);
 }
 
-FieldShading::Interpolation FieldShading::interpolation(const SurfacePoint& point) const {
+std::size_t FieldShading::splitVerticesAtContacts(std::size_t vertexCount) {
   const ElementMesh& mesh = field_.elements;
-  Interpolation result;
-  result.element = mesh.elementAt(point.triangle, point.u, point.v);
+  const double offsetTolerance = 1e-9 * scene_.bounds().radius();
+  // The contact planes through the cells around each vertex, each once.
+  std::unordered_map<std::uint32_t, std::vector<ContactPlane>> planesAt;
+  for (std::uint32_t e = 0; e < mesh.size(); ++e) {
+    const std::vector<ContactPlane> planes = mesh.contactsOf(mesh.cell(e));
+    if (planes.empty()) continue;
+    for (int c = 0; c < 3; ++c) {
+      std::vector<ContactPlane>& list = planesAt[elementVertices_[e][c]];
+      for (const ContactPlane& plane : planes) {
+        const bool known = std::any_of(list.begin(), list.end(), [&](const ContactPlane& p) {
+          return (glm::length(p.normal - plane.normal) < 1e-9 && std::abs(p.offset - plane.offset) < offsetTolerance) ||
+                 (glm::length(p.normal + plane.normal) < 1e-9 && std::abs(p.offset + plane.offset) < offsetTolerance);
+        });
+        if (!known && list.size() < 32) list.push_back(plane);
+      }
+    }
+  }
+  if (planesAt.empty()) return vertexCount;
+  // Around such a vertex the elements on different sides of a contact get
+  // vertices of their own: one per pattern of sides, read at each element's
+  // centroid, so that no value is averaged across a contact. In element
+  // order, so the numbering is deterministic.
+  std::unordered_map<std::uint32_t, std::vector<std::pair<std::uint32_t, std::uint32_t>>> sidesAt; // pattern -> vertex
+  for (std::uint32_t e = 0; e < mesh.size(); ++e) {
+    glm::dvec3 centroid(0.0);
+    bool known = false;
+    for (int c = 0; c < 3; ++c) {
+      const auto found = planesAt.find(elementVertices_[e][c]);
+      if (found == planesAt.end()) continue;
+      if (!known) centroid = mesh.centroid(scene_, e);
+      known = true;
+      std::uint32_t pattern = 0;
+      for (std::size_t i = 0; i < found->second.size(); ++i)
+        if (found->second[i].side(centroid) > 0.0) pattern |= 1u << i;
+      auto& seen = sidesAt[found->first];
+      const auto same = std::find_if(seen.begin(), seen.end(), [&](const auto& p) { return p.first == pattern; });
+      if (same != seen.end()) {
+        elementVertices_[e][c] = same->second;
+      } else {
+        const auto vertex = seen.empty() ? found->first : std::uint32_t(vertexCount++);
+        seen.emplace_back(pattern, vertex);
+        elementVertices_[e][c] = vertex;
+      }
+    }
+  }
+  return vertexCount;
+}
+
+std::array<double, 3> FieldShading::cellWeights(std::uint32_t element, const glm::dvec2& uv) const {
   // Barycentric coordinates of (u, v) in the element's lattice triangle.
-  const auto c = mesh.latticeCorners(result.element);
-  const glm::dvec2 d1 = c[1] - c[0], d2 = c[2] - c[0], p = glm::dvec2(point.u, point.v) - c[0];
+  const auto c = field_.elements.latticeCorners(element);
+  const glm::dvec2 d1 = c[1] - c[0], d2 = c[2] - c[0], p = uv - c[0];
   const double det = d1.x * d2.y - d1.y * d2.x;
   const double w1 = (p.x * d2.y - p.y * d2.x) / det, w2 = (d1.x * p.y - d1.y * p.x) / det;
   // A float hit may fall a hair outside its element: clamp onto it.
   std::array<double, 3> w{std::max(0.0, 1.0 - w1 - w2), std::max(0.0, w1), std::max(0.0, w2)};
   const double sum = w[0] + w[1] + w[2];
   for (double& x : w) x /= sum;
-  result.weights = w;
-  return result;
+  return w;
+}
+
+FieldShading::Interpolation FieldShading::interpolation(const SurfacePoint& point) const {
+  const std::uint32_t element = field_.elements.elementAt(point.triangle, point.u, point.v);
+  return {element, cellWeights(element, {point.u, point.v})};
 }
 
 glm::dvec3 FieldShading::smoothRadiance(const SurfacePoint& point, Side side) const {
@@ -171,6 +231,19 @@ FieldShading::VertexField FieldShading::smoothed(const std::vector<glm::dvec3>& 
   field.values.resize(sums.size());
   for (std::size_t v = 0; v < sums.size(); ++v)
     for (Side side : {Front, Back}) field.values[v][side] = glm::vec3(sums[v][side] / vertexArea_[v]);
+  // The interpolation is linear over a part, so its mean is its value at the
+  // part's centroid.
+  field.partOffsets.resize(partCentroids_.size());
+  for (std::size_t i = 0; i < partCentroids_.size(); ++i) {
+    const PartCentroid& part = partCentroids_[i];
+    auto& offsets = field.partOffsets[i];
+    for (Side side : {Front, Back}) {
+      glm::dvec3 atCentroid(0.0);
+      for (int c = 0; c < 3; ++c)
+        atCentroid += part.weights[c] * glm::dvec3(field.values[elementVertices_[part.element][c]][side]);
+      offsets[side] = glm::vec3(perSide[sideIndex(part.element, side)] - atCentroid);
+    }
+  }
   return field;
 }
 
@@ -178,6 +251,7 @@ glm::dvec3 FieldShading::interpolate(const VertexField& field, const SurfacePoin
   const Interpolation in = interpolation(point);
   glm::dvec3 value(0.0);
   for (int c = 0; c < 3; ++c) value += in.weights[c] * glm::dvec3(field.values[elementVertices_[in.element][c]][side]);
+  if (const std::uint32_t part = partOf_[in.element]; part != noPart) value += glm::dvec3(field.partOffsets[part][side]);
   return value;
 }
 

@@ -90,6 +90,10 @@ public:
   // elements, with no element blocks.
   struct VertexField {
     std::vector<std::array<glm::vec3, 2>> values; // per welded vertex, per side
+    // Per part of a cell that contacts cut or touch, per side: what makes
+    // the interpolation's mean over the part its own value (the part next to
+    // a wall is darker than the cell's corners say).
+    std::vector<std::array<glm::vec3, 2>> partOffsets;
   };
   VertexField smoothed(const std::vector<glm::dvec3>& perSide) const;
   glm::dvec3 interpolate(const VertexField& field, const SurfacePoint& point, Side side) const;
@@ -101,6 +105,11 @@ private:
   };
   Interpolation interpolation(const SurfacePoint& point) const;
   void computeVertexValues();
+  // Gives the elements on each side of a contact their own copy of the
+  // vertices they share; returns the new vertex count.
+  std::size_t splitVerticesAtContacts(std::size_t vertexCount);
+  // Weights of the element's lattice corners at (u, v).
+  std::array<double, 3> cellWeights(std::uint32_t element, const glm::dvec2& uv) const;
 
   const Scene& scene_;
   const LightField& field_;
@@ -108,6 +117,13 @@ private:
   std::vector<glm::dvec3> normals_; // per triangle, unit, front side
   std::vector<std::array<std::uint32_t, 3>> elementVertices_; // welded vertex of each corner
   std::vector<double> vertexArea_; // of the elements around each welded vertex
+  // The parts of cells that contacts cut or touch, with their centroid's weights.
+  struct PartCentroid {
+    std::uint32_t element;
+    std::array<double, 3> weights;
+  };
+  std::vector<PartCentroid> partCentroids_;
+  std::vector<std::uint32_t> partOf_; // per element: index into partCentroids_, or none
   VertexField radiance_, indirectIrradiance_; // the solution's, smoothed
 };
 

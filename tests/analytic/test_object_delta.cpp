@@ -91,13 +91,8 @@ TEST_P(ObjectDelta, AgainstThePathTracer) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, ObjectDelta,
-    testing::Values(Expected{"sphere-floor", 0.015},
-                    // Above the 1.5% goal: the change is a fifth of the image, and the
-                    // light the cube's top sends to the ceiling comes out about 13% short.
-                    Expected{"cube-under-light", 0.025}, Expected{"coloured-by-wall", 0.015},
-                    // The static field itself is 3.5% off here at the default preset
-                    // (light leaking under the partition, issue #13).
-                    Expected{"doorway", 0.04}),
+    testing::Values(Expected{"sphere-floor", 0.015}, Expected{"cube-under-light", 0.015},
+                    Expected{"coloured-by-wall", 0.015}, Expected{"doorway", 0.015}),
     [](const testing::TestParamInfo<Expected>& info) {
       std::string name = info.param.name;
       std::replace(name.begin(), name.end(), '-', '_');

@@ -64,3 +64,83 @@ TEST(Elements, RejectsNonPositiveSize) {
   EXPECT_THROW(ElementMesh(box, 0.0), InputError);
   EXPECT_THROW(ElementMesh(box, -1.0), InputError);
 }
+
+namespace {
+
+// A 2 x 2 floor (material 0) with a wall standing across it at x = 0.3
+// (material 1), the wall's own face cut too.
+Scene wallOnFloor() {
+  Scene s;
+  s.materials = {{"floor", glm::dvec3(0.5), glm::dvec3(0.0)}, {"wall", glm::dvec3(0.5), glm::dvec3(0.0)}};
+  scenes::addQuad(s, {-1, 0, -1}, {-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, 0);
+  scenes::addQuad(s, {0.3, 0, -1}, {0.3, 0, 1}, {0.3, 1, 1}, {0.3, 1, -1}, 1);
+  return s;
+}
+
+glm::dvec3 pointAt(const Scene& s, std::size_t t, const glm::dvec2& uv) {
+  const glm::dvec3 p0 = s.vertex(t, 0);
+  return p0 + uv.x * (s.vertex(t, 1) - p0) + uv.y * (s.vertex(t, 2) - p0);
+}
+
+} // namespace
+
+TEST(Elements, CellsUnderAWallAreCutIntoOnePartPerSide) {
+  const Scene s = wallOnFloor();
+  const ElementMesh mesh(s, 0.1);
+  ASSERT_GT(mesh.cutCells(), 0u);
+  EXPECT_GT(mesh.size(), mesh.latticeCells());
+  // Areas still add up per triangle, parts included.
+  std::vector<double> area(s.triangleCount(), 0.0);
+  for (std::uint32_t e = 0; e < mesh.size(); ++e) area[mesh.parent(e)] += mesh.area(e);
+  for (std::size_t t = 0; t < s.triangleCount(); ++t) EXPECT_NEAR(area[t], s.area(t), 1e-12);
+  // Random floor points: the element holding each lies on the point's side
+  // of the wall, and its outline holds the point.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  int parts = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const std::size_t t = k % 2;
+    double u = uniform(rng), v = uniform(rng);
+    if (u + v > 1.0) { u = 1.0 - u; v = 1.0 - v; }
+    const glm::dvec3 p = pointAt(s, t, {u, v});
+    if (std::abs(p.x - 0.3) < 1e-6) continue;
+    const std::uint32_t e = mesh.elementAt(t, u, v);
+    ASSERT_EQ(mesh.parent(e), t);
+    const glm::dvec3 centroid = mesh.centroid(s, e);
+    EXPECT_EQ(p.x > 0.3, centroid.x > 0.3) << "point " << p.x << " in element " << e;
+    if (e >= mesh.latticeCells()) ++parts;
+  }
+  EXPECT_GT(parts, 0);
+  // The wall's foot is its boundary: nothing cuts the wall.
+  for (std::uint32_t e = mesh.firstElement(2); e < mesh.latticeCells(); ++e) EXPECT_TRUE(mesh.contactsOf(e).empty());
+}
+
+TEST(Elements, APartsQuadratureCoversItsOutline) {
+  const Scene s = wallOnFloor();
+  const ElementMesh mesh(s, 0.1);
+  int cut = 0;
+  for (std::uint32_t e = 0; e < mesh.size(); ++e) {
+    const ElementOutline outline = mesh.outline(e);
+    if (outline.count == 3) continue;
+    ++cut;
+    const auto points = mesh.quadrature(s, e);
+    double weights = 0.0;
+    glm::dvec3 mean(0.0);
+    for (const QuadraturePoint& q : points) {
+      weights += q.weight;
+      mean += q.weight * q.position;
+      // Each point on the element's side of the wall.
+      EXPECT_EQ(q.position.x > 0.3, mesh.centroid(s, e).x > 0.3);
+    }
+    EXPECT_NEAR(weights, 1.0, 1e-12);
+    // Pieces weighted by area: their centroids average to the element's.
+    EXPECT_LT(glm::distance(mean, mesh.centroid(s, e)), 1e-12);
+  }
+  EXPECT_GT(cut, 0);
+}
+
+TEST(Elements, AnObjectsLatticeIgnoresContacts) {
+  const ElementMesh mesh(wallOnFloor(), 0.1, ContactCuts::Ignore);
+  EXPECT_EQ(mesh.cutCells(), 0u);
+  EXPECT_EQ(mesh.size(), mesh.latticeCells());
+}

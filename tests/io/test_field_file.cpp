@@ -256,7 +256,7 @@ TEST_F(FieldFile, UncompressedFilesAreLargerAndLoadTheSame) {
 TEST_F(FieldFile, InfoDescribesEveryGridWithoutReadingVoxels) {
   const LightField& field = builtField();
   const FieldFileInfo info = readFieldFileInfo(saved("field.vdb"));
-  EXPECT_EQ(info.formatVersion, 2);
+  EXPECT_EQ(info.formatVersion, 3);
   EXPECT_EQ(info.sceneHash, cornellBox().hash());
   expectSameParameters(info.parameters, field.parameters);
   EXPECT_EQ(info.elements, field.elements.size());
@@ -416,7 +416,7 @@ TEST_F(FieldFile, RefusesAnotherFormatVersion) {
   writeBytes(path, bytes);
   const std::string error = loadError(path);
   EXPECT_TRUE(contains(error, path.string()) &&
-              contains(error, "written by format version 7, this vlf reads version 2"))
+              contains(error, "written by format version 7, this vlf reads version 3"))
       << error;
 }
 

@@ -501,7 +501,8 @@ TEST(Stress, ATinyEmitterLightsTheFloorAsAPointSource) {
   double worstElement = 0.0;
   for (std::uint32_t e = 0; e < field.elements.size(); ++e) {
     if (field.elements.parent(e) < floorFirstTriangle) continue;
-    const auto c = field.elements.corners(scene, e);
+    const std::vector<glm::dvec3> c = field.elements.corners(scene, e);
+    ASSERT_EQ(c.size(), 3u); // nothing stands on this floor to cut it
     const int n = 16;
     double sum = 0.0;
     for (int b = 0; b < n; ++b)

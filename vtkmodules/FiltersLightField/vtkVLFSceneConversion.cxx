@@ -426,8 +426,8 @@ vtkSmartPointer<vtkPolyData> elementMeshPolyData(const Scene& scene, const Light
   std::vector<glm::dvec3> weightedRadiance;
   std::vector<double> weight;
 
-  auto triangles = vtkSmartPointer<vtkCellArray>::New();
-  triangles->AllocateExact(elementCount, 3 * elementCount);
+  auto polygons = vtkSmartPointer<vtkCellArray>::New();
+  polygons->AllocateEstimate(elementCount, 3);
   auto radianceFront = newDoubleArray("radiance_front", 3, elementCount);
   auto radianceBack = newDoubleArray("radiance_back", 3, elementCount);
   auto irradianceFront = newDoubleArray("irradiance_front", 3, elementCount);
@@ -443,9 +443,10 @@ vtkSmartPointer<vtkPolyData> elementMeshPolyData(const Scene& scene, const Light
     const auto element = static_cast<std::uint32_t>(e);
     const std::uint32_t parent = elements.parent(element);
     const glm::dvec3& front = field.radiance(element, Front);
-    vtkIdType ids[3];
-    const std::array<glm::dvec3, 3> corners = elements.corners(scene, element);
-    for (int c = 0; c < 3; ++c)
+    // A lattice triangle, or the polygon of a cell cut along a contact.
+    const std::vector<glm::dvec3> corners = elements.corners(scene, element);
+    std::array<vtkIdType, ElementOutline::capacity> ids;
+    for (std::size_t c = 0; c < corners.size(); ++c)
     {
       const glm::dvec3& p = corners[c];
       const CornerKey key{ std::llround(p.x / quantum), std::llround(p.y / quantum), std::llround(p.z / quantum),
@@ -461,7 +462,7 @@ vtkSmartPointer<vtkPolyData> elementMeshPolyData(const Scene& scene, const Light
       weightedRadiance[static_cast<std::size_t>(ids[c])] += elements.area(element) * front;
       weight[static_cast<std::size_t>(ids[c])] += elements.area(element);
     }
-    triangles->InsertNextCell(3, ids);
+    polygons->InsertNextCell(static_cast<vtkIdType>(corners.size()), ids.data());
     setTuple3(radianceFront, e, front);
     setTuple3(radianceBack, e, field.radiance(element, Back));
     setTuple3(irradianceFront, e, field.solution.irradiance[sideIndex(element, Front)]);
@@ -478,7 +479,7 @@ vtkSmartPointer<vtkPolyData> elementMeshPolyData(const Scene& scene, const Light
 
   auto mesh = vtkSmartPointer<vtkPolyData>::New();
   mesh->SetPoints(points);
-  mesh->SetPolys(triangles);
+  mesh->SetPolys(polygons);
   mesh->GetCellData()->AddArray(radianceFront);
   mesh->GetCellData()->AddArray(radianceBack);
   mesh->GetCellData()->AddArray(irradianceFront);
