@@ -6,7 +6,6 @@
 #include "geometry/shapes.h"
 #include "object/cases.h"
 #include "object/object_view.h"
-#include "render/field_shading.h"
 #include "render/image_metrics.h"
 #include "scene_vtk.h"
 
@@ -64,17 +63,11 @@ json caseSection(const BenchObjectOptions& o, std::ostringstream& md, std::ostri
      << "|---|---|---|---|---|---|---|---|\n";
   json rows = json::array();
   for (const ObjectCase& c : cases) {
-    const Scene scene = loadSceneFile(c.scene.string());
-    const LightField field = quietBuild(scene, FieldParameters::preset(Quality::Default, scene));
-    const DynamicObject object = c.object();
-    RenderOptions options;
-    options.samplesPerPixel = 16;
-    options.quiet = true;
-    const EmbreeScene embree(scene);
-    const Image without = render(scene, embree, FieldShading(scene, field), c.camera, options);
-    const ReferenceImage truthWithout = cachedReference(scene, c.camera, o.referenceSpp, 0, o.folder, c.name + "-without");
+    const PreparedCase p(c);
+    const ReferenceImage truthWithout =
+        cachedReference(p.scene, c.camera, o.referenceSpp, 0, o.folder, c.name + "-without");
     const ReferenceImage truthWith =
-        cachedReference(placeObject(scene, object), c.camera, o.referenceSpp, 1, o.folder, c.name + "-with");
+        cachedReference(placeObject(p.scene, p.object), c.camera, o.referenceSpp, 1, o.folder, c.name + "-with");
     json modes = json::array();
     md << "| " << c.name << " | ";
     double whole = 0.0;
@@ -83,9 +76,8 @@ json caseSection(const BenchObjectOptions& o, std::ostringstream& md, std::ostri
       shading.mode = parseObjectShading(mode.shading);
       ObjectShadowSettings shadows;
       shadows.mode = parseObjectShadows(mode.shadows);
-      const ObjectView view = renderObjectView(scene, field, c.camera, options, object, shading, shadows);
-      const DeltaError d = deltaError(truthWith.radiance, truthWithout.radiance, truthWith.variance,
-                                      truthWithout.variance, view.image, without);
+      const ObjectView view = renderObjectView(p.scene, p.field, c.camera, p.options, p.object, shading, shadows);
+      const DeltaError d = p.delta(truthWith, truthWithout, view.image);
       const double block = blockError(truthWith.radiance, view.image).relativeMeanError;
       if (modes.empty()) {
         md << percent(d.referenceChange) << " | " << percent(d.noiseFloor) << " | ";

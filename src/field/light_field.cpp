@@ -3,6 +3,7 @@
 #include "geometry/embree_scene.h"
 #include "field/emitters.h"
 #include "util/error.h"
+#include "util/names.h"
 #include "field/gather.h"
 
 #include <tbb/parallel_for.h>
@@ -11,8 +12,12 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <sstream>
+#include <type_traits>
+#include <utility>
+#include <variant>
 
 namespace vlf {
 
@@ -103,12 +108,13 @@ std::string formatBytes(double bytes) {
 }
 } // namespace
 
-Quality parseQuality(const std::string& name) {
-  if (name == "draft") return Quality::Draft;
-  if (name == "default") return Quality::Default;
-  if (name == "high") return Quality::High;
-  throw ParameterError("quality", name + ": unknown preset (expected draft, default or high)");
-}
+namespace {
+constexpr Named<Quality> qualityNames[] = {{Quality::Draft, "draft"}, {Quality::Default, "default"}, {Quality::High, "high"}};
+} // namespace
+
+Quality parseQuality(const std::string& name) { return valueNamed(qualityNames, name, "quality", "preset"); }
+
+const char* toString(Quality quality) { return nameIn(qualityNames, quality); }
 
 FieldParameters FieldParameters::preset(Quality quality, const Scene& scene) {
   // Each step up halves the ray spacing and the element size, with 2.3-2.6
@@ -151,19 +157,55 @@ double BuildStats::totalSeconds() const {
   return secondsElements + secondsAccelerator + secondsTrace + secondsTransport + secondsDirect + secondsPropagate;
 }
 
+namespace {
+// Where each statistic stands in the JSON (a JSON pointer): one table that
+// writes and reads them, so the two cannot name a statistic differently.
+using StatsMember = std::variant<std::uint64_t BuildStats::*, int BuildStats::*, bool BuildStats::*, double BuildStats::*>;
+const std::pair<const char*, StatsMember> statsAt[] = {
+    {"/rays", &BuildStats::rays},
+    {"/skipped_cells", &BuildStats::skippedCells},
+    {"/crossings", &BuildStats::crossings},
+    {"/couplings", &BuildStats::couplings},
+    {"/elements", &BuildStats::elements},
+    {"/direct_shadow_rays", &BuildStats::directShadowRays},
+    {"/unsubdivided_triangles", &BuildStats::unsubdividedTriangles},
+    {"/iterations", &BuildStats::iterations},
+    {"/converged", &BuildStats::converged},
+    {"/seconds/elements", &BuildStats::secondsElements},
+    {"/seconds/accelerator", &BuildStats::secondsAccelerator},
+    {"/seconds/trace", &BuildStats::secondsTrace},
+    {"/seconds/transport", &BuildStats::secondsTransport},
+    {"/seconds/direct", &BuildStats::secondsDirect},
+    {"/seconds/propagate", &BuildStats::secondsPropagate},
+    {"/peak_memory_bytes", &BuildStats::peakMemoryBytes}};
+} // namespace
+
 nlohmann::json BuildStats::toJson() const {
-  return {{"rays", rays},
-          {"skipped_cells", skippedCells},
-          {"crossings", crossings},
-          {"couplings", couplings},
-          {"elements", elements},
-          {"direct_shadow_rays", directShadowRays},
-          {"unsubdivided_triangles", unsubdividedTriangles},
-          {"iterations", iterations},
-          {"converged", converged},
-          {"seconds", {{"elements", secondsElements}, {"accelerator", secondsAccelerator}, {"trace", secondsTrace},
-                       {"transport", secondsTransport}, {"direct", secondsDirect}, {"propagate", secondsPropagate}, {"total", totalSeconds()}}},
-          {"peak_memory_bytes", peakMemoryBytes}};
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [at, member] : statsAt)
+    std::visit([&](auto m) { j[nlohmann::json::json_pointer(at)] = this->*m; }, member);
+  j["seconds"]["total"] = totalSeconds();
+  return j;
+}
+
+BuildStats BuildStats::fromJson(const nlohmann::json& j) {
+  BuildStats s;
+  for (const auto& [at, member] : statsAt) {
+    const nlohmann::json::json_pointer pointer(at);
+    if (!j.contains(pointer)) continue;
+    const nlohmann::json& value = j.at(pointer);
+    std::visit(
+        [&](auto m) {
+          using Value = std::remove_reference_t<decltype(s.*m)>;
+          // A time that was NaN is written as null.
+          if constexpr (std::is_same_v<Value, double>)
+            s.*m = value.is_null() ? std::numeric_limits<double>::quiet_NaN() : value.get<double>();
+          else
+            s.*m = value.get<Value>();
+        },
+        member);
+  }
+  return s;
 }
 
 nlohmann::json ledgerJson(const std::vector<LedgerEntry>& ledger) {

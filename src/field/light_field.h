@@ -22,6 +22,7 @@ namespace vlf {
 
 enum class Quality { Draft, Default, High };
 Quality parseQuality(const std::string& name); // InputError for an unknown name
+const char* toString(Quality quality);
 
 struct FieldParameters {
   std::size_t directions = 768; // rounded to the nearest HEALPix count, 12 nside^2
@@ -51,6 +52,11 @@ struct BuildStats {
   std::uint64_t peakMemoryBytes = 0; // resident set high-water mark of the process
   double totalSeconds() const;
   nlohmann::json toJson() const;
+  // The inverse of toJson (the total is derived, so not read). The
+  // statistics only inform, so an entry the JSON lacks (written before that
+  // statistic existed) stays zero; one of the wrong type throws
+  // nlohmann::json::exception.
+  static BuildStats fromJson(const nlohmann::json& j);
 };
 
 // Memory the build will need, from the scene's area and the parameters (each

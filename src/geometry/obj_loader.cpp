@@ -35,7 +35,6 @@ namespace fs = std::filesystem;
 // areas) would overflow the single precision that tinyobjloader stores.
 constexpr double maxMagnitude = 1e30;
 constexpr std::uint32_t noMaterial = std::numeric_limits<std::uint32_t>::max();
-constexpr const char* channelNames[3] = {"red", "green", "blue"};
 // tinyobjloader would take a UTF-8 byte-order mark for part of the first statement.
 constexpr std::string_view byteOrderMark = "\xEF\xBB\xBF";
 
@@ -45,12 +44,6 @@ std::string quote(std::string_view token) {
   std::string shown = "'";
   for (char c : token.substr(0, maxShown)) shown += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
   return shown + (token.size() > maxShown ? "...'" : "'");
-}
-
-// The shortest text that reads back as `value`: 1.0000001 is not shown as 1.
-std::string formatNumber(double value) {
-  char text[32];
-  return std::string(text, std::to_chars(text, text + sizeof text, value).ptr);
 }
 
 // The lines of a text, ended by "\n", "\r\n" or "\r" as tinyobjloader ends
@@ -122,23 +115,6 @@ std::optional<std::string> parseNumber(std::string_view token, double& value) {
     return quote(token) + " has an exponent beyond " + std::to_string(kLargestExponent) + " in magnitude";
   if (!std::isfinite(value)) return quote(token) + " is not a finite number";
   if (std::abs(value) > maxMagnitude) return quote(token) + " exceeds 1e30 in magnitude (overflowing)";
-  return std::nullopt;
-}
-
-// Lambertian reflectance must stay below 1 so that interreflection converges.
-std::optional<std::string> reflectanceProblem(const glm::dvec3& kd) {
-  for (int c = 0; c < 3; ++c)
-    if (!(kd[c] >= 0.0 && kd[c] < 1.0))
-      return std::string("reflectance Kd must be in [0, 1) per channel, but ") + channelNames[c] + " is " +
-             formatNumber(kd[c]);
-  return std::nullopt;
-}
-
-std::optional<std::string> emissionProblem(const glm::dvec3& ke) {
-  for (int c = 0; c < 3; ++c)
-    if (!(ke[c] >= 0.0))
-      return std::string("emitted radiance Ke must not be negative, but ") + channelNames[c] + " is " +
-             formatNumber(ke[c]);
   return std::nullopt;
 }
 
@@ -547,9 +523,7 @@ private:
       const tinyobj::material_t& loaded = materials[found->second];
       Material material{name, toVector(loaded.diffuse), toVector(loaded.emission)};
       // The validation pass checked the decimal values; these are as stored.
-      std::optional<std::string> problem = reflectanceProblem(material.reflectance);
-      if (!problem) problem = emissionProblem(material.emission);
-      if (problem)
+      if (const std::optional<std::string> problem = materialProblem(material))
         throw InputError(structure_.definedMaterials.at(name).where() + ": material " + quote(name) + ": " + *problem);
       scene.materials.push_back(material);
     }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -20,6 +21,20 @@ glm::dvec3 unnormalizedNormal(const Scene& scene, std::size_t triangle) {
 }
 
 bool isFinite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// `rule` and the first channel that breaks it ("..., but green is 1"), the
+// value in the shortest text that reads back as it (1.0000001 is not 1).
+template <typename Bad>
+std::optional<std::string> channelProblem(const glm::dvec3& v, Bad bad, const char* rule) {
+  constexpr const char* channelNames[3] = {"red", "green", "blue"};
+  for (int c = 0; c < 3; ++c) {
+    if (!bad(v[c])) continue;
+    char text[32];
+    return std::string(rule) + ", but " + channelNames[c] + " is " +
+           std::string(text, std::to_chars(text, text + sizeof text, v[c]).ptr);
+  }
+  return std::nullopt;
+}
 
 // FNV-1a over an explicit little-endian byte order, so that the hash (and the
 // field files tied to it) is the same on every platform.
@@ -44,6 +59,22 @@ private:
 };
 
 } // namespace
+
+std::optional<std::string> reflectanceProblem(const glm::dvec3& reflectance) {
+  return channelProblem(
+      reflectance, [](double r) { return !(r >= 0.0 && r < 1.0); }, "reflectance must be in [0, 1) per channel");
+}
+
+std::optional<std::string> emissionProblem(const glm::dvec3& emission) {
+  return channelProblem(
+      emission, [](double e) { return !(e >= 0.0) || std::isinf(e); },
+      "emitted radiance must be finite and not negative");
+}
+
+std::optional<std::string> materialProblem(const Material& material) {
+  if (auto problem = reflectanceProblem(material.reflectance)) return problem;
+  return emissionProblem(material.emission);
+}
 
 double Scene::area(std::size_t triangle) const { return 0.5 * glm::length(unnormalizedNormal(*this, triangle)); }
 

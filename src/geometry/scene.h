@@ -4,6 +4,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,16 @@ struct Material {
   glm::dvec3 emission{0.0};    // emitted radiance, front (counter-clockwise) side only
   bool emits() const { return emission.x > 0.0 || emission.y > 0.0 || emission.z > 0.0; }
 };
+
+// The one rule for a material's colours, for every way a scene is read:
+// each says what is wrong with a value, naming the first bad channel, or
+// nothing. A reflectance must be in [0, 1) per channel (Lambertian
+// interreflection converges only below 1); an emitted radiance finite and
+// not negative.
+std::optional<std::string> reflectanceProblem(const glm::dvec3& reflectance);
+std::optional<std::string> emissionProblem(const glm::dvec3& emission);
+// Both, the reflectance first.
+std::optional<std::string> materialProblem(const Material& material);
 
 struct Bounds {
   glm::dvec3 lower{0.0}, upper{0.0};

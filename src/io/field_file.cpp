@@ -378,33 +378,6 @@ std::vector<LedgerEntry> ledgerFromJson(const nlohmann::json& rows) {
   return ledger;
 }
 
-// The inverse of BuildStats::toJson (the total is derived, so not read).
-// The statistics only inform, so an entry a file lacks (written before that
-// statistic existed) stays zero rather than refusing the field.
-BuildStats statsFromJson(const nlohmann::json& j) {
-  auto count = [&](const char* key) { return j.contains(key) ? j.at(key).get<std::uint64_t>() : 0; };
-  const nlohmann::json seconds = j.contains("seconds") ? j.at("seconds") : nlohmann::json::object();
-  auto time = [&](const char* key) { return seconds.contains(key) ? number(seconds.at(key)) : 0.0; };
-  BuildStats s;
-  s.rays = count("rays");
-  s.skippedCells = count("skipped_cells");
-  s.crossings = count("crossings");
-  s.couplings = count("couplings");
-  s.elements = count("elements");
-  s.unsubdividedTriangles = count("unsubdivided_triangles");
-  s.directShadowRays = count("direct_shadow_rays");
-  s.iterations = j.contains("iterations") ? j.at("iterations").get<int>() : 0;
-  s.converged = j.contains("converged") && j.at("converged").get<bool>();
-  s.secondsElements = time("elements");
-  s.secondsAccelerator = time("accelerator");
-  s.secondsTrace = time("trace");
-  s.secondsTransport = time("transport");
-  s.secondsDirect = time("direct");
-  s.secondsPropagate = time("propagate");
-  s.peakMemoryBytes = count("peak_memory_bytes");
-  return s;
-}
-
 // Runs `body`, turning whatever OpenVDB or the standard library throws while
 // reading into an InputError naming the file.
 template <typename Body> auto reporting(const fs::path& path, Body&& body) {
@@ -604,7 +577,7 @@ OpenedField openField(const fs::path& path) {
   info.iterations = meta.get<std::int32_t>("vlf_iterations");
   info.converged = meta.get<bool>("vlf_converged");
   try {
-    info.stats = statsFromJson(meta.json("vlf_build_stats"));
+    info.stats = BuildStats::fromJson(meta.json("vlf_build_stats"));
   } catch (const nlohmann::json::exception& e) {
     refuse(path, std::string("inconsistent: vlf_build_stats has an entry of the wrong type (") + e.what() + ")");
   }

@@ -1,6 +1,9 @@
 #include "object/cases.h"
 
+#include "geometry/embree_scene.h"
+#include "geometry/obj_loader.h"
 #include "geometry/shapes.h"
+#include "render/field_shading.h"
 #include "util/error.h"
 
 #include <nlohmann/json.hpp>
@@ -15,6 +18,30 @@ glm::dvec3 vector3(const nlohmann::json& value) {
   return {value[0].get<double>(), value[1].get<double>(), value[2].get<double>()};
 }
 } // namespace
+
+namespace {
+LightField quietDefaultBuild(const Scene& scene) {
+  BuildOptions quiet;
+  quiet.quiet = true;
+  return buildLightField(scene, FieldParameters::preset(Quality::Default, scene), quiet);
+}
+RenderOptions measuredOptions() {
+  RenderOptions options;
+  options.samplesPerPixel = 16;
+  options.quiet = true;
+  return options;
+}
+} // namespace
+
+PreparedCase::PreparedCase(const ObjectCase& c)
+    : scene(loadObj(c.scene, true)), field(quietDefaultBuild(scene)), object(c.object()), options(measuredOptions()),
+      without(render(scene, EmbreeScene(scene), FieldShading(scene, field), c.camera, options)) {}
+
+DeltaError PreparedCase::delta(const ReferenceImage& truthWith, const ReferenceImage& truthWithout,
+                               const Image& with) const {
+  return deltaError(truthWith.radiance, truthWithout.radiance, truthWith.variance, truthWithout.variance, with,
+                    without);
+}
 
 DynamicObject ObjectCase::object() const {
   return DynamicObject(*builtinShape(shape), shape, transform, colour);

@@ -2,6 +2,7 @@
 
 #include "field/emitters.h"
 #include "util/error.h"
+#include "util/names.h"
 
 #include <tbb/parallel_for.h>
 
@@ -28,25 +29,17 @@ struct SelfLink {
   Side side; // the side of the hit surface that faces the sample
 };
 
+constexpr Named<ObjectShadingMode> shadingNames[] = {{ObjectShadingMode::Simple, "simple"},
+                                                      {ObjectShadingMode::Advanced, "advanced"},
+                                                      {ObjectShadingMode::Full, "full"},
+                                                      {ObjectShadingMode::Field, "field"}};
 } // namespace
 
 ObjectShadingMode parseObjectShading(const std::string& name) {
-  if (name == "simple") return ObjectShadingMode::Simple;
-  if (name == "advanced") return ObjectShadingMode::Advanced;
-  if (name == "full") return ObjectShadingMode::Full;
-  if (name == "field") return ObjectShadingMode::Field;
-  throw ParameterError("shadingMode", name + ": unknown mode (expected simple, advanced, full or field)");
+  return valueNamed(shadingNames, name, "shadingMode", "mode");
 }
 
-const char* toString(ObjectShadingMode mode) {
-  switch (mode) {
-  case ObjectShadingMode::Simple: return "simple";
-  case ObjectShadingMode::Advanced: return "advanced";
-  case ObjectShadingMode::Full: return "full";
-  case ObjectShadingMode::Field: return "field";
-  }
-  return "unknown";
-}
+const char* toString(ObjectShadingMode mode) { return nameIn(shadingNames, mode); }
 
 void ObjectShadingSettings::validate() const {
   if (stride < 1) throw InputError("object shading: direction stride " + std::to_string(stride) + " must be at least 1");

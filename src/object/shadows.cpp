@@ -2,6 +2,7 @@
 
 #include "field/emitters.h"
 #include "util/error.h"
+#include "util/names.h"
 #include "field/propagation.h"
 
 #include <tbb/parallel_for.h>
@@ -12,25 +13,19 @@
 
 namespace vlf {
 
+namespace {
+constexpr Named<ObjectShadowMode> shadowNames[] = {{ObjectShadowMode::None, "none"},
+                                                    {ObjectShadowMode::Hard, "hard"},
+                                                    {ObjectShadowMode::Soft, "soft"},
+                                                    {ObjectShadowMode::Full, "full"},
+                                                    {ObjectShadowMode::Field, "field"}};
+} // namespace
+
 ObjectShadowMode parseObjectShadows(const std::string& name) {
-  if (name == "none") return ObjectShadowMode::None;
-  if (name == "hard") return ObjectShadowMode::Hard;
-  if (name == "soft") return ObjectShadowMode::Soft;
-  if (name == "full") return ObjectShadowMode::Full;
-  if (name == "field") return ObjectShadowMode::Field;
-  throw ParameterError("shadowMode", name + ": unknown mode (expected none, hard, soft, full or field)");
+  return valueNamed(shadowNames, name, "shadowMode", "mode");
 }
 
-const char* toString(ObjectShadowMode mode) {
-  switch (mode) {
-  case ObjectShadowMode::None: return "none";
-  case ObjectShadowMode::Hard: return "hard";
-  case ObjectShadowMode::Soft: return "soft";
-  case ObjectShadowMode::Full: return "full";
-  case ObjectShadowMode::Field: return "field";
-  }
-  return "unknown";
-}
+const char* toString(ObjectShadowMode mode) { return nameIn(shadowNames, mode); }
 
 void ObjectShadowSettings::validate() const {
   if (lightSamples < 1)

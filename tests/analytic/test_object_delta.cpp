@@ -3,10 +3,8 @@
 // image (with the object minus without) compared block by block with the
 // reference's change, the reference's own noise taken out (deltaError).
 #include "field/light_field.h"
-#include "geometry/obj_loader.h"
 #include "object/cases.h"
 #include "object/object_view.h"
-#include "render/field_shading.h"
 #include "render/image_metrics.h"
 #include "render/path_tracer.h"
 
@@ -30,34 +28,23 @@ struct Measured {
 Measured measure(const std::string& name) {
   for (const ObjectCase& c : loadObjectCases(VLF_DATA_DIR "/object-cases.json", size, size)) {
     if (c.name != name) continue;
-    const Scene scene = loadObj(c.scene, true);
-    BuildOptions quiet;
-    quiet.quiet = true;
-    const LightField field = buildLightField(scene, FieldParameters::preset(Quality::Default, scene), quiet);
-    const DynamicObject object = c.object();
-    RenderOptions options;
-    options.samplesPerPixel = 16;
-    options.quiet = true;
-    const EmbreeScene embree(scene);
-    const Image without = render(scene, embree, FieldShading(scene, field), c.camera, options);
-    const Image with = renderObjectView(scene, field, c.camera, options, object, {}, {}).image;
+    const PreparedCase p(c);
+    const Image with = renderObjectView(p.scene, p.field, c.camera, p.options, p.object, {}, {}).image;
     ObjectShadingSettings full;
     full.mode = ObjectShadingMode::Full;
     ObjectShadowSettings soft;
     soft.mode = ObjectShadowMode::Soft;
-    const Image legacy = renderObjectView(scene, field, c.camera, options, object, full, soft).image;
+    const Image legacy = renderObjectView(p.scene, p.field, c.camera, p.options, p.object, full, soft).image;
 
     PathTracerOptions trace;
     trace.samplesPerPixel = referenceSpp;
     trace.quiet = true;
-    const ReferenceImage truthWithout = pathTrace(scene, c.camera, trace);
+    const ReferenceImage truthWithout = pathTrace(p.scene, c.camera, trace);
     trace.seed = 1;
-    const ReferenceImage truthWith = pathTrace(placeObject(scene, object), c.camera, trace);
+    const ReferenceImage truthWith = pathTrace(placeObject(p.scene, p.object), c.camera, trace);
     Measured m;
-    m.field = deltaError(truthWith.radiance, truthWithout.radiance, truthWith.variance, truthWithout.variance, with,
-                         without);
-    m.legacy = deltaError(truthWith.radiance, truthWithout.radiance, truthWith.variance, truthWithout.variance,
-                          legacy, without);
+    m.field = p.delta(truthWith, truthWithout, with);
+    m.legacy = p.delta(truthWith, truthWithout, legacy);
     m.whole = blockError(truthWith.radiance, with);
     std::cout << name << ": delta error " << 100 * m.field.relativeError << "% (full/soft "
               << 100 * m.legacy.relativeError << "%; the reference's noise alone " << 100 * m.field.noiseFloor

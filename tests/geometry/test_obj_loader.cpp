@@ -1,5 +1,7 @@
 #include "geometry/obj_loader.h"
 
+#include "folder_for_tests.h"
+
 #include "util/error.h"
 
 #include <gtest/gtest.h>
@@ -12,8 +14,6 @@
 #include <numbers>
 #include <sstream>
 #include <string>
-
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -33,19 +33,10 @@ void expectContains(const std::string& text, std::initializer_list<std::string> 
   for (const std::string& part : parts) EXPECT_NE(text.find(part), std::string::npos) << "'" << part << "' not in: " << text;
 }
 
-class ObjLoader : public testing::Test {
+class ObjLoader : public TestWithFolder {
 protected:
-  void SetUp() override {
-    directory_ = fs::path(testing::TempDir()) /
-                 ("vlf-obj-loader-" + std::to_string(getpid()) + "-" +
-                  testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-  }
-  void TearDown() override { fs::remove_all(directory_); }
-
   fs::path write(const std::string& name, const std::string& content) {
-    const fs::path path = directory_ / name;
+    const fs::path path = folder / name;
     std::ofstream(path, std::ios::binary) << content;
     return path;
   }
@@ -66,19 +57,17 @@ protected:
     ADD_FAILURE() << "loading " << path << " threw no InputError";
     return "";
   }
-
-  fs::path directory_;
 };
 
 // ---- The file itself
 
 TEST_F(ObjLoader, MissingFile) {
-  const fs::path path = directory_ / "missing.obj";
+  const fs::path path = folder / "missing.obj";
   expectContains(loadError(path), {path.string() + ": cannot open OBJ file", "No such file"});
 }
 
 TEST_F(ObjLoader, DirectoryIsNotAFile) {
-  expectContains(loadError(directory_), {directory_.string() + ": cannot read OBJ file: is a directory"});
+  expectContains(loadError(folder), {folder.string() + ": cannot read OBJ file: is a directory"});
 }
 
 TEST_F(ObjLoader, EmptyFile) {
@@ -220,63 +209,63 @@ TEST_F(ObjLoader, VertexWithTwoCoordinates) {
 
 TEST_F(ObjLoader, UnparsableReflectance) {
   const fs::path path = writeObj(lampTriangle, "newmtl lamp\nKd 0.5 x 0.5\nKe 1 1 1\n");
-  EXPECT_EQ(loadError(path), (directory_ / "lamp.mtl").string() + ":2: material 'lamp': Kd: 'x' is not a number");
+  EXPECT_EQ(loadError(path), (folder / "lamp.mtl").string() + ":2: material 'lamp': Kd: 'x' is not a number");
 }
 
 TEST_F(ObjLoader, NaNReflectance) {
   const fs::path path = writeObj(lampTriangle, "newmtl lamp\nKd 0.5 0.5 NaN\nKe 1 1 1\n");
-  EXPECT_EQ(loadError(path), (directory_ / "lamp.mtl").string() + ":2: material 'lamp': Kd: 'NaN' is not a finite number");
+  EXPECT_EQ(loadError(path), (folder / "lamp.mtl").string() + ":2: material 'lamp': Kd: 'NaN' is not a finite number");
 }
 
 TEST_F(ObjLoader, OverflowingEmission) {
   const fs::path path = writeObj(lampTriangle, "newmtl lamp\nKd 0.5 0.5 0.5\nKe 1 1e31 1\n");
   EXPECT_EQ(loadError(path),
-            (directory_ / "lamp.mtl").string() + ":3: material 'lamp': Ke: '1e31' exceeds 1e30 in magnitude (overflowing)");
+            (folder / "lamp.mtl").string() + ":3: material 'lamp': Ke: '1e31' exceeds 1e30 in magnitude (overflowing)");
 }
 
 TEST_F(ObjLoader, ReflectanceOfOne) {
   const fs::path path = writeObj(lampTriangle, "newmtl lamp\nKd 0.5 1 0.5\nKe 1 1 1\n");
-  EXPECT_EQ(loadError(path), (directory_ / "lamp.mtl").string() +
-                                 ":2: material 'lamp': reflectance Kd must be in [0, 1) per channel, but green is 1");
+  EXPECT_EQ(loadError(path), (folder / "lamp.mtl").string() +
+                                 ":2: material 'lamp': reflectance must be in [0, 1) per channel, but green is 1");
 }
 
 TEST_F(ObjLoader, NegativeReflectance) {
   const fs::path path = writeObj(lampTriangle, "newmtl lamp\nKd -0.1 0.5 0.5\nKe 1 1 1\n");
-  EXPECT_EQ(loadError(path), (directory_ / "lamp.mtl").string() +
-                                 ":2: material 'lamp': reflectance Kd must be in [0, 1) per channel, but red is -0.1");
+  EXPECT_EQ(loadError(path), (folder / "lamp.mtl").string() +
+                                 ":2: material 'lamp': reflectance must be in [0, 1) per channel, but red is -0.1");
 }
 
 TEST_F(ObjLoader, NegativeEmission) {
   const fs::path path = writeObj(lampTriangle, "newmtl lamp\nKd 0.5 0.5 0.5\nKe 1 1 -2\n");
-  EXPECT_EQ(loadError(path), (directory_ / "lamp.mtl").string() +
-                                 ":3: material 'lamp': emitted radiance Ke must not be negative, but blue is -2");
+  EXPECT_EQ(loadError(path), (folder / "lamp.mtl").string() +
+                                 ":3: material 'lamp': emitted radiance must be finite and not negative, but blue is -2");
 }
 
 TEST_F(ObjLoader, NaNEmission) {
   const fs::path path = writeObj(lampTriangle, "newmtl lamp\nKd 0.5 0.5 0.5\nKe nan 1 1\n");
-  EXPECT_EQ(loadError(path), (directory_ / "lamp.mtl").string() + ":3: material 'lamp': Ke: 'nan' is not a finite number");
+  EXPECT_EQ(loadError(path), (folder / "lamp.mtl").string() + ":3: material 'lamp': Ke: 'nan' is not a finite number");
 }
 
 TEST_F(ObjLoader, ReflectanceWithOneValue) {
   const fs::path path = writeObj(lampTriangle, "newmtl lamp\nKd 0.5\nKe 1 1 1\n");
-  EXPECT_EQ(loadError(path), (directory_ / "lamp.mtl").string() + ":2: material 'lamp': Kd needs 3 values (r g b), found 1");
+  EXPECT_EQ(loadError(path), (folder / "lamp.mtl").string() + ":2: material 'lamp': Kd needs 3 values (r g b), found 1");
 }
 
 TEST_F(ObjLoader, MaterialDefinedTwice) {
   const fs::path path = writeObj(lampTriangle, lampMtl + "\nnewmtl lamp\nKd 0.1 0.1 0.1\n");
-  const std::string mtl = (directory_ / "lamp.mtl").string();
+  const std::string mtl = (folder / "lamp.mtl").string();
   EXPECT_EQ(loadError(path), mtl + ":5: material 'lamp': defined twice (first at " + mtl + ":1)");
 }
 
 TEST_F(ObjLoader, MissingMtlFile) {
   const fs::path path = write("scene.obj", lampTriangle);
-  expectContains(loadError(path), {path.string() + ":1: mtllib: " + (directory_ / "lamp.mtl").string() +
+  expectContains(loadError(path), {path.string() + ":1: mtllib: " + (folder / "lamp.mtl").string() +
                                        ": cannot open MTL file: No such file"});
 }
 
 TEST_F(ObjLoader, UndefinedMaterial) {
   const fs::path path = writeObj("mtllib lamp.mtl\nusemtl paint\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  EXPECT_EQ(loadError(path), path.string() + ":2: usemtl 'paint': no such material in " + (directory_ / "lamp.mtl").string());
+  EXPECT_EQ(loadError(path), path.string() + ":2: usemtl 'paint': no such material in " + (folder / "lamp.mtl").string());
 }
 
 TEST_F(ObjLoader, MaterialWithoutMtllib) {
