@@ -3,25 +3,29 @@
 #include "scene_vtk.h"
 #include "vtkLightFieldOffscreenWindow.h"
 
-#include <vtkContextItem.h>
-#include <vtkContextScene.h>
 #include <vtkContextView.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
 namespace vlf::cli {
 
+void writeWindowPng(vtkRenderWindow* window, const std::filesystem::path& path, VtkMessages& messages) {
+  vtkNew<vtkPNGWriter> png;
+  png->SetInputData(vtkSmartPointer<vtkImageData>::Take(vtkLightFieldOffscreenWindow::NewPixels(window)));
+  writeAtomically(path, messages, [&](const char* name) {
+    png->SetFileName(name);
+    png->Write();
+    return png->GetErrorCode() == 0;
+  });
+}
+
 void writeChartPng(vtkContextItem* chart, int width, int height, const std::filesystem::path& path,
                    VtkMessages& messages) {
-  vtkNew<vtkContextView> view;
-  view->SetRenderWindow(vtkSmartPointer<vtkRenderWindow>::Take(vtkLightFieldOffscreenWindow::NewRenderWindow()));
-  view->GetScene()->AddItem(chart);
-  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
-  view->GetRenderWindow()->SetOffScreenRendering(1);
-  view->GetRenderWindow()->SetSize(width, height);
-  view->GetRenderWindow()->Render();
+  const auto view =
+      vtkSmartPointer<vtkContextView>::Take(vtkLightFieldOffscreenWindow::NewChartView(chart, width, height));
   messages.check(path.string());
   writeWindowPng(view->GetRenderWindow(), path, messages);
 }

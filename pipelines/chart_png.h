@@ -1,13 +1,18 @@
 #pragma once
-// Charts for people: VTK's 2-D charts drawn off screen to PNG, with or
-// without an X server (vtkLightFieldOffscreenWindow::NewRenderWindow).
+// Pictures for people: a window's frame and VTK's 2-D charts as PNG, drawn
+// off screen with or without an X server
+// (vtkLightFieldOffscreenWindow::NewRenderWindow).
 #include <filesystem>
 
 class vtkContextItem;
+class vtkRenderWindow;
 
 namespace vlf::cli {
 
 class VtkMessages;
+
+// The window's current frame as an RGB PNG, written atomically.
+void writeWindowPng(vtkRenderWindow* window, const std::filesystem::path& path, VtkMessages& messages);
 
 // `chart` (any 2-D context item) on white, width x height pixels, as an RGB
 // PNG written atomically; VTK's errors as InputError naming the file.

@@ -7,6 +7,7 @@
 #include "io/atomic_file.h"
 #include "commands.h"
 #include "util/error.h"
+#include "chart_png.h"
 #include "scene_vtk.h"
 #include "object_options.h"
 #include "geometry/obj_loader.h"

@@ -7,13 +7,9 @@
 
 #include <vtkAlgorithm.h>
 #include <vtkLogger.h>
-#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
-#include <vtkPNGWriter.h>
-#include <vtkRenderWindow.h>
 #include <vtkSmartPointer.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <cctype>
 #include <iostream>
@@ -86,20 +82,6 @@ void writeAtomically(const std::filesystem::path& path, VtkMessages& messages,
   messages.check("cannot write " + path.string());
   if (!written) throw InputError("cannot write " + path.string());
   file.commit();
-}
-
-void writeWindowPng(vtkRenderWindow* window, const std::filesystem::path& path, VtkMessages& messages) {
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  vtkNew<vtkPNGWriter> png;
-  png->SetInputConnection(grab->GetOutputPort());
-  writeAtomically(path, messages, [&](const char* name) {
-    png->SetFileName(name);
-    png->Write();
-    return png->GetErrorCode() == 0;
-  });
 }
 
 Scene loadSceneFile(const std::string& path) {

@@ -10,7 +10,6 @@
 #include <string>
 
 class vtkAlgorithm;
-class vtkRenderWindow;
 
 namespace vlf::cli {
 
@@ -47,8 +46,5 @@ void update(vtkAlgorithm* algorithm, VtkMessages& messages, const std::string& w
 // at the file name it is given and writes, returning whether it succeeded.
 void writeAtomically(const std::filesystem::path& path, VtkMessages& messages,
                      const std::function<bool(const char* fileName)>& write);
-
-// The window's current frame as an RGB PNG, written atomically.
-void writeWindowPng(vtkRenderWindow* window, const std::filesystem::path& path, VtkMessages& messages);
 
 } // namespace vlf::cli

@@ -1,4 +1,5 @@
 // The VTK filters on the Cornell box and the white furnace, at draft quality.
+#include "vtk_fixtures.h"
 #include "vtk_observers.h"
 #include "vtkLightFieldBuilder.h"
 #include "vtkLightFieldDataObject.h"
@@ -56,8 +57,6 @@
 namespace
 {
 
-const std::string cornellBoxPath = VLF_DATA_DIR "/scenes/cornell-box.obj";
-
 glm::dvec3 tuple3(vtkDataArray* array, vtkIdType i)
 {
   double v[3];
@@ -70,32 +69,9 @@ vtkSmartPointer<vtkPolyData> cornellPolyData()
   return vlf::polyDataFromScene(vlf::loadObj(cornellBoxPath, true));
 }
 
-// The draft Cornell box, built once for the tests that only read it.
-class CornellBox : public ::testing::Test
+class CornellBox : public DraftCornellBox
 {
-protected:
-  static void SetUpTestSuite()
-  {
-    reader = vtkVLFSceneReader::New();
-    reader->SetFileName(cornellBoxPath.c_str());
-    builder = vtkLightFieldBuilder::New();
-    builder->SetInputConnection(reader->GetOutputPort());
-    builder->SetQualityToDraft();
-    builder->Update();
-  }
-  static void TearDownTestSuite()
-  {
-    builder->Delete();
-    reader->Delete();
-  }
-  static const vlf::Scene& scene() { return *builder->GetField()->GetScene(); }
-  static const vlf::LightField& field() { return *builder->GetField()->GetField(); }
-
-  static vtkVLFSceneReader* reader;
-  static vtkLightFieldBuilder* builder;
 };
-vtkVLFSceneReader* CornellBox::reader = nullptr;
-vtkLightFieldBuilder* CornellBox::builder = nullptr;
 
 } // namespace
 
@@ -195,17 +171,17 @@ TEST(SceneConversion, BadPolyDataNamesTheSourceAndTheProblem)
   {
     auto p = cornellPolyData();
     arrayOf(p, "reflectance")->SetComponent(4, 1, 1.0);
-    expectError(p, "cell 4: reflectance");
+    expectError(p, "cell 4: reflectance must be in [0, 1) per channel, but green is 1");
   }
   {
     auto p = cornellPolyData();
     arrayOf(p, "emission")->SetComponent(7, 0, -1.0);
-    expectError(p, "cell 7: emission");
+    expectError(p, "cell 7: emitted radiance must be finite and not negative, but red is -1");
   }
   {
     auto p = cornellPolyData();
     arrayOf(p, "reflectance")->SetComponent(2, 2, std::nan(""));
-    expectError(p, "cell 2: reflectance");
+    expectError(p, "cell 2: reflectance must be in [0, 1) per channel, but blue is nan");
   }
   {
     auto p = cornellPolyData();

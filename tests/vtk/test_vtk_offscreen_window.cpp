@@ -19,7 +19,6 @@
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <gtest/gtest.h>
 
@@ -74,12 +73,7 @@ struct Picture
   vtkSmartPointer<vtkImageData> grab()
   {
     window->Render();
-    vtkNew<vtkWindowToImageFilter> grabber;
-    grabber->SetInput(window);
-    grabber->SetInputBufferTypeToRGB();
-    grabber->ReadFrontBufferOff();
-    grabber->Update();
-    return grabber->GetOutput();
+    return vtkSmartPointer<vtkImageData>::Take(vtkLightFieldOffscreenWindow::NewPixels(window));
   }
 
   vtkSmartPointer<vtkRenderWindow> window;

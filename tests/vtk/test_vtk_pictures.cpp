@@ -9,7 +9,6 @@
 #include "vtkAxis.h"
 #include "vtkChartLegend.h"
 #include "vtkColorLegend.h"
-#include "vtkContextScene.h"
 #include "vtkContextView.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
@@ -17,11 +16,9 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkWindowToImageFilter.h"
 
 #include "io/image.h"
 
@@ -42,19 +39,9 @@ using Rgb = std::array<int, 3>;
 struct Drawn
 {
   Drawn(vtkContextItem* chart, int width, int height)
+    : view(vtkSmartPointer<vtkContextView>::Take(vtkLightFieldOffscreenWindow::NewChartView(chart, width, height)))
+    , image(vtkSmartPointer<vtkImageData>::Take(vtkLightFieldOffscreenWindow::NewPixels(view->GetRenderWindow())))
   {
-    view->SetRenderWindow(vtkSmartPointer<vtkRenderWindow>::Take(vtkLightFieldOffscreenWindow::NewRenderWindow()));
-    view->GetScene()->AddItem(chart);
-    view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
-    view->GetRenderWindow()->SetOffScreenRendering(1);
-    view->GetRenderWindow()->SetSize(width, height);
-    view->GetRenderWindow()->Render();
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(view->GetRenderWindow());
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    image = grab->GetOutput();
   }
 
   Rgb at(int x, int y) const
@@ -77,7 +64,7 @@ struct Drawn
     return count;
   }
 
-  vtkNew<vtkContextView> view;
+  vtkSmartPointer<vtkContextView> view;
   vtkSmartPointer<vtkImageData> image;
 };
 

@@ -6,6 +6,7 @@ vtk_module_add_module(VLF::FiltersLightField
     vtkLightFieldDynamicObject
     vtkLightFieldEnergy
     vtkLightFieldProbe
+    vtkLightFieldProducer
     vtkLightFieldSlice
     vtkLightFieldToneMap
   SOURCES

@@ -13,12 +13,21 @@
 #include <cctype>
 #include <exception>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 vtkLightFieldAlgorithm::vtkLightFieldAlgorithm()
 {
-  this->SetNumberOfInputPorts(1);
-  this->SetNumberOfOutputPorts(1);
+  this->SetPortTypes({ "vtkLightFieldDataObject" }, { "" });
+}
+
+void vtkLightFieldAlgorithm::SetPortTypes(std::vector<std::string> inputs, std::vector<std::string> outputs)
+{
+  this->InputTypes = std::move(inputs);
+  this->OutputTypes = std::move(outputs);
+  this->SetNumberOfInputPorts(static_cast<int>(this->InputTypes.size()));
+  this->SetNumberOfOutputPorts(static_cast<int>(this->OutputTypes.size()));
 }
 
 vtkTypeBool vtkLightFieldAlgorithm::ProcessRequest(
@@ -80,22 +89,31 @@ int vtkLightFieldAlgorithm::RequestData(vtkInformation*, vtkInformationVector**,
   return 1;
 }
 
-int vtkLightFieldAlgorithm::FillInputPortInformation(int, vtkInformation* info)
+int vtkLightFieldAlgorithm::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkLightFieldDataObject");
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), this->InputTypes[static_cast<std::size_t>(port)].c_str());
   return 1;
 }
 
-vtkLightFieldDataObject* vtkLightFieldAlgorithm::GetInputField(vtkInformationVector** inputVector)
+int vtkLightFieldAlgorithm::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  const std::string& type = this->OutputTypes[static_cast<std::size_t>(port)];
+  if (!type.empty())
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), type.c_str());
+  }
+  return 1;
+}
+
+vtkLightFieldDataObject& vtkLightFieldAlgorithm::InputField(vtkInformationVector** inputVector)
 {
   vtkLightFieldDataObject* input = vtkLightFieldDataObject::GetData(inputVector[0]);
   if (!input || !input->HasField())
   {
-    vtkErrorMacro("the input holds no light field (connect output port 1 of a vtkLightFieldBuilder or "
-                  "vtkLightFieldReader that succeeded)");
-    return nullptr;
+    throw std::invalid_argument("the input holds no light field (connect output port 1 of a vtkLightFieldBuilder "
+                                "or vtkLightFieldReader that succeeded)");
   }
-  return input;
+  return *input;
 }
 
 std::function<void(double)> vtkLightFieldAlgorithm::MakeProgressObserver(double from, double to)
@@ -139,6 +157,27 @@ int vtkLightFieldAlgorithm::RunCore(const std::function<void()>& work)
     return 0;
   }
   return 1;
+}
+
+int vtkLightFieldAlgorithm::FillOutputs(vtkInformationVector* outputVector, const std::function<void()>& work)
+{
+  auto empty = [&]
+  {
+    for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+    {
+      if (vtkDataObject* output = outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
+      {
+        output->Initialize();
+      }
+    }
+  };
+  empty();
+  const int done = this->RunCore(work);
+  if (!done)
+  {
+    empty();
+  }
+  return done;
 }
 
 std::string vtkLightFieldAlgorithm::PropertyOf(const std::string& parameter) const

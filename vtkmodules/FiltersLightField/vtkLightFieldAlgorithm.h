@@ -5,10 +5,13 @@
  * Dispatches the pipeline requests to RequestDataObject, RequestInformation
  * and RequestData. RequestDataObject creates each output of the type its port
  * declares (vtkDataObject::DATA_TYPE_NAME), vtkLightFieldDataObject included,
- * which vtkDataObjectTypes cannot make. By default there is one input port,
- * which takes a vtkLightFieldDataObject, and one output port.
+ * which vtkDataObjectTypes cannot make. Each filter declares the types of its
+ * ports in its constructor (SetPortTypes); by default there is one input
+ * port, which takes a vtkLightFieldDataObject, and one output port, of no
+ * declared type.
  *
- * Long work reports progress and can be aborted through MakeProgressObserver.
+ * RequestData runs the core through FillOutputs, which reports its errors;
+ * long work reports progress and can be aborted through MakeProgressObserver.
  */
 #ifndef vtkLightFieldAlgorithm_h
 #define vtkLightFieldAlgorithm_h
@@ -18,6 +21,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 class vtkLightFieldDataObject;
 
@@ -51,12 +55,21 @@ protected:
   virtual int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   virtual int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
+  /**
+   * The data type each input port requires and each output port makes,
+   * which also set how many ports there are; an empty output type declares
+   * none.
+   */
+  void SetPortTypes(std::vector<std::string> inputs, std::vector<std::string> outputs);
+
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
 
   /**
-   * The field on input port 0, or nullptr after reporting an error.
+   * The field on input port 0; throws std::invalid_argument, which
+   * FillOutputs reports, when there is none.
    */
-  vtkLightFieldDataObject* GetInputField(vtkInformationVector** inputVector);
+  vtkLightFieldDataObject& InputField(vtkInformationVector** inputVector);
 
   /**
    * Thrown by the observer of MakeProgressObserver when AbortExecute is set;
@@ -88,6 +101,13 @@ protected:
   int RunCore(const std::function<void()>& work);
 
   /**
+   * RequestData's frame: empties every output, runs `work`, which fills
+   * them, through RunCore, and empties them again when it fails, so that a
+   * failed execution leaves no partial output.
+   */
+  int FillOutputs(vtkInformationVector* outputVector, const std::function<void()>& work);
+
+  /**
    * The property a parameter of the core is set through. The core's names
    * are the properties' with a small first letter ("elementSize" is
    * ElementSize); a filter whose properties are named otherwise says so.
@@ -97,6 +117,8 @@ protected:
 private:
   vtkLightFieldAlgorithm(const vtkLightFieldAlgorithm&) = delete;
   void operator=(const vtkLightFieldAlgorithm&) = delete;
+
+  std::vector<std::string> InputTypes, OutputTypes;
 };
 
 #endif

@@ -1,6 +1,9 @@
 #include "vtkLightFieldArrays.h"
 
+#include "vtkCellData.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkPolyData.h"
 
 namespace vlf
 {
@@ -24,5 +27,22 @@ void setTuple3(vtkDoubleArray* array, vtkIdType i, const glm::dvec3& v)
 {
   const double value[3] = { v.x, v.y, v.z };
   array->SetTypedTuple(i, value);
+}
+
+vtkSmartPointer<vtkPolyData> newTriangleMesh(vtkPoints* points, vtkCellArray* triangles,
+  std::initializer_list<vtkAbstractArray*> cellArrays, std::initializer_list<vtkAbstractArray*> fieldArrays)
+{
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(triangles);
+  for (vtkAbstractArray* array : cellArrays)
+  {
+    mesh->GetCellData()->AddArray(array);
+  }
+  for (vtkAbstractArray* array : fieldArrays)
+  {
+    mesh->GetFieldData()->AddArray(array);
+  }
+  return mesh;
 }
 } // namespace vlf

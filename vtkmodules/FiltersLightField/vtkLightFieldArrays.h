@@ -9,8 +9,14 @@
 
 #include <glm/glm.hpp>
 
+#include <initializer_list>
+
+class vtkAbstractArray;
+class vtkCellArray;
 class vtkDataArray;
 class vtkDoubleArray;
+class vtkPoints;
+class vtkPolyData;
 
 namespace vlf
 {
@@ -25,6 +31,13 @@ VLFFILTERSLIGHTFIELD_EXPORT vtkSmartPointer<vtkDoubleArray> newDoubleArray(
  */
 VLFFILTERSLIGHTFIELD_EXPORT glm::dvec3 tuple3(vtkDataArray* array, vtkIdType i);
 VLFFILTERSLIGHTFIELD_EXPORT void setTuple3(vtkDoubleArray* array, vtkIdType i, const glm::dvec3& v);
+
+/**
+ * A polydata of these points and triangles, with these arrays per cell and
+ * for the whole (its field data).
+ */
+VLFFILTERSLIGHTFIELD_EXPORT vtkSmartPointer<vtkPolyData> newTriangleMesh(vtkPoints* points, vtkCellArray* triangles,
+  std::initializer_list<vtkAbstractArray*> cellArrays, std::initializer_list<vtkAbstractArray*> fieldArrays = {});
 } // namespace vlf
 
 #endif

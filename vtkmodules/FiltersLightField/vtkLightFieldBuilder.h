@@ -2,13 +2,8 @@
  * @class   vtkLightFieldBuilder
  * @brief   builds the virtual light field of a static scene
  *
- * Input port 0: the scene, a vtkPolyData of triangles with the cell arrays
- * `reflectance` and `emission` (see vtkVLFSceneConversion.h; vtkVLFSceneReader
- * produces it). Output port 0: the surface elements as a vtkPolyData coloured
- * by the solution (arrays `radiance_front`, `radiance_back`,
- * `irradiance_front`, `element_id`, `triangle_id` per element and `radiance`
- * per point). Output port 1: the field, a vtkLightFieldDataObject, for the
- * diagnostics.
+ * Ports as every vtkLightFieldProducer's: the scene in, the element mesh and
+ * the field out.
  *
  * The parameters start from a Quality preset scaled to the scene; any
  * parameter set above 0 overrides its preset value.
@@ -24,16 +19,13 @@
 #define vtkLightFieldBuilder_h
 
 #include "vlfFiltersLightFieldModule.h"
-#include "vtkLightFieldAlgorithm.h"
+#include "vtkLightFieldProducer.h"
 
-class vtkLightFieldDataObject;
-class vtkPolyData;
-
-class VLFFILTERSLIGHTFIELD_EXPORT vtkLightFieldBuilder : public vtkLightFieldAlgorithm
+class VLFFILTERSLIGHTFIELD_EXPORT vtkLightFieldBuilder : public vtkLightFieldProducer
 {
 public:
   static vtkLightFieldBuilder* New();
-  vtkTypeMacro(vtkLightFieldBuilder, vtkLightFieldAlgorithm);
+  vtkTypeMacro(vtkLightFieldBuilder, vtkLightFieldProducer);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum QualityPreset
@@ -115,17 +107,12 @@ public:
   vtkBooleanMacro(PrintProgress, bool);
   ///@}
 
-  vtkPolyData* GetElementMesh();
-  vtkLightFieldDataObject* GetField();
-
 protected:
-  vtkLightFieldBuilder();
+  vtkLightFieldBuilder() = default;
   ~vtkLightFieldBuilder() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int FillOutputPortInformation(int port, vtkInformation* info) override;
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  vlf::LightField MakeField(const vlf::Scene& scene) override;
+  int PlannedResolution() override;
 
   int Quality = DEFAULT;
   int Directions = 0;

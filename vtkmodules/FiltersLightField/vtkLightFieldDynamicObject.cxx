@@ -32,8 +32,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
+#include <utility>
 
 vtkStandardNewMacro(vtkLightFieldDynamicObject);
 
@@ -171,10 +174,20 @@ vtkSmartPointer<vtkDoubleArray> oneValue(const char* name, double value)
   return array;
 }
 
-double channelSum(const glm::dvec3& v)
+// A column's one value: the sum of a quantity's three channels, or the
+// number itself (implicit, so that a row of the table names the quantity alone).
+struct Total
 {
-  return v.x + v.y + v.z;
-}
+  Total(const glm::dvec3& channels)
+    : value(channels.x + channels.y + channels.z)
+  {
+  }
+  Total(double number)
+    : value(number)
+  {
+  }
+  double value;
+};
 } // namespace
 
 // What is kept between executions.
@@ -214,8 +227,7 @@ vtkLightFieldDynamicObject::vtkLightFieldDynamicObject()
   // The core's defaults.
   this->ShadingMode = static_cast<int>(vlf::ObjectShadingSettings{}.mode);
   this->ShadowMode = static_cast<int>(vlf::ObjectShadowSettings{}.mode);
-  this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(3);
+  this->SetPortTypes({ "vtkLightFieldDataObject", "vtkPolyData" }, { "vtkPolyData", "vtkPolyData", "vtkTable" });
 }
 
 vtkLightFieldDynamicObject::~vtkLightFieldDynamicObject()
@@ -265,18 +277,6 @@ vtkTable* vtkLightFieldDynamicObject::GetEnergy()
   return vtkTable::SafeDownCast(this->GetOutputDataObject(2));
 }
 
-int vtkLightFieldDynamicObject::FillInputPortInformation(int port, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkLightFieldDataObject" : "vtkPolyData");
-  return 1;
-}
-
-int vtkLightFieldDynamicObject::FillOutputPortInformation(int port, vtkInformation* info)
-{
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 2 ? "vtkTable" : "vtkPolyData");
-  return 1;
-}
-
 int vtkLightFieldDynamicObject::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -284,31 +284,19 @@ int vtkLightFieldDynamicObject::RequestData(
   vtkPolyData* objectOut = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* meshOut = vtkPolyData::GetData(outputVector, 1);
   vtkTable* energyOut = vtkTable::GetData(outputVector, 2);
-  auto clear = [&]
-  {
-    objectOut->Initialize();
-    meshOut->Initialize();
-    energyOut->Initialize();
-  };
-  clear();
   this->LastShadingMs = this->LastShadowMs = 0.0;
   this->LastCutMs = this->LastDirectMs = this->LastSolveMs = 0.0;
   this->LastIterations = -1;
-  vtkLightFieldDataObject* input = this->GetInputField(inputVector);
-  vtkPolyData* objectIn = vtkPolyData::GetData(inputVector[1]);
-  if (!input)
-  {
-    return 0;
-  }
-  if (!objectIn)
-  {
-    vtkErrorMacro("no object on input port 1");
-    return 0;
-  }
-  const int done = this->RunCore(
+  return this->FillOutputs(outputVector,
     [&]
     {
-      this->UpdateStaticSide(input);
+      vtkLightFieldDataObject& input = this->InputField(inputVector);
+      vtkPolyData* objectIn = vtkPolyData::GetData(inputVector[1]);
+      if (!objectIn)
+      {
+        throw std::invalid_argument("no object on input port 1");
+      }
+      this->UpdateStaticSide(&input);
       this->UpdateObject(objectIn);
       this->PlaceObject();
       this->FillObjectOutput(objectOut);
@@ -316,11 +304,6 @@ int vtkLightFieldDynamicObject::RequestData(
       this->LastUpdateMs = millisecondsSince(start);
       this->FillEnergyOutput(energyOut);
     });
-  if (!done)
-  {
-    clear();
-  }
-  return done;
 }
 
 // The static side, kept while the input field is the same: the Embree scene,
@@ -588,38 +571,44 @@ void vtkLightFieldDynamicObject::FillEnergyOutput(vtkTable* output)
   const vlf::ElementChanges& changes = placement.changes;
   const vlf::ObjectEnergy energy =
     vlf::objectEnergy(*c.object, placement.lighting, *c.scene, c.field->elements, changes);
-  auto column = [output](const char* name, double value) { output->AddColumn(oneValue(name, value)); };
-  column("intercepted", channelSum(energy.intercepted));
-  column("absorbed", channelSum(energy.absorbed));
-  column("reemitted", channelSum(energy.reemitted));
-  column("static_received_change", channelSum(energy.staticReceivedChange));
-  column("static_absorbed_change", channelSum(energy.staticAbsorbedChange));
-  column("closed_imbalance", energy.closedImbalance());
-  column("evaluated_sides", static_cast<double>(changes.evaluated));
-  column("skipped_sides", static_cast<double>(changes.skipped));
-  column("bounces", placement.lighting.bounces);
-  column("shading_ms", this->LastShadingMs);
-  column("shadow_ms", this->LastShadowMs);
-  column("update_ms", this->LastUpdateMs);
-  if (!placement.update)
-  {
-    return;
-  }
-  const vlf::FieldUpdate& update = *placement.update;
+  // Without a field mode there is no coupled ledger nor solve: the columns
+  // from "emitted" on are left out (and `update` is only a stand-in).
+  const vlf::FieldUpdate none;
+  const vlf::FieldUpdate& update = placement.update ? *placement.update : none;
   const vlf::CoupledLedger& ledger = update.ledger;
-  column("emitted", channelSum(ledger.emitted));
-  column("absorbed_by_scene", channelSum(ledger.absorbedByScene));
-  column("absorbed_by_object", channelSum(ledger.absorbedByObject));
-  column("escaped", channelSum(ledger.escaped));
-  column("unshot", channelSum(ledger.unshot));
-  column("intercepted_by_object", channelSum(ledger.interceptedByObject));
-  column("imbalance", ledger.imbalance());
-  column("cut_rays", static_cast<double>(update.cutRays));
-  column("iterations", update.iterations);
-  column("residual", update.residual);
-  column("cut_ms", this->LastCutMs);
-  column("direct_ms", this->LastDirectMs);
-  column("solve_ms", this->LastSolveMs);
+  const std::pair<const char*, Total> columns[] = {
+    { "intercepted", energy.intercepted },
+    { "absorbed", energy.absorbed },
+    { "reemitted", energy.reemitted },
+    { "static_received_change", energy.staticReceivedChange },
+    { "static_absorbed_change", energy.staticAbsorbedChange },
+    { "closed_imbalance", energy.closedImbalance() },
+    { "evaluated_sides", changes.evaluated },
+    { "skipped_sides", changes.skipped },
+    { "bounces", placement.lighting.bounces },
+    { "shading_ms", this->LastShadingMs },
+    { "shadow_ms", this->LastShadowMs },
+    { "update_ms", this->LastUpdateMs },
+    { "emitted", ledger.emitted },
+    { "absorbed_by_scene", ledger.absorbedByScene },
+    { "absorbed_by_object", ledger.absorbedByObject },
+    { "escaped", ledger.escaped },
+    { "unshot", ledger.unshot },
+    { "intercepted_by_object", ledger.interceptedByObject },
+    { "imbalance", ledger.imbalance() },
+    { "cut_rays", update.cutRays },
+    { "iterations", update.iterations },
+    { "residual", update.residual },
+    { "cut_ms", this->LastCutMs },
+    { "direct_ms", this->LastDirectMs },
+    { "solve_ms", this->LastSolveMs },
+  };
+  constexpr std::size_t withoutFieldMode = 12;
+  const std::size_t shown = placement.update ? std::size(columns) : withoutFieldMode;
+  for (std::size_t i = 0; i < shown; ++i)
+  {
+    output->AddColumn(oneValue(columns[i].first, columns[i].second.value));
+  }
 }
 
 std::string vtkLightFieldDynamicObject::PropertyOf(const std::string& parameter) const

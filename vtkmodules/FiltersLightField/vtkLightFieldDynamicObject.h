@@ -194,8 +194,6 @@ protected:
   vtkLightFieldDynamicObject();
   ~vtkLightFieldDynamicObject() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   std::string PropertyOf(const std::string& parameter) const override;
 

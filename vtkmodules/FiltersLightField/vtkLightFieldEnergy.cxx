@@ -12,31 +12,24 @@
 
 vtkStandardNewMacro(vtkLightFieldEnergy);
 
+vtkLightFieldEnergy::vtkLightFieldEnergy()
+{
+  this->SetPortTypes({ "vtkLightFieldDataObject" }, { "vtkTable" });
+}
+
 vtkTable* vtkLightFieldEnergy::GetOutput()
 {
   return vtkTable::SafeDownCast(this->GetOutputDataObject(0));
-}
-
-int vtkLightFieldEnergy::FillOutputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
-  return 1;
 }
 
 int vtkLightFieldEnergy::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkTable* table = vtkTable::GetData(outputVector);
-  table->Initialize();
-  vtkLightFieldDataObject* input = this->GetInputField(inputVector);
-  if (!input)
-  {
-    return 0;
-  }
-  const int done = this->RunCore(
+  return this->FillOutputs(outputVector,
     [&]
     {
-      const std::vector<vlf::LedgerEntry>& ledger = input->GetField()->solution.ledger;
+      const std::vector<vlf::LedgerEntry>& ledger = this->InputField(inputVector).GetField()->solution.ledger;
       const auto rows = static_cast<vtkIdType>(ledger.size());
 
       auto iteration = vtkSmartPointer<vtkIntArray>::New();
@@ -68,11 +61,6 @@ int vtkLightFieldEnergy::RequestData(
         residual->SetValue(row, entry.residual);
       }
     });
-  if (!done)
-  {
-    table->Initialize();
-  }
-  return done;
 }
 
 void vtkLightFieldEnergy::PrintSelf(ostream& os, vtkIndent indent)

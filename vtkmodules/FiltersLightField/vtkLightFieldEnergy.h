@@ -27,10 +27,9 @@ public:
   vtkTable* GetOutput();
 
 protected:
-  vtkLightFieldEnergy() = default;
+  vtkLightFieldEnergy();
   ~vtkLightFieldEnergy() override = default;
 
-  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:

@@ -19,6 +19,8 @@
 #include <cmath>
 #include <exception>
 #include <numbers>
+#include <sstream>
+#include <stdexcept>
 
 vtkStandardNewMacro(vtkLightFieldProbe);
 
@@ -132,7 +134,7 @@ vtkSmartPointer<vtkIdTypeArray> newDirectionArray(vtkIdType tuples)
 
 vtkLightFieldProbe::vtkLightFieldProbe()
 {
-  this->SetNumberOfOutputPorts(2);
+  this->SetPortTypes({ "vtkLightFieldDataObject" }, { "vtkPolyData", "vtkImageData" });
 }
 
 vtkPolyData* vtkLightFieldProbe::GetSphereOutput()
@@ -143,12 +145,6 @@ vtkPolyData* vtkLightFieldProbe::GetSphereOutput()
 vtkImageData* vtkLightFieldProbe::GetImageOutput()
 {
   return vtkImageData::SafeDownCast(this->GetOutputDataObject(1));
-}
-
-int vtkLightFieldProbe::FillOutputPortInformation(int port, vtkInformation* info)
-{
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkPolyData" : "vtkImageData");
-  return 1;
 }
 
 int vtkLightFieldProbe::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
@@ -229,26 +225,21 @@ int vtkLightFieldProbe::RequestData(
 {
   vtkPolyData* sphere = vtkPolyData::GetData(outputVector, 0);
   vtkImageData* image = vtkImageData::GetData(outputVector, 1);
-  sphere->Initialize();
-  image->Initialize();
-  vtkLightFieldDataObject* input = this->GetInputField(inputVector);
-  if (!input)
-  {
-    return 0;
-  }
-  const glm::dvec3 point(this->Point[0], this->Point[1], this->Point[2]);
-  if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z))
-  {
-    vtkErrorMacro("Point (" << point.x << ", " << point.y << ", " << point.z << ") is not finite");
-    return 0;
-  }
-  return this->RunCore(
+  return this->FillOutputs(outputVector,
     [&]
     {
+      vtkLightFieldDataObject& input = this->InputField(inputVector);
+      const glm::dvec3 point(this->Point[0], this->Point[1], this->Point[2]);
+      if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z))
+      {
+        std::ostringstream problem;
+        problem << "Point (" << point.x << ", " << point.y << ", " << point.z << ") is not finite";
+        throw std::invalid_argument(problem.str());
+      }
       // A loaded field decodes its subfields on first use: a file whose pair
       // grids are inconsistent is refused here.
-      const vlf::LightField& field = *input->GetField();
-      const std::vector<glm::dvec3> incoming = vlf::FieldGather(*input->GetScene(), field).incomingAll(point);
+      const vlf::LightField& field = *input.GetField();
+      const std::vector<glm::dvec3> incoming = vlf::FieldGather(*input.GetScene(), field).incomingAll(point);
       fillSphere(sphere, field.directions, point, this->Radius, incoming);
       this->UpdateProgress(0.5);
       fillLatLong(image, field.directions, this->ImageHeight, incoming);

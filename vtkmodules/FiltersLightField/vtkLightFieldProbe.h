@@ -70,7 +70,6 @@ protected:
   vtkLightFieldProbe();
   ~vtkLightFieldProbe() override = default;
 
-  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 

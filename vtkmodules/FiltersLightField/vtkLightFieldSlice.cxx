@@ -20,34 +20,35 @@
 
 #include <cmath>
 #include <limits>
-#include <optional>
+#include <sstream>
+#include <stdexcept>
 
 vtkStandardNewMacro(vtkLightFieldSlice);
 
 namespace
 {
 // The direction the slice looks along: Direction, else the one nearest
-// DirectionNear; nothing after reporting a bad property.
-std::optional<std::size_t> chosenDirection(vtkLightFieldSlice* self, const vlf::DirectionSet& directions)
+// DirectionNear; std::invalid_argument naming a bad property.
+std::size_t chosenDirection(vtkLightFieldSlice* self, const vlf::DirectionSet& directions)
 {
+  std::ostringstream problem;
   if (self->GetDirection() >= 0)
   {
-    if (static_cast<std::size_t>(self->GetDirection()) >= directions.size())
+    if (static_cast<std::size_t>(self->GetDirection()) < directions.size())
     {
-      vtkErrorWithObjectMacro(self, "Direction " << self->GetDirection() << " is out of range: the field has "
-                                                 << directions.size() << " directions (0 to " << directions.size() - 1
-                                                 << ")");
-      return std::nullopt;
+      return static_cast<std::size_t>(self->GetDirection());
     }
-    return static_cast<std::size_t>(self->GetDirection());
+    problem << "Direction " << self->GetDirection() << " is out of range: the field has " << directions.size()
+            << " directions (0 to " << directions.size() - 1 << ")";
+    throw std::invalid_argument(problem.str());
   }
   const double* n = self->GetDirectionNear();
   const glm::dvec3 near(n[0], n[1], n[2]);
   if (!(glm::length(near) > 0.0) || !std::isfinite(glm::length(near)))
   {
-    vtkErrorWithObjectMacro(self, "DirectionNear (" << near.x << ", " << near.y << ", " << near.z
-                                                    << ") is not a direction: it must be finite and not zero");
-    return std::nullopt;
+    problem << "DirectionNear (" << near.x << ", " << near.y << ", " << near.z
+            << ") is not a direction: it must be finite and not zero";
+    throw std::invalid_argument(problem.str());
   }
   return directions.nearest(near);
 }
@@ -117,17 +118,14 @@ void addDirection(vtkImageData* image, std::size_t direction, const glm::dvec3& 
 }
 }
 
-vtkLightFieldSlice::vtkLightFieldSlice() = default;
+vtkLightFieldSlice::vtkLightFieldSlice()
+{
+  this->SetPortTypes({ "vtkLightFieldDataObject" }, { "vtkImageData" });
+}
 
 vtkImageData* vtkLightFieldSlice::GetOutput()
 {
   return vtkImageData::SafeDownCast(this->GetOutputDataObject(0));
-}
-
-int vtkLightFieldSlice::FillOutputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkImageData");
-  return 1;
 }
 
 // Every subfield has the field's resolution: from the producer's information
@@ -158,29 +156,20 @@ int vtkLightFieldSlice::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* image = vtkImageData::GetData(outputVector);
-  image->Initialize();
-  vtkLightFieldDataObject* input = this->GetInputField(inputVector);
-  if (!input)
-  {
-    return 0;
-  }
-  const vlf::LightField& field = *input->GetField();
-  const std::optional<std::size_t> direction = chosenDirection(this, field.directions);
-  if (!direction)
-  {
-    return 0;
-  }
-  return this->RunCore(
+  return this->FillOutputs(outputVector,
     [&]
     {
+      vtkLightFieldDataObject& input = this->InputField(inputVector);
+      const vlf::LightField& field = *input.GetField();
+      const std::size_t direction = chosenDirection(this, field.directions);
       // A loaded field decodes its subfields on first use: a file whose
       // pair grids are inconsistent is refused here.
-      const vlf::Subfield& subfield = (*field.subfields)[field.directions.pairOf(*direction)];
-      const bool forward = field.directions.isForward(*direction);
+      const vlf::Subfield& subfield = (*field.subfields)[field.directions.pairOf(direction)];
+      const bool forward = field.directions.isForward(direction);
       const glm::dvec3 d = forward ? subfield.grid.w : -subfield.grid.w;
       placeOnWindow(image, subfield.grid, forward, d);
-      this->FillCrossings(image, *input->GetScene(), field, subfield, forward);
-      addDirection(image, *direction, d);
+      this->FillCrossings(image, *input.GetScene(), field, subfield, forward);
+      addDirection(image, direction, d);
     });
 }
 

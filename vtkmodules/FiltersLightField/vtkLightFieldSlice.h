@@ -73,7 +73,6 @@ protected:
   vtkLightFieldSlice();
   ~vtkLightFieldSlice() override = default;
 
-  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 

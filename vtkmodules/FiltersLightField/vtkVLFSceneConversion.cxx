@@ -69,23 +69,6 @@ vtkDataArray* colourArray(vtkPolyData* polyData, const char* name, const char* m
   return array;
 }
 
-// What makes a material's colours impossible ("" when they are not): a
-// reflectance outside [0, 1), an emission negative or not finite.
-std::string colourProblem(const Material& m)
-{
-  if (!isFinite(m.reflectance) || glm::any(glm::lessThan(m.reflectance, glm::dvec3(0.0))) ||
-    glm::any(glm::greaterThanEqual(m.reflectance, glm::dvec3(1.0))))
-  {
-    return "reflectance " + formatTriple(m.reflectance) +
-      " is outside [0, 1) (a surface cannot reflect all the light it receives)";
-  }
-  if (!isFinite(m.emission) || glm::any(glm::lessThan(m.emission, glm::dvec3(0.0))))
-  {
-    return "emission " + formatTriple(m.emission) + " is negative or not finite";
-  }
-  return "";
-}
-
 // The materials polyDataFromScene stored, when present and consistent. Every
 // one is kept in the scene, used by a cell or not, so all must be possible.
 std::optional<std::vector<Material>> storedMaterials(vtkPolyData* polyData)
@@ -107,7 +90,7 @@ std::optional<std::vector<Material>> storedMaterials(vtkPolyData* polyData)
     materials[m].name = names ? names->GetValue(i) : "material " + std::to_string(m);
     materials[m].reflectance = tuple3(reflectance, i);
     materials[m].emission = tuple3(emission, i);
-    if (!colourProblem(materials[m]).empty())
+    if (materialProblem(materials[m]))
     {
       return std::nullopt;
     }
@@ -152,29 +135,47 @@ public:
 private:
   void AddPolygons(vtkCellArray* polygons, vtkIdType firstCell)
   {
-    auto at = vtk::TakeSmartPointer(polygons->NewIterator());
-    for (at->GoToFirstCell(); !at->IsDoneWithTraversal(); at->GoToNextCell())
-    {
-      vtkIdType size;
-      const vtkIdType* ids;
-      at->GetCurrentCell(size, ids);
-      const vtkIdType id = firstCell + at->GetCurrentCellId();
-      if (size < 3)
+    this->ForEachCell(polygons, firstCell,
+      [&](vtkIdType id, vtkIdType size, const vtkIdType* ids)
       {
-        throw InputError(source_ + ": cell " + std::to_string(id) + " is a polygon of " + std::to_string(size) +
-          " points (at least 3 are needed)");
-      }
-      this->CheckPoints(id, size, ids);
-      for (vtkIdType k = 1; k + 1 < size; ++k)
-      {
-        this->Add(id, ids[0], ids[k], ids[k + 1]);
-      }
-    }
+        if (size < 3)
+        {
+          throw InputError(source_ + ": cell " + std::to_string(id) + " is a polygon of " + std::to_string(size) +
+            " points (at least 3 are needed)");
+        }
+        for (vtkIdType k = 1; k + 1 < size; ++k)
+        {
+          this->Add(id, ids[0], ids[k], ids[k + 1]);
+        }
+      });
   }
 
   void AddStrips(vtkCellArray* strips, vtkIdType firstCell)
   {
-    auto at = vtk::TakeSmartPointer(strips->NewIterator());
+    this->ForEachCell(strips, firstCell,
+      [&](vtkIdType id, vtkIdType size, const vtkIdType* ids)
+      {
+        // Every other triangle of a strip is wound the other way round.
+        for (vtkIdType k = 0; k + 2 < size; ++k)
+        {
+          if (k % 2 == 0)
+          {
+            this->Add(id, ids[k], ids[k + 1], ids[k + 2]);
+          }
+          else
+          {
+            this->Add(id, ids[k + 1], ids[k], ids[k + 2]);
+          }
+        }
+      });
+  }
+
+  // Calls add(id, size, ids) for each cell of `cells`, numbered from
+  // firstCell in the polydata's cell order, after checking its points.
+  template <typename Add>
+  void ForEachCell(vtkCellArray* cells, vtkIdType firstCell, Add&& add)
+  {
+    auto at = vtk::TakeSmartPointer(cells->NewIterator());
     for (at->GoToFirstCell(); !at->IsDoneWithTraversal(); at->GoToNextCell())
     {
       vtkIdType size;
@@ -182,18 +183,7 @@ private:
       at->GetCurrentCell(size, ids);
       const vtkIdType id = firstCell + at->GetCurrentCellId();
       this->CheckPoints(id, size, ids);
-      // Every other triangle of a strip is wound the other way round.
-      for (vtkIdType k = 0; k + 2 < size; ++k)
-      {
-        if (k % 2 == 0)
-        {
-          this->Add(id, ids[k], ids[k + 1], ids[k + 2]);
-        }
-        else
-        {
-          this->Add(id, ids[k + 1], ids[k], ids[k + 2]);
-        }
-      }
+      add(id, size, ids);
     }
   }
 
@@ -230,10 +220,9 @@ std::vector<Material> cellMaterials(vtkPolyData* polyData, const std::vector<vtk
     Material& m = materials[static_cast<std::size_t>(cell)];
     m.reflectance = tuple3(reflectance, cell);
     m.emission = emission ? tuple3(emission, cell) : glm::dvec3(0.0);
-    const std::string problem = colourProblem(m);
-    if (!problem.empty())
+    if (const std::optional<std::string> problem = materialProblem(m))
     {
-      throw InputError(source + ": cell " + std::to_string(cell) + ": " + problem);
+      throw InputError(source + ": cell " + std::to_string(cell) + ": " + *problem);
     }
   }
   return materials;
@@ -371,16 +360,8 @@ vtkSmartPointer<vtkPolyData> polyDataFromScene(const Scene& scene)
     setTuple3(materialEmission, m, material_.emission);
   }
 
-  auto polyData = vtkSmartPointer<vtkPolyData>::New();
-  polyData->SetPoints(points);
-  polyData->SetPolys(triangles);
-  polyData->GetCellData()->AddArray(reflectance);
-  polyData->GetCellData()->AddArray(emission);
-  polyData->GetCellData()->AddArray(material);
-  polyData->GetFieldData()->AddArray(names);
-  polyData->GetFieldData()->AddArray(materialReflectance);
-  polyData->GetFieldData()->AddArray(materialEmission);
-  return polyData;
+  return newTriangleMesh(
+    points, triangles, { reflectance, emission, material }, { names, materialReflectance, materialEmission });
 }
 
 namespace

@@ -4,8 +4,8 @@
  *
  * Input port 0: the scene the field was built for (a vtkPolyData as
  * vtkVLFSceneReader makes it): the file keeps only the crossings and the
- * solution, and the element mesh is rebuilt from the scene. Outputs as
- * vtkLightFieldBuilder's: port 0 the element mesh with the radiance arrays,
+ * solution, and the element mesh is rebuilt from the scene. Outputs as every
+ * vtkLightFieldProducer's: port 0 the element mesh with the radiance arrays,
  * port 1 the vtkLightFieldDataObject. A missing, damaged or foreign file, or
  * one built for another scene, is an error naming the file and the problem.
  */
@@ -13,18 +13,15 @@
 #define vtkLightFieldReader_h
 
 #include "vlfIOLightFieldModule.h"
-#include "vtkLightFieldAlgorithm.h"
+#include "vtkLightFieldProducer.h"
 
 #include <string>
 
-class vtkLightFieldDataObject;
-class vtkPolyData;
-
-class VLFIOLIGHTFIELD_EXPORT vtkLightFieldReader : public vtkLightFieldAlgorithm
+class VLFIOLIGHTFIELD_EXPORT vtkLightFieldReader : public vtkLightFieldProducer
 {
 public:
   static vtkLightFieldReader* New();
-  vtkTypeMacro(vtkLightFieldReader, vtkLightFieldAlgorithm);
+  vtkTypeMacro(vtkLightFieldReader, vtkLightFieldProducer);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -35,17 +32,12 @@ public:
   vtkGetCharFromStdStringMacro(FileName);
   ///@}
 
-  vtkPolyData* GetElementMesh();
-  vtkLightFieldDataObject* GetField();
-
 protected:
-  vtkLightFieldReader();
+  vtkLightFieldReader() = default;
   ~vtkLightFieldReader() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int FillOutputPortInformation(int port, vtkInformation* info) override;
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  vlf::LightField MakeField(const vlf::Scene& scene) override;
+  int PlannedResolution() override;
 
   std::string FileName;
 

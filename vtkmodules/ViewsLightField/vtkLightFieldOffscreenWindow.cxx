@@ -1,6 +1,15 @@
 #include "vtkLightFieldOffscreenWindow.h"
 
+#include "vtkContextItem.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkRenderer.h"
+#include "vtkRenderWindow.h"
+#include "vtkSmartPointer.h"
+#include "vtkWindowToImageFilter.h"
 #include "vtk_glew.h"
 
 #include <EGL/egl.h>
@@ -53,6 +62,30 @@ vtkRenderWindow* vtkLightFieldOffscreenWindow::NewRenderWindow()
     return vtkRenderWindow::New();
   }
   return vtkLightFieldOffscreenWindow::New();
+}
+
+vtkImageData* vtkLightFieldOffscreenWindow::NewPixels(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* pixels = vtkImageData::New();
+  pixels->ShallowCopy(grab->GetOutput());
+  return pixels;
+}
+
+vtkContextView* vtkLightFieldOffscreenWindow::NewChartView(vtkContextItem* chart, int width, int height)
+{
+  vtkContextView* view = vtkContextView::New();
+  view->SetRenderWindow(vtkSmartPointer<vtkRenderWindow>::Take(NewRenderWindow()));
+  view->GetScene()->AddItem(chart);
+  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetSize(width, height);
+  view->GetRenderWindow()->Render();
+  return view;
 }
 
 vtkLightFieldOffscreenWindow::vtkLightFieldOffscreenWindow()

@@ -20,6 +20,10 @@
 #include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkWrappingHints.h"
 
+class vtkContextItem;
+class vtkContextView;
+class vtkImageData;
+
 class VLFVIEWSLIGHTFIELD_EXPORT vtkLightFieldOffscreenWindow : public vtkGenericOpenGLRenderWindow
 {
 public:
@@ -38,6 +42,19 @@ public:
    * can open on screen.
    */
   static bool HasDisplay();
+
+  /**
+   * What `window` shows, read back from its back buffer as RGB (as VTK's
+   * own framebuffers hold it off screen).
+   */
+  VTK_NEWINSTANCE static vtkImageData* NewPixels(vtkRenderWindow* window);
+
+  /**
+   * A view of `chart` (any 2-D context item) on white, in a window of
+   * NewRenderWindow width x height pixels off screen, drawn once: what vlf
+   * writes as a chart's PNG and the tests read back (NewPixels).
+   */
+  VTK_NEWINSTANCE static vtkContextView* NewChartView(vtkContextItem* chart, int width, int height);
 
   ///@{
   /**

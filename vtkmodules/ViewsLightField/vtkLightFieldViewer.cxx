@@ -64,8 +64,8 @@ vtkLightFieldViewer::vtkLightFieldViewer()
   this->Mapper->SetInputConnection(this->ToneMap->GetOutputPort());
   this->Renderer->AddActor(this->Actor);
   this->Renderer->SetBackground(0.0, 0.0, 0.0);
-  this->Status->SetAnchor(vtkLightFieldStatusLine::TOP_LEFT);
-  this->Renderer->AddViewProp(this->Status);
+  this->StatusLine->SetAnchor(vtkLightFieldStatusLine::TOP_LEFT);
+  this->Renderer->AddViewProp(this->StatusLine);
   this->RenderWindow->AddRenderer(this->Renderer);
   this->RenderWindow->SetWindowName("vlf view");
   this->Style->SetViewer(this);
@@ -135,48 +135,8 @@ void vtkLightFieldViewer::SetExposure(double exposure)
 void vtkLightFieldViewer::SetShowStatus(bool show)
 {
   this->ShowStatus = show;
-  this->Status->SetVisibility(show);
+  this->StatusLine->SetVisibility(show);
   this->Modified();
-}
-
-vtkRenderWindow* vtkLightFieldViewer::GetRenderWindow()
-{
-  return this->RenderWindow;
-}
-
-vtkRenderer* vtkLightFieldViewer::GetRenderer()
-{
-  return this->Renderer;
-}
-
-vtkLightFieldToneMap* vtkLightFieldViewer::GetToneMap()
-{
-  return this->ToneMap;
-}
-
-vtkLightFieldProbe* vtkLightFieldViewer::GetProbe()
-{
-  return this->Probe;
-}
-
-vtkLightFieldEnergyChart* vtkLightFieldViewer::GetEnergyChart()
-{
-  return this->EnergyChart;
-}
-
-vtkRenderWindow* vtkLightFieldViewer::GetEnergyWindow()
-{
-  return this->EnergyWindow;
-}
-
-vtkRenderWindow* vtkLightFieldViewer::GetProbeWindow()
-{
-  return this->ProbeWindow;
-}
-
-vtkLightFieldStatusLine* vtkLightFieldViewer::GetStatusLine()
-{
-  return this->Status;
 }
 
 void vtkLightFieldViewer::SetupInteractor(vtkRenderWindowInteractor* interactor)
@@ -225,7 +185,7 @@ void vtkLightFieldViewer::UpdateStatus()
     "exposure %+.1f EV   %.0f fps   [+/-] exposure  [e] energy chart (again: close)  [p] probe under the mouse"
     "  [c] camera  [q] quit",
     this->Exposure, fps);
-  this->Status->SetText(text);
+  this->StatusLine->SetText(text);
 }
 
 void vtkLightFieldViewer::ShowSecondaryWindow(vtkRenderWindow* window)

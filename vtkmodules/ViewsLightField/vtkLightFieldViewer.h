@@ -26,6 +26,7 @@
 #include "vlfViewsLightFieldModule.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
+#include "vtkRenderWindow.h" // for the windows' getters
 #include "vtkSmartPointer.h"
 
 class vtkActor;
@@ -40,7 +41,6 @@ class vtkLightFieldProbe;
 class vtkLightFieldStatusLine;
 class vtkLightFieldToneMap;
 class vtkPolyDataMapper;
-class vtkRenderWindow;
 class vtkRenderWindowInteractor;
 class vtkRenderer;
 class vtkTextActor;
@@ -79,8 +79,8 @@ public:
   bool GetShowStatus() const { return this->ShowStatus; }
   ///@}
 
-  vtkRenderWindow* GetRenderWindow();
-  vtkRenderer* GetRenderer();
+  vtkGetSmartPointerMacro(RenderWindow, vtkRenderWindow);
+  vtkGetNewMacro(Renderer, vtkRenderer);
 
   /**
    * Drives the main window with `interactor` and the view's keys.
@@ -117,12 +117,12 @@ public:
   /**
    * The parts, for scripts and tests; the windows are null until opened.
    */
-  vtkLightFieldToneMap* GetToneMap();
-  vtkLightFieldProbe* GetProbe();
-  vtkLightFieldEnergyChart* GetEnergyChart();
-  vtkRenderWindow* GetEnergyWindow();
-  vtkRenderWindow* GetProbeWindow();
-  vtkLightFieldStatusLine* GetStatusLine();
+  vtkGetNewMacro(ToneMap, vtkLightFieldToneMap);
+  vtkGetNewMacro(Probe, vtkLightFieldProbe);
+  vtkGetNewMacro(EnergyChart, vtkLightFieldEnergyChart);
+  vtkGetSmartPointerMacro(EnergyWindow, vtkRenderWindow);
+  vtkGetSmartPointerMacro(ProbeWindow, vtkRenderWindow);
+  vtkGetNewMacro(StatusLine, vtkLightFieldStatusLine);
   ///@}
 
 protected:
@@ -148,7 +148,7 @@ private:
   vtkNew<vtkActor> Actor;
   vtkNew<vtkRenderer> Renderer;
   vtkSmartPointer<vtkRenderWindow> RenderWindow;
-  vtkNew<vtkLightFieldStatusLine> Status;
+  vtkNew<vtkLightFieldStatusLine> StatusLine;
   vtkNew<vtkCallbackCommand> OnRendered;
   vtkNew<vtkCallbackCommand> OnFrame;
   vtkNew<vtkCallbackCommand> OnExit;

@@ -1,0 +1,67 @@
+/**
+ * @class   vtkLightFieldProducer
+ * @brief   superclass of the algorithms that make the light field of a scene:
+ *          vtkLightFieldBuilder builds it, vtkLightFieldReader reads it
+ *
+ * Input port 0: the scene, a vtkPolyData of triangles with the cell arrays
+ * `reflectance` and `emission` (see vtkVLFSceneConversion.h; vtkVLFSceneReader
+ * produces it). Output port 0: the surface elements as a vtkPolyData coloured
+ * by the solution (arrays `radiance_front`, `radiance_back`,
+ * `irradiance_front`, `element_id`, `triangle_id` per element and `radiance`
+ * per point). Output port 1: the field, a vtkLightFieldDataObject, for the
+ * diagnostics.
+ *
+ * RequestData converts the scene (its load warnings with vtkWarningMacro)
+ * and puts the field MakeField makes for it, and its element mesh, on the
+ * outputs; RequestInformation gives downstream the subfields' resolution
+ * (vtkLightFieldDataObject::SUBFIELD_RESOLUTION) when PlannedResolution knows
+ * it before the field is made.
+ */
+#ifndef vtkLightFieldProducer_h
+#define vtkLightFieldProducer_h
+
+#include "vlfFiltersLightFieldModule.h"
+#include "vtkLightFieldAlgorithm.h"
+
+class vtkLightFieldDataObject;
+class vtkPolyData;
+
+namespace vlf
+{
+struct LightField;
+struct Scene;
+}
+
+class VLFFILTERSLIGHTFIELD_EXPORT vtkLightFieldProducer : public vtkLightFieldAlgorithm
+{
+public:
+  vtkTypeMacro(vtkLightFieldProducer, vtkLightFieldAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  vtkPolyData* GetElementMesh();
+  vtkLightFieldDataObject* GetField();
+
+protected:
+  vtkLightFieldProducer();
+  ~vtkLightFieldProducer() override = default;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /**
+   * The field of `scene`; throws std::exception, which RequestData reports.
+   */
+  virtual vlf::LightField MakeField(const vlf::Scene& scene) = 0;
+
+  /**
+   * The subfields' resolution the field will have, or 0 when it is not known
+   * before the field is made.
+   */
+  virtual int PlannedResolution() = 0;
+
+private:
+  vtkLightFieldProducer(const vtkLightFieldProducer&) = delete;
+  void operator=(const vtkLightFieldProducer&) = delete;
+};
+
+#endif
