@@ -61,6 +61,12 @@ inline Scene integratingSphere(glm::dvec3 rho, double Le, double capLevel) {
   return s;
 }
 
+inline double totalArea(const Scene& s) {
+  double area = 0.0;
+  for (std::size_t t = 0; t < s.triangleCount(); ++t) area += s.area(t);
+  return area;
+}
+
 inline double emittingAreaShare(const Scene& s) {
   double emitting = 0.0, total = 0.0;
   for (std::size_t t = 0; t < s.triangleCount(); ++t) {

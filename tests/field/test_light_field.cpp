@@ -2,6 +2,7 @@
 
 #include "util/error.h"
 #include "geometry/obj_loader.h"
+#include "fields_for_tests.h"
 #include "scenes_for_tests.h"
 
 #include <gtest/gtest.h>
@@ -10,20 +11,11 @@
 #include <numbers>
 
 using namespace vlf;
+using namespace vlf::fields;
 
 namespace {
-BuildOptions quiet() {
-  BuildOptions o;
-  o.quiet = true;
-  return o;
-}
-
 FieldParameters params(std::size_t directions, int resolution, double elementSize) {
-  FieldParameters p;
-  p.directions = directions;
-  p.resolution = resolution;
-  p.elementSize = elementSize;
-  p.tolerance = 1e-6;
+  FieldParameters p = parameters(directions, resolution, elementSize, 1e-6);
   p.directSamples = 0; // the field carries the emitters' light too: its own accuracy is measured
   return p;
 }

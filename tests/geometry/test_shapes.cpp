@@ -1,5 +1,7 @@
 #include "geometry/shapes.h"
 
+#include "scenes_for_tests.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,11 +15,7 @@ namespace {
 
 using vlf::Scene;
 
-double totalArea(const Scene& scene) {
-  double area = 0.0;
-  for (std::size_t t = 0; t < scene.triangleCount(); ++t) area += scene.area(t);
-  return area;
-}
+using vlf::scenes::totalArea;
 
 // Divergence theorem: positive for a closed surface whose normals point out.
 double enclosedVolume(const Scene& scene) {

@@ -1,4 +1,6 @@
 #include "io/atomic_file.h"
+
+#include "folder_for_tests.h"
 #include "util/error.h"
 
 #include <gtest/gtest.h>
@@ -16,20 +18,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class AtomicFileTest : public ::testing::Test {
+class AtomicFileTest : public TestWithFolder {
 protected:
-  void SetUp() override {
-    folder = fs::temp_directory_path() /
-             ("vlf-atomic-" + std::to_string(getpid()) + "-" +
-              ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-  }
-  void TearDown() override { fs::remove_all(folder); }
-
   std::size_t entries() const { return std::size_t(std::distance(fs::directory_iterator(folder), {})); }
-
-  fs::path folder;
 };
 
 void writeText(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }

@@ -1,5 +1,7 @@
 #include "io/field_file.h"
 
+#include "folder_for_tests.h"
+
 #include "geometry/embree_scene.h"
 #include "geometry/obj_loader.h"
 #include "geometry/shapes.h"
@@ -24,7 +26,6 @@
 #include <numbers>
 #include <optional>
 #include <string>
-#include <unistd.h>
 
 using namespace vlf;
 namespace fs = std::filesystem;
@@ -51,24 +52,15 @@ const LightField& builtField() {
   return field;
 }
 
-class FieldFile : public ::testing::Test {
+class FieldFile : public TestWithFolder {
 protected:
-  void SetUp() override {
-    folder_ = fs::temp_directory_path() / ("vlf-field-file-" + std::to_string(getpid()) + "-" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(folder_);
-    fs::create_directories(folder_);
-  }
-  void TearDown() override { fs::remove_all(folder_); }
-  fs::path file(const std::string& name) const { return folder_ / name; }
+  fs::path file(const std::string& name) const { return folder / name; }
 
   fs::path saved(const std::string& name, const FieldFileOptions& options = {}) const {
     const fs::path path = file(name);
     saveLightField(builtField(), cornellBox(), path, options);
     return path;
   }
-
-  fs::path folder_;
 };
 
 std::string readBytes(const fs::path& path) {
@@ -330,7 +322,7 @@ TEST_F(FieldFile, VdbPrintReadsTheFile) {
 TEST_F(FieldFile, SavingLeavesOnlyTheFieldAndFailsCleanlyInAMissingFolder) {
   saved("field.vdb");
   std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder_)) names.push_back(entry.path().filename().string());
+  for (const auto& entry : fs::directory_iterator(folder)) names.push_back(entry.path().filename().string());
   EXPECT_EQ(names, std::vector<std::string>{"field.vdb"});
 
   const fs::path missing = file("no-such-folder") / "field.vdb";

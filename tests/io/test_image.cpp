@@ -1,4 +1,6 @@
 #include "io/image.h"
+
+#include "folder_for_tests.h"
 #include "util/error.h"
 
 #include <gtest/gtest.h>
@@ -10,25 +12,11 @@
 #include <numbers>
 #include <string>
 
-#include <unistd.h>
-
 namespace fs = std::filesystem;
 
 namespace {
 
-class ImageTest : public ::testing::Test {
-protected:
-  void SetUp() override {
-    folder = fs::temp_directory_path() /
-             ("vlf-image-" + std::to_string(getpid()) + "-" +
-              ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-  }
-  void TearDown() override { fs::remove_all(folder); }
-
-  fs::path folder;
-};
+using ImageTest = TestWithFolder;
 
 // Values that half floats cannot hold exactly, to tell float from half files.
 vlf::Image gradient(int width, int height) {

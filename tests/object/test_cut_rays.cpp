@@ -2,12 +2,14 @@
 
 #include "geometry/obj_loader.h"
 #include "geometry/shapes.h"
+#include "fields_for_tests.h"
 #include "scenes_for_tests.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
 using namespace vlf;
+using namespace vlf::fields;
 
 namespace {
 
@@ -18,20 +20,9 @@ FieldParameters smallField(const Scene& scene) {
   return p;
 }
 
-ObjectTransform at(const glm::dvec3& position, double scale) {
-  ObjectTransform t;
-  t.translation = position;
-  t.scale = scale;
-  return t;
-}
-
 struct CornellCase {
   Scene scene = loadObj(std::string(VLF_DATA_DIR) + "/scenes/cornell-box.obj", false, nullptr);
-  LightField field = buildLightField(scene, smallField(scene), [] {
-    BuildOptions quiet;
-    quiet.quiet = true;
-    return quiet;
-  }());
+  LightField field = build(scene, smallField(scene));
 };
 
 CornellCase& cornell() {

@@ -12,12 +12,6 @@ using namespace vlf;
 
 namespace {
 
-double meshArea(const Scene& s) {
-  double a = 0.0;
-  for (std::size_t t = 0; t < s.triangleCount(); ++t) a += s.area(t);
-  return a;
-}
-
 double sampleAreaSum(const DynamicObject& o) {
   double a = 0.0;
   for (std::size_t s = 0; s < o.sampleCount(); ++s) a += o.sampleArea(s);
@@ -79,7 +73,7 @@ TEST(DynamicObject, SphereSamplesAreItsWeldedVerticesWithRadialNormals) {
   EXPECT_EQ(sphere.sampleCount(), 642u);
   EXPECT_NEAR(sphere.radius(), 0.5, 1e-12);
   EXPECT_NEAR(glm::distance(sphere.centre(), glm::dvec3(1, 2, 3)), 0.0, 1e-12);
-  EXPECT_NEAR(sampleAreaSum(sphere), meshArea(sphere.mesh()), 1e-12);
+  EXPECT_NEAR(sampleAreaSum(sphere), scenes::totalArea(sphere.mesh()), 1e-12);
   for (std::size_t s = 0; s < sphere.sampleCount(); ++s) {
     const glm::dvec3 radial = glm::normalize(sphere.samplePosition(s) - glm::dvec3(1, 2, 3));
     EXPECT_GT(glm::dot(sphere.sampleNormal(s), radial), 0.999);

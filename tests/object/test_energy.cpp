@@ -31,12 +31,6 @@ ObjectTransform at(const glm::dvec3& position, double scale) {
   return t;
 }
 
-double totalArea(const Scene& mesh) {
-  double area = 0.0;
-  for (std::size_t t = 0; t < mesh.triangleCount(); ++t) area += mesh.area(t);
-  return area;
-}
-
 ObjectEnergy energyOf(const Scene& scene, const LightField& field, const DynamicObject& object, ObjectShadingMode mode) {
   const EmbreeScene embree(scene);
   const ObjectShading shading(scene, field, embree);
@@ -105,7 +99,7 @@ TEST(ObjectEnergy, InTheFurnaceAConvexObjectInterceptsPiTimesItsAreaTimesTheRadi
   const Scene scene = scenes::furnaceBox(0.5, 1.0, 2.0);
   const LightField field = build(scene, 0.1);
   const DynamicObject sphere(makeSphere(3), "sphere", at({1.0, 0.9, 1.1}, 0.3), glm::dvec3(0.5));
-  const double expected = std::numbers::pi * totalArea(sphere.mesh()) * 2.0;
+  const double expected = std::numbers::pi * scenes::totalArea(sphere.mesh()) * 2.0;
   for (const ObjectShadingMode mode : {ObjectShadingMode::Advanced, ObjectShadingMode::Full}) {
     const ObjectEnergy energy = energyOf(scene, field, sphere, mode);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(energy.intercepted[c], expected, 1e-12 * expected) << toString(mode);
@@ -123,7 +117,7 @@ TEST(ObjectEnergy, UnderALampASphereInterceptsWhatTheLampSendsIntoItsSolidAngle)
   const glm::dvec3 centre(0.2, 1.0, -0.1);
   const DynamicObject sphere(makeSphere(3), "sphere", at(centre, 0.3), glm::dvec3(0.5));
   // The icosphere's mean projected area is a quarter of its area (Cauchy).
-  const double projectedArea = totalArea(sphere.mesh()) / 4.0;
+  const double projectedArea = scenes::totalArea(sphere.mesh()) / 4.0;
   const int n = 400;
   const double patchArea = (2 * s / n) * (2 * s / n);
   double expected = 0.0;

@@ -2,6 +2,7 @@
 
 #include "geometry/obj_loader.h"
 #include "geometry/shapes.h"
+#include "fields_for_tests.h"
 #include "scenes_for_tests.h"
 
 #include <gtest/gtest.h>
@@ -10,40 +11,12 @@
 #include <memory>
 
 using namespace vlf;
+using namespace vlf::fields;
 
 namespace {
 
-ObjectTransform at(const glm::dvec3& position, double scale) {
-  ObjectTransform t;
-  t.translation = position;
-  t.scale = scale;
-  return t;
-}
-
-// A static scene with its field and the object-side machinery.
-struct Statics {
-  Scene scene;
-  LightField field;
-  std::unique_ptr<EmbreeScene> embree;
-  std::unique_ptr<ObjectShading> shading;
-  std::unique_ptr<FieldCoupling> coupling;
-
-  Statics(Scene s, const FieldParameters& parameters) : scene(std::move(s)) {
-    BuildOptions quiet;
-    quiet.quiet = true;
-    field = buildLightField(scene, parameters, quiet);
-    embree = std::make_unique<EmbreeScene>(scene);
-    shading = std::make_unique<ObjectShading>(scene, field, *embree);
-    coupling = std::make_unique<FieldCoupling>(*shading);
-  }
-};
-
 FieldParameters furnaceParameters(int directSamples) {
-  FieldParameters p;
-  p.directions = 300;
-  p.resolution = 64;
-  p.elementSize = 0.1;
-  p.tolerance = 1e-7;
+  FieldParameters p = parameters(300, 64, 0.1, 1e-7);
   p.directSamples = directSamples;
   return p;
 }
@@ -56,14 +29,8 @@ const Statics& furnace(int directSamples) {
 }
 
 const Statics& cornell() {
-  static Statics s(loadObj(std::string(VLF_DATA_DIR) + "/scenes/cornell-box.obj", false, nullptr), [] {
-    FieldParameters p;
-    p.directions = 300;
-    p.resolution = 64;
-    p.elementSize = 60.0;
-    p.tolerance = 1e-5;
-    return p;
-  }());
+  static Statics s(loadObj(std::string(VLF_DATA_DIR) + "/scenes/cornell-box.obj", false, nullptr),
+                   parameters(300, 64, 60.0));
   return s;
 }
 

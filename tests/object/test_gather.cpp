@@ -1,6 +1,7 @@
 #include "object/gather.h"
 
 #include "field/gather.h"
+#include "fields_for_tests.h"
 #include "scenes_for_tests.h"
 #include "geometry/shapes.h"
 
@@ -9,6 +10,7 @@
 #include <limits>
 
 using namespace vlf;
+using namespace vlf::fields;
 
 namespace {
 
@@ -16,17 +18,7 @@ namespace {
 // walls reflect 1, everywhere.
 struct Furnace {
   Scene scene = scenes::furnaceBox(0.5, 1.0, 3.0);
-  LightField field;
-  Furnace() {
-    FieldParameters p;
-    p.directions = 300;
-    p.resolution = 64;
-    p.elementSize = 0.5;
-    p.tolerance = 1e-5;
-    BuildOptions o;
-    o.quiet = true;
-    field = buildLightField(scene, p, o);
-  }
+  LightField field = build(scene, parameters(300, 64, 0.5));
 };
 
 const Furnace& furnace() {

@@ -1,37 +1,20 @@
 #include "object/placement.h"
 
 #include "geometry/shapes.h"
+#include "fields_for_tests.h"
 #include "scenes_for_tests.h"
 #include "util/error.h"
 
 #include <gtest/gtest.h>
 
 using namespace vlf;
+using namespace vlf::fields;
 
 namespace {
 
-struct Furnace {
-  Scene scene = scenes::furnaceBox(0.5, 1.0);
-  LightField field;
-  std::unique_ptr<EmbreeScene> embree;
-  std::unique_ptr<ObjectShading> shading;
-  std::unique_ptr<FieldCoupling> coupling;
-  Furnace() {
-    FieldParameters p;
-    p.directions = 192;
-    p.resolution = 32;
-    p.elementSize = 0.2;
-    BuildOptions quiet;
-    quiet.quiet = true;
-    field = buildLightField(scene, p, quiet);
-    embree = std::make_unique<EmbreeScene>(scene);
-    shading = std::make_unique<ObjectShading>(scene, field, *embree);
-    coupling = std::make_unique<FieldCoupling>(*shading);
-  }
-};
-
-const Furnace& furnace() {
-  static const Furnace f;
+// The furnace: six inward faces, rho = 0.5, Le = 1; radiance 2 everywhere.
+const Statics& furnace() {
+  static const Statics f(scenes::furnaceBox(0.5, 1.0), parameters(192, 32, 0.2, 1e-4));
   return f;
 }
 

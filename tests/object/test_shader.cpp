@@ -3,6 +3,7 @@
 #include "field/emitters.h"
 #include "geometry/obj_loader.h"
 #include "object/placement.h"
+#include "fields_for_tests.h"
 #include "scenes_for_tests.h"
 #include "render/renderer.h"
 #include "geometry/shapes.h"
@@ -15,6 +16,7 @@
 #include <memory>
 
 using namespace vlf;
+using namespace vlf::fields;
 
 namespace {
 
@@ -86,13 +88,7 @@ TEST(ObjectShader, OnTheObjectHybridShadingTakesEachFacetsOwnDirectLight) {
   // lights are exact where nothing occludes). The samples' smooth normals
   // would give a value between the neighbouring facets'.
   const Scene scene = scenes::squareEmitterOverFloor(0.5, 2.0, 1.0, 2.0);
-  FieldParameters parameters;
-  parameters.directions = 192;
-  parameters.resolution = 32;
-  parameters.elementSize = 0.25;
-  BuildOptions quiet;
-  quiet.quiet = true;
-  const LightField field = buildLightField(scene, parameters, quiet);
+  const LightField field = build(scene, parameters(192, 32, 0.25, 1e-4));
   const EmbreeScene embree(scene);
   const FieldShading fieldShading(scene, field);
   const ObjectShading objectShading(scene, field, embree);

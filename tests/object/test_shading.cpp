@@ -2,6 +2,7 @@
 
 #include "field/emitters.h"
 #include "util/error.h"
+#include "fields_for_tests.h"
 #include "scenes_for_tests.h"
 #include "geometry/shapes.h"
 
@@ -13,23 +14,9 @@
 #include <numbers>
 
 using namespace vlf;
+using namespace vlf::fields;
 
 namespace {
-
-FieldParameters smallField(double elementSize) {
-  FieldParameters p;
-  p.directions = 300;
-  p.resolution = 64;
-  p.elementSize = elementSize;
-  p.tolerance = 1e-5;
-  return p;
-}
-
-LightField build(const Scene& scene, const FieldParameters& p) {
-  BuildOptions o;
-  o.quiet = true;
-  return buildLightField(scene, p, o);
-}
 
 ObjectShadingSettings withMode(ObjectShadingMode mode) {
   ObjectShadingSettings s;
@@ -50,7 +37,7 @@ Scene facingQuads(double gap, double rho) {
 // The white furnace of side 3 (Le = 1, rho = 0.5: radiance 2 everywhere) with its field.
 struct Furnace {
   Scene scene = scenes::furnaceBox(0.5, 1.0, 3.0);
-  LightField field = build(scene, smallField(0.5));
+  LightField field = build(scene, parameters(300, 64, 0.5));
   EmbreeScene embree{scene};
   ObjectShading shading{scene, field, embree};
 };
@@ -60,27 +47,20 @@ const Furnace& furnace() {
   return f;
 }
 
-ObjectTransform at(const glm::dvec3& position, double scale = 1.0) {
-  ObjectTransform t;
-  t.translation = position;
-  t.scale = scale;
-  return t;
-}
-
 } // namespace
 
-TEST(ObjectShading, ParsesModeNamesAndNamesTheParameterOtherwise) {
-  EXPECT_EQ(parseObjectShading("simple"), ObjectShadingMode::Simple);
-  EXPECT_EQ(parseObjectShading("advanced"), ObjectShadingMode::Advanced);
-  EXPECT_EQ(parseObjectShading("full"), ObjectShadingMode::Full);
+// The table itself is tested in tests/util/test_names.cpp.
+TEST(ObjectShading, NamesEveryModeByItsOptionValue) {
   try {
     parseObjectShading("fancy");
     FAIL() << "no error";
   } catch (const ParameterError& e) {
     EXPECT_EQ(e.parameter(), "shadingMode");
   }
-  for (ObjectShadingMode m : {ObjectShadingMode::Simple, ObjectShadingMode::Advanced, ObjectShadingMode::Full})
-    EXPECT_EQ(parseObjectShading(toString(m)), m);
+  EXPECT_STREQ(toString(ObjectShadingMode::Simple), "simple");
+  EXPECT_STREQ(toString(ObjectShadingMode::Advanced), "advanced");
+  EXPECT_EQ(parseObjectShading("full"), ObjectShadingMode::Full);
+  EXPECT_EQ(parseObjectShading("field"), ObjectShadingMode::Field);
 }
 
 TEST(ObjectShading, GreyObjectInTheWhiteFurnaceReceivesTwoPiAndReflectsOne) {
@@ -154,7 +134,7 @@ TEST(ObjectShading, SimpleModeTakesTheEmittersAsUnshadowedPointLights) {
   Scene scene = scenes::squareEmitterOverFloor(0.05, 3.0, 10.0, 2.0);
   scene.materials.push_back({"plate", glm::dvec3(0.5), glm::dvec3(0.0)});
   scenes::addQuad(scene, {-0.3, 2, -0.3}, {-0.3, 2, 0.3}, {0.3, 2, 0.3}, {0.3, 2, -0.3}, 2);
-  const LightField field = build(scene, smallField(0.5));
+  const LightField field = build(scene, parameters(300, 64, 0.5));
   const EmbreeScene embree(scene);
   const ObjectShading shading(scene, field, embree);
   const DynamicObject sphere(makeSphere(3), "sphere", at({0, 1, 0}, 0.3));

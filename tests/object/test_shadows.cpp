@@ -1,6 +1,7 @@
 #include "object/shadows.h"
 
 #include "util/error.h"
+#include "fields_for_tests.h"
 #include "scenes_for_tests.h"
 #include "geometry/shapes.h"
 
@@ -12,43 +13,19 @@
 #include <numbers>
 
 using namespace vlf;
+using namespace vlf::fields;
 
 namespace {
 
-FieldParameters smallField(double elementSize) {
-  FieldParameters p;
-  p.directions = 300;
-  p.resolution = 64;
-  p.elementSize = elementSize;
-  p.tolerance = 1e-5;
-  return p;
-}
-
-ObjectTransform at(const glm::dvec3& position, double scale) {
-  ObjectTransform t;
-  t.translation = position;
-  t.scale = scale;
-  return t;
-}
-
 // A static scene with its field and the object-side machinery, and one object in it.
-struct Placed {
-  Scene scene;
-  LightField field;
-  std::unique_ptr<EmbreeScene> embree;
-  std::unique_ptr<ObjectShading> shading;
+struct Placed : Statics {
   std::unique_ptr<DynamicObject> object;
   ObjectLighting lighting;
 
-  Placed(Scene s, double elementSize, DynamicObject o) : scene(std::move(s)) {
-    BuildOptions quiet;
-    quiet.quiet = true;
-    field = buildLightField(scene, smallField(elementSize), quiet);
-    embree = std::make_unique<EmbreeScene>(scene);
-    shading = std::make_unique<ObjectShading>(scene, field, *embree);
-    object = std::make_unique<DynamicObject>(std::move(o));
-    lighting = shading->shade(*object, ObjectShadingSettings{.mode = ObjectShadingMode::Full});
-  }
+  Placed(Scene s, double elementSize, DynamicObject o)
+      : Statics(std::move(s), parameters(300, 64, elementSize)), object(std::make_unique<DynamicObject>(std::move(o))),
+        lighting(shading->shade(*object, ObjectShadingSettings{.mode = ObjectShadingMode::Full})) {}
+
   ObjectInfluence influence(ObjectShadowMode mode, int lightSamples = 16) const {
     ObjectShadowSettings s;
     s.mode = mode;
@@ -69,11 +46,12 @@ const Placed& cubeOverFloor() {
 
 } // namespace
 
-TEST(ObjectShadows, ParsesModeNamesAndNamesTheParameterOtherwise) {
-  EXPECT_EQ(parseObjectShadows("none"), ObjectShadowMode::None);
-  EXPECT_EQ(parseObjectShadows("hard"), ObjectShadowMode::Hard);
-  EXPECT_EQ(parseObjectShadows("soft"), ObjectShadowMode::Soft);
-  EXPECT_EQ(parseObjectShadows("full"), ObjectShadowMode::Full);
+// The table itself is tested in tests/util/test_names.cpp.
+TEST(ObjectShadows, NamesEveryModeByItsOptionValue) {
+  for (ObjectShadowMode m : {ObjectShadowMode::None, ObjectShadowMode::Hard, ObjectShadowMode::Soft,
+                             ObjectShadowMode::Full, ObjectShadowMode::Field})
+    EXPECT_EQ(parseObjectShadows(toString(m)), m);
+  EXPECT_STREQ(toString(ObjectShadowMode::Soft), "soft");
   try {
     parseObjectShadows("dark");
     FAIL() << "no error";

@@ -2,6 +2,7 @@
 
 #include "util/error.h"
 #include "geometry/obj_loader.h"
+#include "fields_for_tests.h"
 #include "scenes_for_tests.h"
 
 #include <gtest/gtest.h>
@@ -11,23 +12,9 @@
 #include <optional>
 
 using namespace vlf;
+using namespace vlf::fields;
 
 namespace {
-
-BuildOptions quiet() {
-  BuildOptions o;
-  o.quiet = true;
-  return o;
-}
-
-FieldParameters params(std::size_t directions, int resolution, double elementSize) {
-  FieldParameters p;
-  p.directions = directions;
-  p.resolution = resolution;
-  p.elementSize = elementSize;
-  p.tolerance = 1e-5;
-  return p;
-}
 
 // The surface point where a ray from `origin` along `direction` lands.
 SurfacePoint pointHit(const Scene& scene, const EmbreeScene& embree, const glm::dvec3& origin, const glm::dvec3& direction) {
@@ -46,7 +33,7 @@ glm::dvec3 linear(const glm::dvec3& x, double offset) { return glm::dvec3(offset
 TEST(FieldShading, ElementsModeReproducesALinearRadianceAcrossTheDiagonal) {
   // Floor [-1, 1]^2 (two triangles sharing a diagonal) under a small emitter.
   const Scene scene = scenes::squareEmitterOverFloor(0.2, 0.5, 1.0, 1.0);
-  LightField field = buildLightField(scene, params(108, 32, 0.25), quiet());
+  LightField field = build(scene, parameters(108, 32, 0.25));
   // Give every element side a radiance and an indirect irradiance linear in its centroid.
   for (std::uint32_t e = 0; e < field.elements.size(); ++e) {
     const glm::dvec3 c = field.elements.centroid(scene, e);
@@ -83,7 +70,7 @@ TEST(FieldShading, ElementsModeReproducesALinearRadianceAcrossTheDiagonal) {
 
 TEST(FieldShading, ElementsModeIsContinuousAcrossTheCornellFloorDiagonal) {
   const Scene scene = loadObj(VLF_DATA_DIR "/scenes/cornell-box.obj", true);
-  const LightField field = buildLightField(scene, params(108, 32, scene.bounds().radius() / 8.0), quiet());
+  const LightField field = build(scene, parameters(108, 32, scene.bounds().radius() / 8.0));
   const FieldShading shading(scene, field);
   const EmbreeScene embree(scene);
   // The floor is the quad v1 v2 v3 v4 split along v1-v3. A line across that
@@ -122,7 +109,7 @@ TEST(FieldShading, HybridDirectLightIsExactUnderASquareEmitter) {
   Scene scene = scenes::squareEmitterOverFloor(0.5, 0.5, 2.0, 1.0);
   const double rho = 0.5;
   scene.materials[0].reflectance = glm::dvec3(rho);
-  const LightField field = buildLightField(scene, params(108, 32, 0.25), quiet());
+  const LightField field = build(scene, parameters(108, 32, 0.25));
   const FieldShading shading(scene, field);
   const EmbreeScene embree(scene);
   const SurfacePoint centre = pointHit(scene, embree, {0, 0.1, 0}, {0, -1, 0});
@@ -142,7 +129,7 @@ TEST(FieldShading, LookupReadsTheRadianceOfTheSideFacingTheEye) {
   // Element sides of different radiance: the lookup must return the front's
   // from above and the back's from below, at any view angle.
   Scene scene = scenes::squareEmitterOverFloor(0.2, 0.5, 1.0, 1.0);
-  LightField field = buildLightField(scene, params(108, 32, 0.25), quiet());
+  LightField field = build(scene, parameters(108, 32, 0.25));
   for (std::uint32_t e = 0; e < field.elements.size(); ++e) {
     field.solution.radiance[sideIndex(e, Front)] = glm::dvec3(3.0);
     field.solution.radiance[sideIndex(e, Back)] = glm::dvec3(7.0);
@@ -158,7 +145,7 @@ TEST(FieldShading, LookupReadsTheRadianceOfTheSideFacingTheEye) {
 
 TEST(FieldShading, RefusesAFieldOfAnotherScene) {
   const Scene scene = scenes::squareEmitterOverFloor(0.2, 0.5, 1.0, 1.0);
-  const LightField field = buildLightField(scene, params(108, 32, 0.25), quiet());
+  const LightField field = build(scene, parameters(108, 32, 0.25));
   const Scene other = scenes::squareEmitterOverFloor(0.3, 0.5, 1.0, 1.0);
   EXPECT_THROW(FieldShading(other, field), InputError);
 }

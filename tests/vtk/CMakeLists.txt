@@ -49,7 +49,7 @@ vtk_module_autoinit(TARGETS test_vtk_window MODULES
 gtest_discover_tests(test_vtk_window PROPERTIES LABELS window SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
   DISCOVERY_TIMEOUT 60)
 
-vlf_vtk_test(test_vtk_commands VLF::FiltersLightField VTK::IOImage VTK::IOXML)
+vlf_vtk_test(test_vtk_commands VLF::FiltersLightField VLF::IOLightField VTK::IOImage VTK::IOXML)
 target_compile_definitions(test_vtk_commands PRIVATE VLF_EXECUTABLE="$<TARGET_FILE:vlf>")
 add_dependencies(test_vtk_commands vlf)
 

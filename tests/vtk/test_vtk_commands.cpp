@@ -15,6 +15,7 @@
 
 #include "io/image.h"
 #include "scenes_for_tests.h"
+#include "vtk_fixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -30,34 +31,8 @@ namespace fs = std::filesystem;
 namespace
 {
 
-const std::string cornellBox = VLF_DATA_DIR "/scenes/cornell-box.obj";
+const std::string cornellBox = cornellBoxPath;
 const std::string cornellCamera = "--eye 278,273,-800 --at 278,273,0 --up 0,1,0 --fov 39.3077";
-
-struct Outcome
-{
-  int status;
-  std::string output; // stdout and stderr
-};
-
-Outcome runVlf(const std::string& arguments)
-{
-  const fs::path log = fs::temp_directory_path() / ("vlf_test_vtk_commands_" + std::to_string(::getpid()) + ".log");
-  const std::string command = std::string(VLF_EXECUTABLE) + " " + arguments + " > " + log.string() + " 2>&1";
-  const int raw = std::system(command.c_str());
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  fs::remove(log);
-  return { WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str() };
-}
-
-vtkSmartPointer<vtkImageData> readPng(const fs::path& path)
-{
-  vtkNew<vtkPNGReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  return reader->GetOutput();
-}
 
 // Mean of each channel over the columns [x0, x1) of the image, all rows.
 glm::dvec3 meanColour(vtkImageData* image, double x0 = 0.0, double x1 = 1.0)

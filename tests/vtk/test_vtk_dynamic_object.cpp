@@ -1,6 +1,7 @@
 // vtkLightFieldDynamicObject on the draft Cornell box: its outputs, the
 // shadow it casts, that moving it re-executes it alone, and the field mode's
 // coupled ledger.
+#include "vtk_fixtures.h"
 #include "vtk_observers.h"
 #include "vtkLightFieldBuilder.h"
 #include "vtkLightFieldDataObject.h"
@@ -30,8 +31,6 @@
 namespace
 {
 
-const std::string cornellBoxPath = VLF_DATA_DIR "/scenes/cornell-box.obj";
-
 // A unit icosphere without a reflectance array: the filter's default is used.
 vtkSmartPointer<vtkPolyData> ball()
 {
@@ -40,23 +39,9 @@ vtkSmartPointer<vtkPolyData> ball()
   return mesh;
 }
 
-class DynamicObject : public ::testing::Test
+class DynamicObject : public DraftCornellBox
 {
 protected:
-  static void SetUpTestSuite()
-  {
-    reader = vtkVLFSceneReader::New();
-    reader->SetFileName(cornellBoxPath.c_str());
-    builder = vtkLightFieldBuilder::New();
-    builder->SetInputConnection(reader->GetOutputPort());
-    builder->SetQualityToDraft();
-    builder->Update();
-  }
-  static void TearDownTestSuite()
-  {
-    builder->Delete();
-    reader->Delete();
-  }
   void SetUp() override
   {
     filter->SetInputConnection(0, builder->GetOutputPort(1));
@@ -98,13 +83,9 @@ protected:
     return count ? sum / count : 0.0;
   }
 
-  static vtkVLFSceneReader* reader;
-  static vtkLightFieldBuilder* builder;
   vtkSmartPointer<vtkPolyData> object = ball();
   vtkNew<vtkLightFieldDynamicObject> filter;
 };
-vtkVLFSceneReader* DynamicObject::reader = nullptr;
-vtkLightFieldBuilder* DynamicObject::builder = nullptr;
 
 void expectNonNegative(vtkDataArray* array)
 {

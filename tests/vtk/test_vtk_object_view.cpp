@@ -6,6 +6,7 @@
 #include "vtkLightFieldDynamicObject.h"
 #include "vtkLightFieldEnergyChart.h"
 #include "vtkLightFieldObjectView.h"
+#include "vtkLightFieldOffscreenWindow.h"
 #include "vtkLightFieldViewer.h"
 #include "vtkVLFSceneConversion.h"
 #include "vtkVLFSceneReader.h"
@@ -25,7 +26,8 @@
 #include "vtkRenderer.h"
 #include "vtkTransform.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkWindowToImageFilter.h"
+
+#include "vtk_fixtures.h"
 
 #include "geometry/shapes.h"
 #include "render/camera.h"
@@ -58,7 +60,7 @@ class ObjectView : public ::testing::Test
 protected:
   void SetUp() override
   {
-    reader->SetFileName(VLF_DATA_DIR "/scenes/cornell-box.obj");
+    reader->SetFileName(cornellBoxPath.c_str());
     builder->SetInputConnection(reader->GetOutputPort());
     builder->SetQualityToDraft();
     filter->SetInputConnection(0, builder->GetOutputPort(1));
@@ -73,11 +75,7 @@ protected:
     viewer->GetRenderWindow()->SetSize(size, size);
     viewer->SetShowStatus(false);
     // From above and in front, so the floor around the ball is in view.
-    vtkCamera* camera = viewer->GetRenderer()->GetActiveCamera();
-    camera->SetPosition(278, 450, -500);
-    camera->SetFocalPoint(300, 50, 200);
-    camera->SetViewUp(0, 1, 0);
-    camera->SetViewAngle(45);
+    aim(viewer->GetRenderer()->GetActiveCamera(), { 278, 450, -500 }, { 300, 50, 200 }, 45);
     viewer->SetupInteractor(interactor);
     view->SetUp(viewer, filter);
     view->SetShowStatus(false);
@@ -88,12 +86,9 @@ protected:
   vtkSmartPointer<vtkUnsignedCharArray> grab()
   {
     viewer->Render();
-    vtkNew<vtkWindowToImageFilter> grabber;
-    grabber->SetInput(viewer->GetRenderWindow());
-    grabber->SetInputBufferTypeToRGB();
-    grabber->ReadFrontBufferOff();
-    grabber->Update();
-    return vtkUnsignedCharArray::SafeDownCast(grabber->GetOutput()->GetPointData()->GetScalars());
+    const auto pixels =
+      vtkSmartPointer<vtkImageData>::Take(vtkLightFieldOffscreenWindow::NewPixels(viewer->GetRenderWindow()));
+    return vtkUnsignedCharArray::SafeDownCast(pixels->GetPointData()->GetScalars());
   }
 
   // Where the image is darker with soft shadows than without: the shadow.
@@ -258,35 +253,6 @@ TEST_F(ObjectView, TheEnergyChartDrawsTheCoupledLedgerInAFieldMode)
   EXPECT_EQ(chart->GetNumberOfPlots(), propagation);
 }
 
-namespace
-{
-
-int runVlf(const std::string& arguments, std::string* output = nullptr)
-{
-  const fs::path log = fs::temp_directory_path() / ("vlf_test_object_view_" + std::to_string(::getpid()) + ".log");
-  const std::string command = std::string(VLF_EXECUTABLE) + " " + arguments + " > " + log.string() + " 2>&1";
-  const int raw = std::system(command.c_str());
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  fs::remove(log);
-  if (output)
-  {
-    *output = text.str();
-  }
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
-
-vtkSmartPointer<vtkImageData> readPng(const fs::path& path)
-{
-  vtkNew<vtkPNGReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  return reader->GetOutput();
-}
-
-} // namespace
-
 TEST(ViewCommand, AnimateChangesOnlyThePixelsTheObjectCoversAndWritesAnEnergyRowEach)
 {
   const fs::path folder = fs::temp_directory_path() / ("vlf_animate_" + std::to_string(::getpid()));
@@ -306,12 +272,12 @@ TEST(ViewCommand, AnimateChangesOnlyThePixelsTheObjectCoversAndWritesAnEnergyRow
   camera.at = { 278.0, 273.0, 0.0 };
   camera.fovDegrees = 39.3077;
   camera.width = camera.height = size;
-  std::string output;
-  const int status = runVlf("view " + std::string(VLF_DATA_DIR "/scenes/cornell-box.obj") +
+  const Outcome run = runVlf("view " + cornellBoxPath +
       " --quality draft --size 160x160 --eye 278,273,-800 --at 278,273,0 --fov 39.3077"
       " --object sphere --object-shading advanced --object-shadows none"
-      " --animate " + keyframes.string() + " --frames 3 -o " + (folder / "frames").string(), &output);
-  ASSERT_EQ(status, 0) << output;
+      " --animate " + keyframes.string() + " --frames 3 -o " + (folder / "frames").string());
+  const std::string& output = run.output;
+  ASSERT_EQ(run.status, 0) << output;
   std::vector<vtkSmartPointer<vtkImageData>> frames;
   for (int f = 0; f < 3; ++f)
   {
@@ -404,11 +370,11 @@ TEST(ViewCommand, AnimateWithoutAnObjectOrWithBadKeyframesFails)
   const fs::path folder = fs::temp_directory_path() / ("vlf_animate_bad_" + std::to_string(::getpid()));
   fs::create_directories(folder);
   std::ofstream(folder / "bad.json") << R"([{"translate":[1,2]}])";
-  std::string output;
-  EXPECT_NE(runVlf("view " + std::string(VLF_DATA_DIR "/scenes/cornell-box.obj") + " --animate " +
-                (folder / "bad.json").string() + " -o " + (folder / "out").string(), &output), 0);
-  EXPECT_NE(runVlf("view " + std::string(VLF_DATA_DIR "/scenes/cornell-box.obj") + " --quality draft --object sphere --animate " +
-                (folder / "bad.json").string() + " -o " + (folder / "out").string(), &output), 0);
-  EXPECT_NE(output.find("translate"), std::string::npos) << output;
+  EXPECT_NE(runVlf("view " + cornellBoxPath + " --animate " + (folder / "bad.json").string() + " -o " +
+                   (folder / "out").string()).status, 0);
+  const Outcome run = runVlf("view " + cornellBoxPath + " --quality draft --object sphere --animate " +
+                             (folder / "bad.json").string() + " -o " + (folder / "out").string());
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.output.find("translate"), std::string::npos) << run.output;
   fs::remove_all(folder);
 }

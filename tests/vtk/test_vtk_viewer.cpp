@@ -18,6 +18,8 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
+#include "vtk_fixtures.h"
+
 #include "io/image.h"
 
 #include <gtest/gtest.h>
@@ -30,18 +32,14 @@ class Viewer : public ::testing::Test
 protected:
   void SetUp() override
   {
-    reader->SetFileName(VLF_DATA_DIR "/scenes/cornell-box.obj");
+    reader->SetFileName(cornellBoxPath.c_str());
     builder->SetInputConnection(reader->GetOutputPort());
     builder->SetQualityToDraft();
     viewer->SetMeshConnection(builder->GetOutputPort(0));
     viewer->SetFieldConnection(builder->GetOutputPort(1));
     viewer->GetRenderWindow()->SetOffScreenRendering(1);
     viewer->GetRenderWindow()->SetSize(200, 200);
-    vtkCamera* camera = viewer->GetRenderer()->GetActiveCamera();
-    camera->SetPosition(278, 273, -800);
-    camera->SetFocalPoint(278, 273, 0);
-    camera->SetViewUp(0, 1, 0);
-    camera->SetViewAngle(39.3);
+    aim(viewer->GetRenderer()->GetActiveCamera(), { 278, 273, -800 }, { 278, 273, 0 }, 39.3);
     viewer->SetupInteractor(interactor);
     viewer->Render();
   }

@@ -32,6 +32,8 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
+#include "vtk_fixtures.h"
+
 #include "geometry/overlap.h"
 #include "geometry/shapes.h"
 
@@ -57,7 +59,7 @@ protected:
     {
       GTEST_SKIP() << "no X display (ctest -L window runs under xvfb-run)";
     }
-    reader->SetFileName(VLF_DATA_DIR "/scenes/cornell-box.obj");
+    reader->SetFileName(cornellBoxPath.c_str());
     builder->SetInputConnection(reader->GetOutputPort());
     builder->SetQualityToDraft();
     filter->SetInputConnection(0, builder->GetOutputPort(1));
@@ -70,11 +72,7 @@ protected:
     viewer->SetMeshConnection(builder->GetOutputPort(0));
     viewer->SetFieldConnection(builder->GetOutputPort(1));
     viewer->GetRenderWindow()->SetSize(size, size);
-    vtkCamera* camera = viewer->GetRenderer()->GetActiveCamera();
-    camera->SetPosition(278, 450, -500);
-    camera->SetFocalPoint(300, 50, 200);
-    camera->SetViewUp(0, 1, 0);
-    camera->SetViewAngle(45);
+    aim(viewer->GetRenderer()->GetActiveCamera(), { 278, 450, -500 }, { 300, 50, 200 }, 45);
     viewer->SetupInteractor(interactor);
     view->SetUp(viewer, filter);
     view->SetupInteractor(interactor);
