@@ -49,6 +49,7 @@
 #include <functional>
 #include <iterator>
 #include <map>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <set>
@@ -182,6 +183,11 @@ TEST(SceneConversion, BadPolyDataNamesTheSourceAndTheProblem)
     auto p = cornellPolyData();
     arrayOf(p, "reflectance")->SetComponent(2, 2, std::nan(""));
     expectError(p, "cell 2: reflectance must be in [0, 1) per channel, but blue is nan");
+  }
+  {
+    auto p = cornellPolyData();
+    arrayOf(p, "emission")->SetComponent(5, 1, std::numeric_limits<double>::infinity());
+    expectError(p, "cell 5: emitted radiance must be finite and not negative, but green is inf");
   }
   {
     auto p = cornellPolyData();

@@ -115,9 +115,6 @@ protected:
   virtual std::string PropertyOf(const std::string& parameter) const;
 
 private:
-  vtkLightFieldAlgorithm(const vtkLightFieldAlgorithm&) = delete;
-  void operator=(const vtkLightFieldAlgorithm&) = delete;
-
   std::vector<std::string> InputTypes, OutputTypes;
 };
 

@@ -122,10 +122,6 @@ protected:
   int DirectSamples = -1;
   vtkTypeUInt64 MemoryLimit = 0;
   bool PrintProgress = false;
-
-private:
-  vtkLightFieldBuilder(const vtkLightFieldBuilder&) = delete;
-  void operator=(const vtkLightFieldBuilder&) = delete;
 };
 
 #endif

@@ -82,9 +82,6 @@ protected:
   ~vtkLightFieldDataObject() override = default;
 
 private:
-  vtkLightFieldDataObject(const vtkLightFieldDataObject&) = delete;
-  void operator=(const vtkLightFieldDataObject&) = delete;
-
   std::shared_ptr<const vlf::LightField> Field;
   std::shared_ptr<const vlf::Scene> Scene;
 };

@@ -262,21 +262,6 @@ void vtkLightFieldDynamicObject::SetObjectData(vtkPolyData* object)
   this->SetInputDataInternal(1, object);
 }
 
-vtkPolyData* vtkLightFieldDynamicObject::GetObjectMesh()
-{
-  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(0));
-}
-
-vtkPolyData* vtkLightFieldDynamicObject::GetElementMesh()
-{
-  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1));
-}
-
-vtkTable* vtkLightFieldDynamicObject::GetEnergy()
-{
-  return vtkTable::SafeDownCast(this->GetOutputDataObject(2));
-}
-
 int vtkLightFieldDynamicObject::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -284,9 +269,7 @@ int vtkLightFieldDynamicObject::RequestData(
   vtkPolyData* objectOut = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* meshOut = vtkPolyData::GetData(outputVector, 1);
   vtkTable* energyOut = vtkTable::GetData(outputVector, 2);
-  this->LastShadingMs = this->LastShadowMs = 0.0;
-  this->LastCutMs = this->LastDirectMs = this->LastSolveMs = 0.0;
-  this->LastIterations = -1;
+  this->Last = LastExecution{};
   return this->FillOutputs(outputVector,
     [&]
     {
@@ -301,7 +284,7 @@ int vtkLightFieldDynamicObject::RequestData(
       this->PlaceObject();
       this->FillObjectOutput(objectOut);
       this->FillElementOutput(meshOut);
-      this->LastUpdateMs = millisecondsSince(start);
+      this->Last.updateMs = millisecondsSince(start);
       this->FillEnergyOutput(energyOut);
     });
 }
@@ -414,7 +397,7 @@ void vtkLightFieldDynamicObject::PlaceObject()
     shadows.mode = static_cast<vlf::ObjectShadowMode>(this->ShadowMode);
     const Clock::time_point start = Clock::now();
     c.placement = vlf::placeObjectInField(*c.coupling, *c.object, shading, shadows);
-    this->LastShadingMs = millisecondsSince(start);
+    this->Last.shadingMs = millisecondsSince(start);
     ++this->PlacementCount;
     c.placed = c.placedNow = true;
     c.placedAt = c.transform;
@@ -423,16 +406,16 @@ void vtkLightFieldDynamicObject::PlaceObject()
   }
   if (const std::optional<vlf::FieldUpdate>& update = c.placement.update)
   {
-    this->LastIterations = update->iterations;
+    this->Last.iterations = update->iterations;
     if (c.placedNow)
     {
-      this->LastCutMs = 1e3 * update->secondsCut;
-      this->LastDirectMs = 1e3 * update->secondsDirect;
-      this->LastSolveMs = 1e3 * update->secondsSolve;
+      this->Last.cutMs = 1e3 * update->secondsCut;
+      this->Last.directMs = 1e3 * update->secondsDirect;
+      this->Last.solveMs = 1e3 * update->secondsSolve;
     }
   }
-  this->LastEvaluated = static_cast<vtkIdType>(c.placement.changes.evaluated);
-  this->LastSkipped = static_cast<vtkIdType>(c.placement.changes.skipped);
+  this->Last.evaluatedSides = static_cast<vtkIdType>(c.placement.changes.evaluated);
+  this->Last.skippedSides = static_cast<vtkIdType>(c.placement.changes.skipped);
 }
 
 // Port 0: the object in world space, each triangle cut into Subdivisions^2.
@@ -553,13 +536,13 @@ void vtkLightFieldDynamicObject::FillElementOutput(vtkPolyData* output)
   output->GetCellData()->AddArray(irradiance);
   output->GetPointData()->AddArray(pointMean(base, front, c.elementArea, "radiance"));
   output->GetPointData()->SetActiveScalars("radiance");
-  this->LastShadowMs = millisecondsSince(start);
+  this->Last.shadowMs = millisecondsSince(start);
 
   vtkFieldData* fieldData = output->GetFieldData();
   fieldData->AddArray(oneValue("evaluated_sides", static_cast<double>(changes.evaluated)));
   fieldData->AddArray(oneValue("skipped_sides", static_cast<double>(changes.skipped)));
-  fieldData->AddArray(oneValue("shading_ms", this->LastShadingMs));
-  fieldData->AddArray(oneValue("shadow_ms", this->LastShadowMs));
+  fieldData->AddArray(oneValue("shading_ms", this->Last.shadingMs));
+  fieldData->AddArray(oneValue("shadow_ms", this->Last.shadowMs));
 }
 
 // Port 2: the object's energy, the work done and, with a field mode, the
@@ -583,12 +566,12 @@ void vtkLightFieldDynamicObject::FillEnergyOutput(vtkTable* output)
     { "static_received_change", energy.staticReceivedChange },
     { "static_absorbed_change", energy.staticAbsorbedChange },
     { "closed_imbalance", energy.closedImbalance() },
-    { "evaluated_sides", changes.evaluated },
-    { "skipped_sides", changes.skipped },
+    { "evaluated_sides", this->Last.evaluatedSides },
+    { "skipped_sides", this->Last.skippedSides },
     { "bounces", placement.lighting.bounces },
-    { "shading_ms", this->LastShadingMs },
-    { "shadow_ms", this->LastShadowMs },
-    { "update_ms", this->LastUpdateMs },
+    { "shading_ms", this->Last.shadingMs },
+    { "shadow_ms", this->Last.shadowMs },
+    { "update_ms", this->Last.updateMs },
     { "emitted", ledger.emitted },
     { "absorbed_by_scene", ledger.absorbedByScene },
     { "absorbed_by_object", ledger.absorbedByObject },
@@ -599,9 +582,9 @@ void vtkLightFieldDynamicObject::FillEnergyOutput(vtkTable* output)
     { "cut_rays", update.cutRays },
     { "iterations", update.iterations },
     { "residual", update.residual },
-    { "cut_ms", this->LastCutMs },
-    { "direct_ms", this->LastDirectMs },
-    { "solve_ms", this->LastSolveMs },
+    { "cut_ms", this->Last.cutMs },
+    { "direct_ms", this->Last.directMs },
+    { "solve_ms", this->Last.solveMs },
   };
   constexpr std::size_t withoutFieldMode = 12;
   const std::size_t shown = placement.update ? std::size(columns) : withoutFieldMode;
@@ -645,14 +628,14 @@ void vtkLightFieldDynamicObject::PrintSelf(ostream& os, vtkIndent indent)
      << this->DefaultReflectance[2] << "\n";
   os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
   os << indent << "Subdivisions: " << this->Subdivisions << "\n";
-  os << indent << "LastShadingTime: " << this->LastShadingMs << " ms\n";
-  os << indent << "LastShadowTime: " << this->LastShadowMs << " ms\n";
-  os << indent << "LastUpdateTime: " << this->LastUpdateMs << " ms\n";
-  os << indent << "LastCutTime: " << this->LastCutMs << " ms\n";
-  os << indent << "LastDirectTime: " << this->LastDirectMs << " ms\n";
-  os << indent << "LastSolveTime: " << this->LastSolveMs << " ms\n";
-  os << indent << "LastIterations: " << this->LastIterations << "\n";
-  os << indent << "LastEvaluatedSides: " << this->LastEvaluated << "\n";
-  os << indent << "LastSkippedSides: " << this->LastSkipped << "\n";
+  os << indent << "LastShadingTime: " << this->Last.shadingMs << " ms\n";
+  os << indent << "LastShadowTime: " << this->Last.shadowMs << " ms\n";
+  os << indent << "LastUpdateTime: " << this->Last.updateMs << " ms\n";
+  os << indent << "LastCutTime: " << this->Last.cutMs << " ms\n";
+  os << indent << "LastDirectTime: " << this->Last.directMs << " ms\n";
+  os << indent << "LastSolveTime: " << this->Last.solveMs << " ms\n";
+  os << indent << "LastIterations: " << this->Last.iterations << "\n";
+  os << indent << "LastEvaluatedSides: " << this->Last.evaluatedSides << "\n";
+  os << indent << "LastSkippedSides: " << this->Last.skippedSides << "\n";
   os << indent << "PlacementCount: " << this->PlacementCount << "\n";
 }

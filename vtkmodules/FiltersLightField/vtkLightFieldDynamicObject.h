@@ -48,13 +48,13 @@
 
 #include "vlfFiltersLightFieldModule.h"
 #include "vtkLightFieldAlgorithm.h"
+#include "vtkPolyData.h" // for the output getters
+#include "vtkTable.h" // for the output getters
 
 #include <memory>
 
 class vtkLightFieldDataObject;
 class vtkLinearTransform;
-class vtkPolyData;
-class vtkTable;
 
 class VLFFILTERSLIGHTFIELD_EXPORT vtkLightFieldDynamicObject : public vtkLightFieldAlgorithm
 {
@@ -149,9 +149,9 @@ public:
   void SetObjectConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
   void SetObjectData(vtkPolyData* object);
 
-  vtkPolyData* GetObjectMesh();
-  vtkPolyData* GetElementMesh();
-  vtkTable* GetEnergy();
+  vtkPolyData* GetObjectMesh() { return vtkPolyData::SafeDownCast(this->GetOutputDataObject(0)); }
+  vtkPolyData* GetElementMesh() { return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1)); }
+  vtkTable* GetEnergy() { return vtkTable::SafeDownCast(this->GetOutputDataObject(2)); }
 
   ///@{
   /**
@@ -161,11 +161,11 @@ public:
    * the element mesh, and the whole update; the element sides evaluated and
    * skipped.
    */
-  double GetLastShadingTime() const { return this->LastShadingMs; }
-  double GetLastShadowTime() const { return this->LastShadowMs; }
-  double GetLastUpdateTime() const { return this->LastUpdateMs; }
-  vtkIdType GetLastEvaluatedSides() const { return this->LastEvaluated; }
-  vtkIdType GetLastSkippedSides() const { return this->LastSkipped; }
+  double GetLastShadingTime() const { return this->Last.shadingMs; }
+  double GetLastShadowTime() const { return this->Last.shadowMs; }
+  double GetLastUpdateTime() const { return this->Last.updateMs; }
+  vtkIdType GetLastEvaluatedSides() const { return this->Last.evaluatedSides; }
+  vtkIdType GetLastSkippedSides() const { return this->Last.skippedSides; }
   ///@}
 
   /**
@@ -182,10 +182,10 @@ public:
    * without a field mode) and the solve's iterations (-1 without a field
    * mode).
    */
-  double GetLastCutTime() const { return this->LastCutMs; }
-  double GetLastDirectTime() const { return this->LastDirectMs; }
-  double GetLastSolveTime() const { return this->LastSolveMs; }
-  int GetLastIterations() const { return this->LastIterations; }
+  double GetLastCutTime() const { return this->Last.cutMs; }
+  double GetLastDirectTime() const { return this->Last.directMs; }
+  double GetLastSolveTime() const { return this->Last.solveMs; }
+  int GetLastIterations() const { return this->Last.iterations; }
   ///@}
 
   vtkMTimeType GetMTime() override;
@@ -210,9 +210,6 @@ protected:
   vtkLinearTransform* Transform = nullptr;
 
 private:
-  vtkLightFieldDynamicObject(const vtkLightFieldDynamicObject&) = delete;
-  void operator=(const vtkLightFieldDynamicObject&) = delete;
-
   // The steps of RequestData, in order; each throws std::exception on bad
   // input, and works on State.
   void UpdateStaticSide(vtkLightFieldDataObject* input);
@@ -224,10 +221,15 @@ private:
 
   struct Cache;
   std::unique_ptr<Cache> State;
-  double LastShadingMs = 0.0, LastShadowMs = 0.0, LastUpdateMs = 0.0;
-  double LastCutMs = 0.0, LastDirectMs = 0.0, LastSolveMs = 0.0;
-  int LastIterations = -1;
-  vtkIdType LastEvaluated = 0, LastSkipped = 0;
+  // What the last execution did (the GetLast* above), from nothing at
+  // the start of each.
+  struct LastExecution
+  {
+    double shadingMs = 0.0, shadowMs = 0.0, updateMs = 0.0, cutMs = 0.0, directMs = 0.0, solveMs = 0.0;
+    int iterations = -1;
+    vtkIdType evaluatedSides = 0, skippedSides = 0;
+  };
+  LastExecution Last;
   vtkIdType PlacementCount = 0;
 };
 

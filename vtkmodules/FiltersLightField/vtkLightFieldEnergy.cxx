@@ -17,11 +17,6 @@ vtkLightFieldEnergy::vtkLightFieldEnergy()
   this->SetPortTypes({ "vtkLightFieldDataObject" }, { "vtkTable" });
 }
 
-vtkTable* vtkLightFieldEnergy::GetOutput()
-{
-  return vtkTable::SafeDownCast(this->GetOutputDataObject(0));
-}
-
 int vtkLightFieldEnergy::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

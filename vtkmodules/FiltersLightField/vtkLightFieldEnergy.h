@@ -14,8 +14,7 @@
 
 #include "vlfFiltersLightFieldModule.h"
 #include "vtkLightFieldAlgorithm.h"
-
-class vtkTable;
+#include "vtkTable.h" // for the output getters
 
 class VLFFILTERSLIGHTFIELD_EXPORT vtkLightFieldEnergy : public vtkLightFieldAlgorithm
 {
@@ -24,17 +23,13 @@ public:
   vtkTypeMacro(vtkLightFieldEnergy, vtkLightFieldAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  vtkTable* GetOutput();
+  vtkTable* GetOutput() { return vtkTable::SafeDownCast(this->GetOutputDataObject(0)); }
 
 protected:
   vtkLightFieldEnergy();
   ~vtkLightFieldEnergy() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-private:
-  vtkLightFieldEnergy(const vtkLightFieldEnergy&) = delete;
-  void operator=(const vtkLightFieldEnergy&) = delete;
 };
 
 #endif

@@ -137,16 +137,6 @@ vtkLightFieldProbe::vtkLightFieldProbe()
   this->SetPortTypes({ "vtkLightFieldDataObject" }, { "vtkPolyData", "vtkImageData" });
 }
 
-vtkPolyData* vtkLightFieldProbe::GetSphereOutput()
-{
-  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(0));
-}
-
-vtkImageData* vtkLightFieldProbe::GetImageOutput()
-{
-  return vtkImageData::SafeDownCast(this->GetOutputDataObject(1));
-}
-
 int vtkLightFieldProbe::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   const int rows = this->ImageHeight;

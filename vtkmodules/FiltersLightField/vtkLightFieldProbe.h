@@ -27,9 +27,8 @@
 
 #include "vlfFiltersLightFieldModule.h"
 #include "vtkLightFieldAlgorithm.h"
-
-class vtkImageData;
-class vtkPolyData;
+#include "vtkImageData.h" // for the output getters
+#include "vtkPolyData.h" // for the output getters
 
 class VLFFILTERSLIGHTFIELD_EXPORT vtkLightFieldProbe : public vtkLightFieldAlgorithm
 {
@@ -63,8 +62,8 @@ public:
   vtkGetMacro(ImageHeight, int);
   ///@}
 
-  vtkPolyData* GetSphereOutput();
-  vtkImageData* GetImageOutput();
+  vtkPolyData* GetSphereOutput() { return vtkPolyData::SafeDownCast(this->GetOutputDataObject(0)); }
+  vtkImageData* GetImageOutput() { return vtkImageData::SafeDownCast(this->GetOutputDataObject(1)); }
 
 protected:
   vtkLightFieldProbe();
@@ -76,10 +75,6 @@ protected:
   double Point[3] = { 0.0, 0.0, 0.0 };
   double Radius = 1.0;
   int ImageHeight = 64;
-
-private:
-  vtkLightFieldProbe(const vtkLightFieldProbe&) = delete;
-  void operator=(const vtkLightFieldProbe&) = delete;
 };
 
 #endif

@@ -17,16 +17,6 @@ vtkLightFieldProducer::vtkLightFieldProducer()
   this->SetPortTypes({ "vtkPolyData" }, { "vtkPolyData", "vtkLightFieldDataObject" });
 }
 
-vtkPolyData* vtkLightFieldProducer::GetElementMesh()
-{
-  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(0));
-}
-
-vtkLightFieldDataObject* vtkLightFieldProducer::GetField()
-{
-  return vtkLightFieldDataObject::SafeDownCast(this->GetOutputDataObject(1));
-}
-
 int vtkLightFieldProducer::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {

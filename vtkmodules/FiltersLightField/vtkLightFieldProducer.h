@@ -22,9 +22,8 @@
 
 #include "vlfFiltersLightFieldModule.h"
 #include "vtkLightFieldAlgorithm.h"
-
-class vtkLightFieldDataObject;
-class vtkPolyData;
+#include "vtkLightFieldDataObject.h" // for the output getters
+#include "vtkPolyData.h" // for the output getters
 
 namespace vlf
 {
@@ -38,8 +37,8 @@ public:
   vtkTypeMacro(vtkLightFieldProducer, vtkLightFieldAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  vtkPolyData* GetElementMesh();
-  vtkLightFieldDataObject* GetField();
+  vtkPolyData* GetElementMesh() { return vtkPolyData::SafeDownCast(this->GetOutputDataObject(0)); }
+  vtkLightFieldDataObject* GetField() { return vtkLightFieldDataObject::SafeDownCast(this->GetOutputDataObject(1)); }
 
 protected:
   vtkLightFieldProducer();
@@ -58,10 +57,6 @@ protected:
    * before the field is made.
    */
   virtual int PlannedResolution() = 0;
-
-private:
-  vtkLightFieldProducer(const vtkLightFieldProducer&) = delete;
-  void operator=(const vtkLightFieldProducer&) = delete;
 };
 
 #endif

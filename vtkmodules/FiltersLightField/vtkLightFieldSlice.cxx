@@ -123,11 +123,6 @@ vtkLightFieldSlice::vtkLightFieldSlice()
   this->SetPortTypes({ "vtkLightFieldDataObject" }, { "vtkImageData" });
 }
 
-vtkImageData* vtkLightFieldSlice::GetOutput()
-{
-  return vtkImageData::SafeDownCast(this->GetOutputDataObject(0));
-}
-
 // Every subfield has the field's resolution: from the producer's information
 // before the field is made, else from a field given with SetInputData.
 int vtkLightFieldSlice::RequestInformation(

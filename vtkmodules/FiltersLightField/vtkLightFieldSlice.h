@@ -25,8 +25,8 @@
 
 #include "vlfFiltersLightFieldModule.h"
 #include "vtkLightFieldAlgorithm.h"
+#include "vtkImageData.h" // for the output getters
 
-class vtkImageData;
 namespace vlf
 {
 struct LightField;
@@ -67,7 +67,7 @@ public:
   vtkGetMacro(CrossingIndex, int);
   ///@}
 
-  vtkImageData* GetOutput();
+  vtkImageData* GetOutput() { return vtkImageData::SafeDownCast(this->GetOutputDataObject(0)); }
 
 protected:
   vtkLightFieldSlice();
@@ -84,9 +84,6 @@ private:
   // The point arrays of the image: at each ray, its CrossingIndex-th crossing.
   void FillCrossings(vtkImageData* image, const vlf::Scene& scene, const vlf::LightField& field,
     const vlf::Subfield& subfield, bool forward);
-
-  vtkLightFieldSlice(const vtkLightFieldSlice&) = delete;
-  void operator=(const vtkLightFieldSlice&) = delete;
 };
 
 #endif

@@ -51,10 +51,6 @@ protected:
 
   double Exposure = 0.0;
   std::string OutputArrayName = "srgb";
-
-private:
-  vtkLightFieldToneMap(const vtkLightFieldToneMap&) = delete;
-  void operator=(const vtkLightFieldToneMap&) = delete;
 };
 
 #endif

@@ -40,10 +40,6 @@ protected:
   int PlannedResolution() override;
 
   std::string FileName;
-
-private:
-  vtkLightFieldReader(const vtkLightFieldReader&) = delete;
-  void operator=(const vtkLightFieldReader&) = delete;
 };
 
 #endif

@@ -49,10 +49,6 @@ protected:
 
   std::string FileName;
   bool RequireEmitter = true;
-
-private:
-  vtkVLFSceneReader(const vtkVLFSceneReader&) = delete;
-  void operator=(const vtkVLFSceneReader&) = delete;
 };
 
 #endif

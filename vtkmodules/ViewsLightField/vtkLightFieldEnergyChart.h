@@ -54,9 +54,6 @@ protected:
   ~vtkLightFieldEnergyChart() override = default;
 
 private:
-  vtkLightFieldEnergyChart(const vtkLightFieldEnergyChart&) = delete;
-  void operator=(const vtkLightFieldEnergyChart&) = delete;
-
   // Draws the propagation's lines and the object's levels again.
   void Rebuild();
 

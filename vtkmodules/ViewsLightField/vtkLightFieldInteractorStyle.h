@@ -36,9 +36,6 @@ protected:
   ~vtkLightFieldInteractorStyle() override = default;
 
 private:
-  vtkLightFieldInteractorStyle(const vtkLightFieldInteractorStyle&) = delete;
-  void operator=(const vtkLightFieldInteractorStyle&) = delete;
-
   vtkLightFieldViewer* Viewer = nullptr;
 };
 

@@ -136,9 +136,6 @@ protected:
   ~vtkLightFieldObjectView() override;
 
 private:
-  vtkLightFieldObjectView(const vtkLightFieldObjectView&) = delete;
-  void operator=(const vtkLightFieldObjectView&) = delete;
-
   enum class DragMode
   {
     None,

@@ -87,9 +87,6 @@ protected:
   void OpenGLInitContext() override;
 
 private:
-  vtkLightFieldOffscreenWindow(const vtkLightFieldOffscreenWindow&) = delete;
-  void operator=(const vtkLightFieldOffscreenWindow&) = delete;
-
   bool CreateContext();
 
   void* Context = nullptr; // EGLContext

@@ -83,9 +83,6 @@ protected:
   ~vtkLightFieldPictureChart() override;
 
 private:
-  vtkLightFieldPictureChart(const vtkLightFieldPictureChart&) = delete;
-  void operator=(const vtkLightFieldPictureChart&) = delete;
-
   // The colour bar's map: the tone map sampled from 0 to the white point.
   void BuildColorBar(double exposure);
 

@@ -74,9 +74,6 @@ protected:
   ~vtkLightFieldStatusLine() override = default;
 
 private:
-  vtkLightFieldStatusLine(const vtkLightFieldStatusLine&) = delete;
-  void operator=(const vtkLightFieldStatusLine&) = delete;
-
   // Width in pixels of one line of text.
   int WidthOf(const std::string& line, int dpi);
 

@@ -54,6 +54,18 @@ void styleText(vtkTextActor* text)
 // A point just off the surface of a pick, on the side of the camera, so that
 // the probe sees the surface upstream rather than sitting on it.
 constexpr double probeOffset = 1e-3;
+
+// A window of its own (NewRenderWindow) of width x height pixels, titled
+// `title`, drawing `renderer` on a grey background of that level.
+vtkSmartPointer<vtkRenderWindow> windowOf(vtkRenderer* renderer, double grey, int width, int height, const char* title)
+{
+  renderer->SetBackground(grey, grey, grey);
+  auto window = vtkSmartPointer<vtkRenderWindow>::Take(vtkLightFieldOffscreenWindow::NewRenderWindow());
+  window->AddRenderer(renderer);
+  window->SetSize(width, height);
+  window->SetWindowName(title);
+  return window;
+}
 }
 
 vtkLightFieldViewer::vtkLightFieldViewer()
@@ -212,11 +224,7 @@ void vtkLightFieldViewer::ShowEnergy()
     this->EnergyActor->GetScene()->AddItem(this->EnergyChart);
     this->EnergyRenderer = vtkSmartPointer<vtkRenderer>::New();
     this->EnergyRenderer->AddActor(this->EnergyActor);
-    this->EnergyRenderer->SetBackground(1.0, 1.0, 1.0);
-    this->EnergyWindow = vtkSmartPointer<vtkRenderWindow>::Take(vtkLightFieldOffscreenWindow::NewRenderWindow());
-    this->EnergyWindow->AddRenderer(this->EnergyRenderer);
-    this->EnergyWindow->SetSize(900, 520);
-    this->EnergyWindow->SetWindowName("vlf view: energy ledger (e: close)");
+    this->EnergyWindow = windowOf(this->EnergyRenderer, 1.0, 900, 520, "vlf view: energy ledger (e: close)");
   }
   this->ShowSecondaryWindow(this->EnergyWindow);
   this->EnergyWindow->Render();
@@ -285,11 +293,8 @@ void vtkLightFieldViewer::ProbeAt(double x, double y, double z)
     this->ProbeRenderer = vtkSmartPointer<vtkRenderer>::New();
     this->ProbeRenderer->AddActor(this->ProbeActor);
     this->ProbeRenderer->AddViewProp(this->ProbeLabel);
-    this->ProbeRenderer->SetBackground(0.15, 0.15, 0.15);
-    this->ProbeWindow = vtkSmartPointer<vtkRenderWindow>::Take(vtkLightFieldOffscreenWindow::NewRenderWindow());
-    this->ProbeWindow->AddRenderer(this->ProbeRenderer);
-    this->ProbeWindow->SetSize(480, 480);
-    this->ProbeWindow->SetWindowName("vlf view: radiance arriving from each direction");
+    this->ProbeWindow =
+      windowOf(this->ProbeRenderer, 0.15, 480, 480, "vlf view: radiance arriving from each direction");
   }
   char text[160];
   std::snprintf(text, sizeof text, "radiance arriving at (%.4g, %.4g, %.4g) from each direction", x, y, z);

@@ -130,9 +130,6 @@ protected:
   ~vtkLightFieldViewer() override;
 
 private:
-  vtkLightFieldViewer(const vtkLightFieldViewer&) = delete;
-  void operator=(const vtkLightFieldViewer&) = delete;
-
   // Gives a window opened later the main window's rendering mode.
   void ShowSecondaryWindow(vtkRenderWindow* window);
   // Turns the probe's camera as the main one and draws the open windows.
