@@ -1,6 +1,7 @@
 #include "field/propagation.h"
 
 #include "field/light_field.h"
+#include "fields_for_tests.h"
 #include "scenes_for_tests.h"
 
 #include <gtest/gtest.h>
@@ -12,14 +13,7 @@ using namespace vlf;
 
 namespace {
 LightField build(const Scene& scene, std::size_t directions, int resolution, double elementSize, double tolerance = 1e-6) {
-  FieldParameters p;
-  p.directions = directions;
-  p.resolution = resolution;
-  p.elementSize = elementSize;
-  p.tolerance = tolerance;
-  BuildOptions quiet;
-  quiet.quiet = true;
-  return buildLightField(scene, p, quiet);
+  return fields::build(scene, fields::parameters(directions, resolution, elementSize, tolerance));
 }
 
 // Largest relative deviation of the inner sides' radiance from `expected`.
@@ -103,9 +97,7 @@ TEST(Propagation, IrradianceBelowASquareEmitterMatchesTheFormFactor) {
   const double s = 0.5, h = 0.5, L = 1.0;
   const Scene scene = scenes::squareEmitterOverFloor(s, h, L, 1.0);
   const FieldParameters preset = FieldParameters::preset(Quality::Default, scene);
-  BuildOptions quiet;
-  quiet.quiet = true;
-  const LightField field = buildLightField(scene, preset, quiet);
+  const LightField field = fields::build(scene, preset);
   // The floor element nearest the centre; the analytic value at its centroid.
   double best = 1e30;
   std::uint32_t centre = 0;

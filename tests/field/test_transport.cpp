@@ -1,6 +1,7 @@
 #include "field/transport.h"
 
 #include "field/light_field.h"
+#include "fields_for_tests.h"
 #include "scenes_for_tests.h"
 
 #include <gtest/gtest.h>
@@ -15,9 +16,7 @@ LightField smallField(const Scene& scene, double elementSize) {
   p.directions = 108;
   p.resolution = 48;
   p.elementSize = elementSize;
-  BuildOptions quiet;
-  quiet.quiet = true;
-  return buildLightField(scene, p, quiet);
+  return fields::build(scene, p);
 }
 } // namespace
 

@@ -9,6 +9,7 @@
 #include "object/object_view.h"
 #include "render/field_shading.h"
 #include "render/renderer.h"
+#include "fields_for_tests.h"
 #include "scenes_for_tests.h"
 #include "util/error.h"
 
@@ -45,9 +46,7 @@ const LightField& builtField() {
     FieldParameters p = FieldParameters::preset(Quality::Draft, cornellBox());
     p.directions = 108;
     p.resolution = 32;
-    BuildOptions quiet;
-    quiet.quiet = true;
-    return buildLightField(cornellBox(), p, quiet);
+    return fields::build(cornellBox(), p);
   }();
   return field;
 }
@@ -199,9 +198,7 @@ TEST_F(FieldFile, KeepsWhetherTheDirectLightWasSampledApart) {
   p.directions = 48;
   p.resolution = 16;
   p.directSamples = 0;
-  BuildOptions quiet;
-  quiet.quiet = true;
-  const LightField carried = buildLightField(cornellBox(), p, quiet);
+  const LightField carried = fields::build(cornellBox(), p);
   const fs::path path = file("carried.vdb");
   saveLightField(carried, cornellBox(), path);
   EXPECT_EQ(readFieldFileInfo(path).parameters.directSamples, 0);

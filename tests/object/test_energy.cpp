@@ -1,5 +1,6 @@
 #include "object/energy.h"
 
+#include "fields_for_tests.h"
 #include "scenes_for_tests.h"
 #include "geometry/shapes.h"
 
@@ -10,25 +11,12 @@
 #include <iostream>
 
 using namespace vlf;
+using fields::at;
 
 namespace {
 
 LightField build(const Scene& scene, double elementSize, std::size_t directions = 300) {
-  FieldParameters p;
-  p.directions = directions;
-  p.resolution = 64;
-  p.elementSize = elementSize;
-  p.tolerance = 1e-5;
-  BuildOptions o;
-  o.quiet = true;
-  return buildLightField(scene, p, o);
-}
-
-ObjectTransform at(const glm::dvec3& position, double scale) {
-  ObjectTransform t;
-  t.translation = position;
-  t.scale = scale;
-  return t;
+  return fields::build(scene, fields::parameters(directions, 64, elementSize));
 }
 
 ObjectEnergy energyOf(const Scene& scene, const LightField& field, const DynamicObject& object, ObjectShadingMode mode) {

@@ -37,9 +37,7 @@ struct CornellWithSphere {
   std::unique_ptr<ObjectShader> shader;
 
   CornellWithSphere() {
-    BuildOptions quiet;
-    quiet.quiet = true;
-    field = buildLightField(scene, FieldParameters::preset(Quality::Draft, scene), quiet);
+    field = fields::build(scene, FieldParameters::preset(Quality::Draft, scene));
     embree = std::make_unique<EmbreeScene>(scene);
     fieldShading = std::make_unique<FieldShading>(scene, field);
     objectShading = std::make_unique<ObjectShading>(scene, field, *embree);

@@ -2,6 +2,7 @@
 
 #include "util/error.h"
 #include "geometry/obj_loader.h"
+#include "fields_for_tests.h"
 #include "scenes_for_tests.h"
 
 #include <gtest/gtest.h>
@@ -30,9 +31,7 @@ struct Rendered {
     p.resolution = resolution;
     p.elementSize = elementFraction * scene.bounds().radius();
     p.tolerance = 1e-5;
-    BuildOptions quiet;
-    quiet.quiet = true;
-    field = buildLightField(scene, p, quiet);
+    field = fields::build(scene, p);
     shading = std::make_unique<FieldShading>(scene, field);
     embree = std::make_unique<EmbreeScene>(scene);
   }

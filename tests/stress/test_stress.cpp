@@ -8,6 +8,7 @@
 #include "geometry/embree_scene.h"
 #include "field/emitters.h"
 #include "render/renderer.h"
+#include "fields_for_tests.h"
 #include "scenes_for_tests.h"
 
 #include <gtest/gtest.h>
@@ -94,9 +95,7 @@ FieldParameters stressParameters() {
 }
 
 LightField build(const Scene& scene, const FieldParameters& p = stressParameters()) {
-  BuildOptions quiet;
-  quiet.quiet = true;
-  return buildLightField(scene, p, quiet);
+  return fields::build(scene, p);
 }
 
 bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }

@@ -27,7 +27,7 @@
 #include "vtkTransform.h"
 #include "vtkUnsignedCharArray.h"
 
-#include "vtk_fixtures.h"
+#include "vtk_view_fixtures.h"
 
 #include "geometry/shapes.h"
 #include "render/camera.h"
@@ -55,22 +55,13 @@ struct Shadow
   int pixels = 0;
 };
 
-class ObjectView : public ::testing::Test
+class ObjectView : public ViewedCornellBox
 {
 protected:
   void SetUp() override
   {
-    reader->SetFileName(cornellBoxPath.c_str());
-    builder->SetInputConnection(reader->GetOutputPort());
-    builder->SetQualityToDraft();
-    filter->SetInputConnection(0, builder->GetOutputPort(1));
-    filter->SetObjectData(vlf::polyDataFromScene(vlf::makeSphere(2)));
-    filter->SetScale(50.0);
-    filter->SetTranslation(330.0, 110.0, 150.0);
-    filter->SetShadingMode(vtkLightFieldDynamicObject::SHADING_ADVANCED);
-    filter->SetShadowMode(vtkLightFieldDynamicObject::SHADOWS_SOFT);
-    viewer->SetMeshConnection(builder->GetOutputPort(0));
-    viewer->SetFieldConnection(builder->GetOutputPort(1));
+    this->PlaceBall(filter, { 330.0, 110.0, 150.0 }, vtkLightFieldDynamicObject::SHADING_ADVANCED,
+      vtkLightFieldDynamicObject::SHADOWS_SOFT);
     viewer->GetRenderWindow()->SetOffScreenRendering(1);
     viewer->GetRenderWindow()->SetSize(size, size);
     viewer->SetShowStatus(false);
@@ -146,10 +137,7 @@ protected:
     interactor->InvokeEvent(vtkCommand::CharEvent);
   }
 
-  vtkNew<vtkVLFSceneReader> reader;
-  vtkNew<vtkLightFieldBuilder> builder;
   vtkNew<vtkLightFieldDynamicObject> filter;
-  vtkNew<vtkLightFieldViewer> viewer;
   vtkNew<vtkLightFieldObjectView> view;
   vtkNew<vtkGenericRenderWindowInteractor> interactor;
 };

@@ -18,7 +18,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
-#include "vtk_fixtures.h"
+#include "vtk_view_fixtures.h"
 
 #include "io/image.h"
 
@@ -27,16 +27,11 @@
 namespace
 {
 
-class Viewer : public ::testing::Test
+class Viewer : public ViewedCornellBox
 {
 protected:
   void SetUp() override
   {
-    reader->SetFileName(cornellBoxPath.c_str());
-    builder->SetInputConnection(reader->GetOutputPort());
-    builder->SetQualityToDraft();
-    viewer->SetMeshConnection(builder->GetOutputPort(0));
-    viewer->SetFieldConnection(builder->GetOutputPort(1));
     viewer->GetRenderWindow()->SetOffScreenRendering(1);
     viewer->GetRenderWindow()->SetSize(200, 200);
     aim(viewer->GetRenderer()->GetActiveCamera(), { 278, 273, -800 }, { 278, 273, 0 }, 39.3);
@@ -51,9 +46,6 @@ protected:
     interactor->InvokeEvent(vtkCommand::CharEvent);
   }
 
-  vtkNew<vtkVLFSceneReader> reader;
-  vtkNew<vtkLightFieldBuilder> builder;
-  vtkNew<vtkLightFieldViewer> viewer;
   vtkNew<vtkGenericRenderWindowInteractor> interactor;
 };
 

@@ -32,7 +32,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
-#include "vtk_fixtures.h"
+#include "vtk_view_fixtures.h"
 
 #include "geometry/overlap.h"
 #include "geometry/shapes.h"
@@ -50,7 +50,7 @@ namespace
 
 constexpr int size = 320;
 
-class Window : public ::testing::Test
+class Window : public ViewedCornellBox
 {
 protected:
   void SetUp() override
@@ -59,18 +59,9 @@ protected:
     {
       GTEST_SKIP() << "no X display (ctest -L window runs under xvfb-run)";
     }
-    reader->SetFileName(cornellBoxPath.c_str());
-    builder->SetInputConnection(reader->GetOutputPort());
-    builder->SetQualityToDraft();
-    filter->SetInputConnection(0, builder->GetOutputPort(1));
-    filter->SetObjectData(vlf::polyDataFromScene(vlf::makeSphere(2)));
-    filter->SetScale(50.0);
     // Its box clear of the blocks: x 350 to 450, y 60 to 160, z 100 to 200.
-    filter->SetTranslation(400.0, 110.0, 150.0);
-    filter->SetShadingMode(vtkLightFieldDynamicObject::SHADING_SIMPLE);
-    filter->SetShadowMode(vtkLightFieldDynamicObject::SHADOWS_HARD);
-    viewer->SetMeshConnection(builder->GetOutputPort(0));
-    viewer->SetFieldConnection(builder->GetOutputPort(1));
+    this->PlaceBall(filter, { 400.0, 110.0, 150.0 }, vtkLightFieldDynamicObject::SHADING_SIMPLE,
+      vtkLightFieldDynamicObject::SHADOWS_HARD);
     viewer->GetRenderWindow()->SetSize(size, size);
     aim(viewer->GetRenderer()->GetActiveCamera(), { 278, 450, -500 }, { 300, 50, 200 }, 45);
     viewer->SetupInteractor(interactor);
@@ -154,10 +145,7 @@ protected:
     return *vtkLightFieldDataObject::SafeDownCast(builder->GetOutputDataObject(1))->GetScene();
   }
 
-  vtkNew<vtkVLFSceneReader> reader;
-  vtkNew<vtkLightFieldBuilder> builder;
   vtkNew<vtkLightFieldDynamicObject> filter;
-  vtkNew<vtkLightFieldViewer> viewer;
   vtkNew<vtkLightFieldObjectView> view;
   vtkNew<vtkRenderWindowInteractor> interactor;
 };
