@@ -182,8 +182,10 @@ const std::pair<const char*, StatsMember> statsAt[] = {
 
 nlohmann::json BuildStats::toJson() const {
   nlohmann::json j = nlohmann::json::object();
-  for (const auto& [at, member] : statsAt)
-    std::visit([&](auto m) { j[nlohmann::json::json_pointer(at)] = this->*m; }, member);
+  for (const auto& [at, member] : statsAt) {
+    const nlohmann::json::json_pointer pointer(at);
+    std::visit([&](auto m) { j[pointer] = this->*m; }, member);
+  }
   j["seconds"]["total"] = totalSeconds();
   return j;
 }
