@@ -18,6 +18,8 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
+#include "vtk_view_fixtures.h"
+
 #include "io/image.h"
 
 #include <gtest/gtest.h>
@@ -25,23 +27,14 @@
 namespace
 {
 
-class Viewer : public ::testing::Test
+class Viewer : public ViewedCornellBox
 {
 protected:
   void SetUp() override
   {
-    reader->SetFileName(VLF_DATA_DIR "/scenes/cornell-box.obj");
-    builder->SetInputConnection(reader->GetOutputPort());
-    builder->SetQualityToDraft();
-    viewer->SetMeshConnection(builder->GetOutputPort(0));
-    viewer->SetFieldConnection(builder->GetOutputPort(1));
     viewer->GetRenderWindow()->SetOffScreenRendering(1);
     viewer->GetRenderWindow()->SetSize(200, 200);
-    vtkCamera* camera = viewer->GetRenderer()->GetActiveCamera();
-    camera->SetPosition(278, 273, -800);
-    camera->SetFocalPoint(278, 273, 0);
-    camera->SetViewUp(0, 1, 0);
-    camera->SetViewAngle(39.3);
+    aim(viewer->GetRenderer()->GetActiveCamera(), { 278, 273, -800 }, { 278, 273, 0 }, 39.3);
     viewer->SetupInteractor(interactor);
     viewer->Render();
   }
@@ -53,9 +46,6 @@ protected:
     interactor->InvokeEvent(vtkCommand::CharEvent);
   }
 
-  vtkNew<vtkVLFSceneReader> reader;
-  vtkNew<vtkLightFieldBuilder> builder;
-  vtkNew<vtkLightFieldViewer> viewer;
   vtkNew<vtkGenericRenderWindowInteractor> interactor;
 };
 

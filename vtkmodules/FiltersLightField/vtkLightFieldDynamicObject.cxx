@@ -32,8 +32,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
+#include <utility>
 
 vtkStandardNewMacro(vtkLightFieldDynamicObject);
 
@@ -171,10 +174,20 @@ vtkSmartPointer<vtkDoubleArray> oneValue(const char* name, double value)
   return array;
 }
 
-double channelSum(const glm::dvec3& v)
+// A column's one value: the sum of a quantity's three channels, or the
+// number itself (implicit, so that a row of the table names the quantity alone).
+struct Total
 {
-  return v.x + v.y + v.z;
-}
+  Total(const glm::dvec3& channels)
+    : value(channels.x + channels.y + channels.z)
+  {
+  }
+  Total(double number)
+    : value(number)
+  {
+  }
+  double value;
+};
 } // namespace
 
 // What is kept between executions.
@@ -214,8 +227,7 @@ vtkLightFieldDynamicObject::vtkLightFieldDynamicObject()
   // The core's defaults.
   this->ShadingMode = static_cast<int>(vlf::ObjectShadingSettings{}.mode);
   this->ShadowMode = static_cast<int>(vlf::ObjectShadowSettings{}.mode);
-  this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(3);
+  this->SetPortTypes({ "vtkLightFieldDataObject", "vtkPolyData" }, { "vtkPolyData", "vtkPolyData", "vtkTable" });
 }
 
 vtkLightFieldDynamicObject::~vtkLightFieldDynamicObject()
@@ -250,33 +262,6 @@ void vtkLightFieldDynamicObject::SetObjectData(vtkPolyData* object)
   this->SetInputDataInternal(1, object);
 }
 
-vtkPolyData* vtkLightFieldDynamicObject::GetObjectMesh()
-{
-  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(0));
-}
-
-vtkPolyData* vtkLightFieldDynamicObject::GetElementMesh()
-{
-  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1));
-}
-
-vtkTable* vtkLightFieldDynamicObject::GetEnergy()
-{
-  return vtkTable::SafeDownCast(this->GetOutputDataObject(2));
-}
-
-int vtkLightFieldDynamicObject::FillInputPortInformation(int port, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkLightFieldDataObject" : "vtkPolyData");
-  return 1;
-}
-
-int vtkLightFieldDynamicObject::FillOutputPortInformation(int port, vtkInformation* info)
-{
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 2 ? "vtkTable" : "vtkPolyData");
-  return 1;
-}
-
 int vtkLightFieldDynamicObject::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -284,43 +269,24 @@ int vtkLightFieldDynamicObject::RequestData(
   vtkPolyData* objectOut = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* meshOut = vtkPolyData::GetData(outputVector, 1);
   vtkTable* energyOut = vtkTable::GetData(outputVector, 2);
-  auto clear = [&]
-  {
-    objectOut->Initialize();
-    meshOut->Initialize();
-    energyOut->Initialize();
-  };
-  clear();
-  this->LastShadingMs = this->LastShadowMs = 0.0;
-  this->LastCutMs = this->LastDirectMs = this->LastSolveMs = 0.0;
-  this->LastIterations = -1;
-  vtkLightFieldDataObject* input = this->GetInputField(inputVector);
-  vtkPolyData* objectIn = vtkPolyData::GetData(inputVector[1]);
-  if (!input)
-  {
-    return 0;
-  }
-  if (!objectIn)
-  {
-    vtkErrorMacro("no object on input port 1");
-    return 0;
-  }
-  const int done = this->RunCore(
+  this->Last = LastExecution{};
+  return this->FillOutputs(outputVector,
     [&]
     {
-      this->UpdateStaticSide(input);
+      vtkLightFieldDataObject& input = this->InputField(inputVector);
+      vtkPolyData* objectIn = vtkPolyData::GetData(inputVector[1]);
+      if (!objectIn)
+      {
+        throw std::invalid_argument("no object on input port 1");
+      }
+      this->UpdateStaticSide(&input);
       this->UpdateObject(objectIn);
       this->PlaceObject();
       this->FillObjectOutput(objectOut);
       this->FillElementOutput(meshOut);
-      this->LastUpdateMs = millisecondsSince(start);
+      this->Last.updateMs = millisecondsSince(start);
       this->FillEnergyOutput(energyOut);
     });
-  if (!done)
-  {
-    clear();
-  }
-  return done;
 }
 
 // The static side, kept while the input field is the same: the Embree scene,
@@ -431,7 +397,7 @@ void vtkLightFieldDynamicObject::PlaceObject()
     shadows.mode = static_cast<vlf::ObjectShadowMode>(this->ShadowMode);
     const Clock::time_point start = Clock::now();
     c.placement = vlf::placeObjectInField(*c.coupling, *c.object, shading, shadows);
-    this->LastShadingMs = millisecondsSince(start);
+    this->Last.shadingMs = millisecondsSince(start);
     ++this->PlacementCount;
     c.placed = c.placedNow = true;
     c.placedAt = c.transform;
@@ -440,16 +406,16 @@ void vtkLightFieldDynamicObject::PlaceObject()
   }
   if (const std::optional<vlf::FieldUpdate>& update = c.placement.update)
   {
-    this->LastIterations = update->iterations;
+    this->Last.iterations = update->iterations;
     if (c.placedNow)
     {
-      this->LastCutMs = 1e3 * update->secondsCut;
-      this->LastDirectMs = 1e3 * update->secondsDirect;
-      this->LastSolveMs = 1e3 * update->secondsSolve;
+      this->Last.cutMs = 1e3 * update->secondsCut;
+      this->Last.directMs = 1e3 * update->secondsDirect;
+      this->Last.solveMs = 1e3 * update->secondsSolve;
     }
   }
-  this->LastEvaluated = static_cast<vtkIdType>(c.placement.changes.evaluated);
-  this->LastSkipped = static_cast<vtkIdType>(c.placement.changes.skipped);
+  this->Last.evaluatedSides = static_cast<vtkIdType>(c.placement.changes.evaluated);
+  this->Last.skippedSides = static_cast<vtkIdType>(c.placement.changes.skipped);
 }
 
 // Port 0: the object in world space, each triangle cut into Subdivisions^2.
@@ -570,13 +536,13 @@ void vtkLightFieldDynamicObject::FillElementOutput(vtkPolyData* output)
   output->GetCellData()->AddArray(irradiance);
   output->GetPointData()->AddArray(pointMean(base, front, c.elementArea, "radiance"));
   output->GetPointData()->SetActiveScalars("radiance");
-  this->LastShadowMs = millisecondsSince(start);
+  this->Last.shadowMs = millisecondsSince(start);
 
   vtkFieldData* fieldData = output->GetFieldData();
   fieldData->AddArray(oneValue("evaluated_sides", static_cast<double>(changes.evaluated)));
   fieldData->AddArray(oneValue("skipped_sides", static_cast<double>(changes.skipped)));
-  fieldData->AddArray(oneValue("shading_ms", this->LastShadingMs));
-  fieldData->AddArray(oneValue("shadow_ms", this->LastShadowMs));
+  fieldData->AddArray(oneValue("shading_ms", this->Last.shadingMs));
+  fieldData->AddArray(oneValue("shadow_ms", this->Last.shadowMs));
 }
 
 // Port 2: the object's energy, the work done and, with a field mode, the
@@ -588,38 +554,44 @@ void vtkLightFieldDynamicObject::FillEnergyOutput(vtkTable* output)
   const vlf::ElementChanges& changes = placement.changes;
   const vlf::ObjectEnergy energy =
     vlf::objectEnergy(*c.object, placement.lighting, *c.scene, c.field->elements, changes);
-  auto column = [output](const char* name, double value) { output->AddColumn(oneValue(name, value)); };
-  column("intercepted", channelSum(energy.intercepted));
-  column("absorbed", channelSum(energy.absorbed));
-  column("reemitted", channelSum(energy.reemitted));
-  column("static_received_change", channelSum(energy.staticReceivedChange));
-  column("static_absorbed_change", channelSum(energy.staticAbsorbedChange));
-  column("closed_imbalance", energy.closedImbalance());
-  column("evaluated_sides", static_cast<double>(changes.evaluated));
-  column("skipped_sides", static_cast<double>(changes.skipped));
-  column("bounces", placement.lighting.bounces);
-  column("shading_ms", this->LastShadingMs);
-  column("shadow_ms", this->LastShadowMs);
-  column("update_ms", this->LastUpdateMs);
-  if (!placement.update)
-  {
-    return;
-  }
-  const vlf::FieldUpdate& update = *placement.update;
+  // Without a field mode there is no coupled ledger nor solve: the columns
+  // from "emitted" on are left out (and `update` is only a stand-in).
+  const vlf::FieldUpdate none;
+  const vlf::FieldUpdate& update = placement.update ? *placement.update : none;
   const vlf::CoupledLedger& ledger = update.ledger;
-  column("emitted", channelSum(ledger.emitted));
-  column("absorbed_by_scene", channelSum(ledger.absorbedByScene));
-  column("absorbed_by_object", channelSum(ledger.absorbedByObject));
-  column("escaped", channelSum(ledger.escaped));
-  column("unshot", channelSum(ledger.unshot));
-  column("intercepted_by_object", channelSum(ledger.interceptedByObject));
-  column("imbalance", ledger.imbalance());
-  column("cut_rays", static_cast<double>(update.cutRays));
-  column("iterations", update.iterations);
-  column("residual", update.residual);
-  column("cut_ms", this->LastCutMs);
-  column("direct_ms", this->LastDirectMs);
-  column("solve_ms", this->LastSolveMs);
+  const std::pair<const char*, Total> columns[] = {
+    { "intercepted", energy.intercepted },
+    { "absorbed", energy.absorbed },
+    { "reemitted", energy.reemitted },
+    { "static_received_change", energy.staticReceivedChange },
+    { "static_absorbed_change", energy.staticAbsorbedChange },
+    { "closed_imbalance", energy.closedImbalance() },
+    { "evaluated_sides", this->Last.evaluatedSides },
+    { "skipped_sides", this->Last.skippedSides },
+    { "bounces", placement.lighting.bounces },
+    { "shading_ms", this->Last.shadingMs },
+    { "shadow_ms", this->Last.shadowMs },
+    { "update_ms", this->Last.updateMs },
+    { "emitted", ledger.emitted },
+    { "absorbed_by_scene", ledger.absorbedByScene },
+    { "absorbed_by_object", ledger.absorbedByObject },
+    { "escaped", ledger.escaped },
+    { "unshot", ledger.unshot },
+    { "intercepted_by_object", ledger.interceptedByObject },
+    { "imbalance", ledger.imbalance() },
+    { "cut_rays", update.cutRays },
+    { "iterations", update.iterations },
+    { "residual", update.residual },
+    { "cut_ms", this->Last.cutMs },
+    { "direct_ms", this->Last.directMs },
+    { "solve_ms", this->Last.solveMs },
+  };
+  constexpr std::size_t withoutFieldMode = 12;
+  const std::size_t shown = placement.update ? std::size(columns) : withoutFieldMode;
+  for (std::size_t i = 0; i < shown; ++i)
+  {
+    output->AddColumn(oneValue(columns[i].first, columns[i].second.value));
+  }
 }
 
 std::string vtkLightFieldDynamicObject::PropertyOf(const std::string& parameter) const
@@ -656,14 +628,14 @@ void vtkLightFieldDynamicObject::PrintSelf(ostream& os, vtkIndent indent)
      << this->DefaultReflectance[2] << "\n";
   os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
   os << indent << "Subdivisions: " << this->Subdivisions << "\n";
-  os << indent << "LastShadingTime: " << this->LastShadingMs << " ms\n";
-  os << indent << "LastShadowTime: " << this->LastShadowMs << " ms\n";
-  os << indent << "LastUpdateTime: " << this->LastUpdateMs << " ms\n";
-  os << indent << "LastCutTime: " << this->LastCutMs << " ms\n";
-  os << indent << "LastDirectTime: " << this->LastDirectMs << " ms\n";
-  os << indent << "LastSolveTime: " << this->LastSolveMs << " ms\n";
-  os << indent << "LastIterations: " << this->LastIterations << "\n";
-  os << indent << "LastEvaluatedSides: " << this->LastEvaluated << "\n";
-  os << indent << "LastSkippedSides: " << this->LastSkipped << "\n";
+  os << indent << "LastShadingTime: " << this->Last.shadingMs << " ms\n";
+  os << indent << "LastShadowTime: " << this->Last.shadowMs << " ms\n";
+  os << indent << "LastUpdateTime: " << this->Last.updateMs << " ms\n";
+  os << indent << "LastCutTime: " << this->Last.cutMs << " ms\n";
+  os << indent << "LastDirectTime: " << this->Last.directMs << " ms\n";
+  os << indent << "LastSolveTime: " << this->Last.solveMs << " ms\n";
+  os << indent << "LastIterations: " << this->Last.iterations << "\n";
+  os << indent << "LastEvaluatedSides: " << this->Last.evaluatedSides << "\n";
+  os << indent << "LastSkippedSides: " << this->Last.skippedSides << "\n";
   os << indent << "PlacementCount: " << this->PlacementCount << "\n";
 }

@@ -27,9 +27,8 @@
 
 #include "vlfFiltersLightFieldModule.h"
 #include "vtkLightFieldAlgorithm.h"
-
-class vtkImageData;
-class vtkPolyData;
+#include "vtkImageData.h" // for the output getters
+#include "vtkPolyData.h" // for the output getters
 
 class VLFFILTERSLIGHTFIELD_EXPORT vtkLightFieldProbe : public vtkLightFieldAlgorithm
 {
@@ -63,24 +62,19 @@ public:
   vtkGetMacro(ImageHeight, int);
   ///@}
 
-  vtkPolyData* GetSphereOutput();
-  vtkImageData* GetImageOutput();
+  vtkPolyData* GetSphereOutput() { return vtkPolyData::SafeDownCast(this->GetOutputDataObject(0)); }
+  vtkImageData* GetImageOutput() { return vtkImageData::SafeDownCast(this->GetOutputDataObject(1)); }
 
 protected:
   vtkLightFieldProbe();
   ~vtkLightFieldProbe() override = default;
 
-  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double Point[3] = { 0.0, 0.0, 0.0 };
   double Radius = 1.0;
   int ImageHeight = 64;
-
-private:
-  vtkLightFieldProbe(const vtkLightFieldProbe&) = delete;
-  void operator=(const vtkLightFieldProbe&) = delete;
 };
 
 #endif
