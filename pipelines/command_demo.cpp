@@ -78,7 +78,8 @@ void addDemoCommand(CLI::App& app) {
                   << " iterations)\n"
                   << "  energy: emitted " << total(l["emitted"]) << " = absorbed by the scene "
                   << total(l["absorbed_by_scene"]) << " + by the object " << total(l["absorbed_by_object"])
-                  << " + escaped " << total(l["escaped"]) << " + unshot " << total(l["unshot"]) << " (imbalance "
+                  << " + escaped " << total(l["escaped"]) << " + unshot " << total(l["unshot"]) << " + quadrature "
+                  << total(l["quadrature"]) << " (imbalance "
                   << l["imbalance"].get<double>() << ")\n";
       } else {
         std::cout << "  energy: the object intercepts " << total(energy["object"]["intercepted"]) << ", absorbs "

@@ -32,8 +32,10 @@ void printFieldSummary(const LightField& field, std::ostream& out) {
     const LedgerEntry& e = field.solution.ledger.back();
     const glm::dvec3 emitted = e.emitted;
     auto share = [&](const glm::dvec3& v) { return 100.0 * (v.x + v.y + v.z) / (emitted.x + emitted.y + emitted.z); };
-    out << format("  energy (Ke x scene unit^2 x sr): emitted %.4g, absorbed %.2f%%, escaped %.2f%%, unshot %.2g%%, imbalance %.1e\n",
-                  emitted.x + emitted.y + emitted.z, share(e.absorbed), share(e.escaped), share(e.unshot), e.imbalance());
+    out << format("  energy (Ke x scene unit^2 x sr): emitted %.4g, absorbed %.2f%%, escaped %.2f%%, unshot %.2g%%,"
+                  " quadrature %.2f%%, imbalance %.1e\n",
+                  emitted.x + emitted.y + emitted.z, share(e.absorbed), share(e.escaped), share(e.unshot),
+                  share(e.quadrature), e.imbalance());
   }
 }
 

@@ -214,7 +214,8 @@ nlohmann::json ledgerJson(const std::vector<LedgerEntry>& ledger) {
   auto rgb = [](const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
   for (const LedgerEntry& e : ledger)
     rows.push_back({{"iteration", e.iteration}, {"emitted", rgb(e.emitted)}, {"absorbed", rgb(e.absorbed)},
-                    {"escaped", rgb(e.escaped)}, {"unshot", rgb(e.unshot)}, {"residual", e.residual},
+                    {"escaped", rgb(e.escaped)}, {"unshot", rgb(e.unshot)}, {"quadrature", rgb(e.quadrature)},
+                    {"residual", e.residual},
                     {"imbalance", e.imbalance()}});
   return rows;
 }

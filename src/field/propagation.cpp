@@ -10,7 +10,7 @@
 namespace vlf {
 
 double LedgerEntry::imbalance() const {
-  const glm::dvec3 gap = emitted - absorbed - escaped - unshot;
+  const glm::dvec3 gap = emitted - absorbed - escaped - unshot - quadrature;
   double worst = 0.0;
   for (int c = 0; c < 3; ++c)
     if (emitted[c] > 0.0) worst = std::max(worst, std::abs(gap[c]) / emitted[c]);
@@ -46,36 +46,6 @@ glm::dvec3 dot3(const Field3& a, const Field3& b) {
   return sum;
 }
 
-// Ledger of the field's unknown U (B, or the reflected part R), given GU = G U.
-// source = C q (q = Le, or rho E_direct / pi); received adds the direct light.
-LedgerEntry account(int iteration, const TransportMatrix& T, const Field3& source, const Field3& directReceived,
-                    const Field3& reflectance, const Field3& U, const Field3& GU, const DirectLight* direct) {
-  LedgerEntry e;
-  e.iteration = iteration;
-  glm::dvec3 residualMagnitude(0.0), received(0.0), fieldSource(0.0);
-  for (std::size_t x = 0; x < T.sides(); ++x) {
-    const double C = T.crossings[x / 2];
-    const glm::dvec3 residual = source[x] + reflectance[x] * GU[x] - C * U[x];
-    fieldSource += source[x];
-    received += directReceived[x];
-    e.absorbed += (1.0 - reflectance[x]) * (GU[x] + directReceived[x]);
-    e.escaped += double(T.escapes[x]) * U[x];
-    e.unshot += residual;
-    residualMagnitude += glm::abs(residual);
-  }
-  // Field only: the emitters' light enters as the source. Sampled direct: it
-  // arrives as directReceived, and what the emitters sent past every surface escaped.
-  e.emitted = direct ? direct->emittedPower / T.fluxPerRay : fieldSource;
-  if (direct) e.escaped += e.emitted - received;
-  for (int c = 0; c < 3; ++c)
-    if (e.emitted[c] > 0.0) e.residual = std::max(e.residual, residualMagnitude[c] / e.emitted[c]);
-  e.emitted *= T.fluxPerRay;
-  e.absorbed *= T.fluxPerRay;
-  e.escaped *= T.fluxPerRay;
-  e.unshot *= T.fluxPerRay;
-  return e;
-}
-
 // The system per side x and channel: the unknown U solves C U = C q + rho G U,
 // q = Le with the field carrying everything, q = rho E_direct / pi with the
 // first bounce sampled apart. It is solved as M U = b, b = C q / rho and
@@ -84,6 +54,43 @@ LedgerEntry account(int iteration, const TransportMatrix& T, const Field3& sourc
 struct System {
   Field3 emission, reflectance, q, source, directReceived, diagonal, unknown;
 };
+
+// Ledger of the field's unknown U (B, or the reflected part R), given GU = G U.
+// source = C q (q = Le, or rho E_direct / pi); received adds the direct light.
+LedgerEntry account(int iteration, const TransportMatrix& T, const System& s, const Field3& U, const Field3& GU,
+                    const DirectLight* direct) {
+  LedgerEntry e;
+  e.iteration = iteration;
+  glm::dvec3 residualMagnitude(0.0), received(0.0), fieldSource(0.0), escapedEmission(0.0);
+  for (std::size_t x = 0; x < T.sides(); ++x) {
+    const double C = T.crossings[x / 2];
+    const glm::dvec3 residual = s.source[x] + s.reflectance[x] * GU[x] - C * U[x];
+    fieldSource += s.source[x];
+    received += s.directReceived[x];
+    e.absorbed += (1.0 - s.reflectance[x]) * (GU[x] + s.directReceived[x]);
+    e.escaped += double(T.escapes[x]) * U[x];
+    escapedEmission += double(T.escapes[x]) * s.emission[x];
+    e.unshot += residual;
+    residualMagnitude += glm::abs(residual);
+  }
+  // Field only: the emitters' light enters as the source. Sampled direct: it
+  // arrives as directReceived; the emitters' light on the rays that leave
+  // the scene from an emitter escaped (U is then only the reflected part),
+  // and the rest of what directReceived misses is the quadrature term.
+  e.emitted = direct ? direct->emittedPower / T.fluxPerRay : fieldSource;
+  if (direct) {
+    e.escaped += escapedEmission;
+    e.quadrature = e.emitted - escapedEmission - received;
+  }
+  for (int c = 0; c < 3; ++c)
+    if (e.emitted[c] > 0.0) e.residual = std::max(e.residual, residualMagnitude[c] / e.emitted[c]);
+  e.emitted *= T.fluxPerRay;
+  e.absorbed *= T.fluxPerRay;
+  e.escaped *= T.fluxPerRay;
+  e.unshot *= T.fluxPerRay;
+  e.quadrature *= T.fluxPerRay;
+  return e;
+}
 
 System setUpSystem(const Scene& scene, const ElementMesh& elements, const TransportMatrix& T,
                    const DirectLight* direct) {
@@ -125,7 +132,7 @@ void conjugateGradients(const TransportMatrix& T, const System& s, const Propaga
     for (int c = 0; c < 3; ++c)
       r[x][c] = s.unknown[x][c] > 0.0 ? s.source[x][c] / s.reflectance[x][c] - s.diagonal[x][c] * U[x][c] + GU[x][c]
                                       : 0.0;
-  result.ledger.push_back(account(0, T, s.source, s.directReceived, s.reflectance, U, GU, direct));
+  result.ledger.push_back(account(0, T, s, U, GU, direct));
 
   glm::dvec3 rz(0.0), rzPrevious(0.0);
   int iteration = 0;
@@ -150,7 +157,7 @@ void conjugateGradients(const TransportMatrix& T, const System& s, const Propaga
       GU[x] += alpha * Gp[x];
     }
     rzPrevious = rz;
-    result.ledger.push_back(account(iteration, T, s.source, s.directReceived, s.reflectance, U, GU, direct));
+    result.ledger.push_back(account(iteration, T, s, U, GU, direct));
   }
   result.iterations = iteration;
 }
@@ -189,8 +196,7 @@ Radiosity propagate(const Scene& scene, const ElementMesh& elements, const Trans
   conjugateGradients(T, system, options, direct, U, GU, result);
   // G U afresh: the running product gathers rounding over the iterations.
   multiplyTransport(T, U, GU);
-  result.ledger.back() = account(result.iterations, T, system.source, system.directReceived, system.reflectance, U,
-                                 GU, direct);
+  result.ledger.back() = account(result.iterations, T, system, U, GU, direct);
   result.converged = result.ledger.back().residual <= options.tolerance;
   writeSolution(T, system, U, GU, direct, result);
   return result;

@@ -32,8 +32,15 @@ struct LedgerEntry {
   glm::dvec3 absorbed{0.0}; // by the surfaces, (1 - rho) times what they receive
   glm::dvec3 escaped{0.0};  // out of the scene to the black background
   glm::dvec3 unshot{0.0};   // received and not yet re-emitted: the signed residual power
+  // With the direct light sampled apart: the emitters' power less what
+  // escapes along the rays from them and less the direct light the surfaces
+  // receive as the field counts it (per side C E / pi rays' worth, a
+  // quadrature of the emitted power by the direct-light points and the
+  // crossing counts). Signed, a discretisation error, not a leak: so that a
+  // closed scene's `escaped` is what really leaves it.
+  glm::dvec3 quadrature{0.0};
   double residual = 0.0;    // max over channels of sum |residual power| / emitted
-  // emitted - absorbed - escaped - unshot, relative to emitted (max over channels)
+  // emitted - absorbed - escaped - unshot - quadrature, relative to emitted (max over channels)
   double imbalance() const;
 };
 

@@ -375,6 +375,7 @@ std::vector<LedgerEntry> ledgerFromJson(const nlohmann::json& rows) {
     e.absorbed = rgb(row.at("absorbed"));
     e.escaped = rgb(row.at("escaped"));
     e.unshot = rgb(row.at("unshot"));
+    e.quadrature = rgb(row.at("quadrature"));
     e.residual = number(row.at("residual"));
     ledger.push_back(e);
   }

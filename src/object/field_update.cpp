@@ -95,7 +95,7 @@ void FieldUpdateSettings::validate() const {
 }
 
 double CoupledLedger::imbalance() const {
-  const glm::dvec3 gap = emitted - absorbedByScene - absorbedByObject - escaped - unshot;
+  const glm::dvec3 gap = emitted - absorbedByScene - absorbedByObject - escaped - unshot - quadrature;
   double worst = 0.0;
   for (int c = 0; c < 3; ++c)
     if (emitted[c] > 0.0) worst = std::max(worst, std::abs(gap[c]) / emitted[c]);
@@ -113,7 +113,7 @@ nlohmann::json fieldUpdateJson(const FieldUpdate& update) {
           {"ledger",
            {{"emitted", rgb(l.emitted)}, {"absorbed_by_scene", rgb(l.absorbedByScene)},
             {"absorbed_by_object", rgb(l.absorbedByObject)}, {"escaped", rgb(l.escaped)}, {"unshot", rgb(l.unshot)},
-            {"intercepted_by_object", rgb(l.interceptedByObject)}, {"imbalance", l.imbalance()}}}};
+            {"quadrature", rgb(l.quadrature)}, {"intercepted_by_object", rgb(l.interceptedByObject)}, {"imbalance", l.imbalance()}}}};
 }
 
 FieldCoupling::FieldCoupling(const ObjectShading& statics) : statics_(statics) {
@@ -326,8 +326,12 @@ CoupledLedger FieldCoupling::ledger(const System& s) const {
     const glm::dvec3 objectEmission =
         flux * sumOver(n - S, [&](std::size_t o) { return s.C[S + o] * s.emission[S + o]; });
     const glm::dvec3 received = flux * sumOver(n, [&](std::size_t x) { return s.directReceived[x]; });
+    // The static emitters' light on the rays leaving the scene from them (U
+    // is their reflected part only; the object's U holds its emission).
+    const glm::dvec3 escapedEmission = flux * sumOver(S, [&](std::size_t x) { return s.escapes[x] * s.emission[x]; });
     ledger.emitted = emittedPower_ + objectEmission;
-    ledger.escaped = escapedAlongRays + emittedPower_ - received;
+    ledger.escaped = escapedAlongRays + escapedEmission;
+    ledger.quadrature = emittedPower_ - escapedEmission - received;
   } else {
     ledger.emitted = flux * sumOver(n, [&](std::size_t x) { return s.C[x] * s.q[x]; });
     ledger.escaped = escapedAlongRays;

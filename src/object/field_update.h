@@ -46,9 +46,10 @@ struct FieldUpdateSettings {
 
 // The energy of the field with the object in it, over every side (scene
 // units^2 * radiance * sr, per channel): emitted = absorbedByScene +
-// absorbedByObject + escaped + unshot, exactly, at every iterate.
+// absorbedByObject + escaped + unshot + quadrature, exactly, at every
+// iterate (quadrature as in LedgerEntry, field/propagation.h).
 struct CoupledLedger {
-  glm::dvec3 emitted{0.0}, absorbedByScene{0.0}, absorbedByObject{0.0}, escaped{0.0}, unshot{0.0};
+  glm::dvec3 emitted{0.0}, absorbedByScene{0.0}, absorbedByObject{0.0}, escaped{0.0}, unshot{0.0}, quadrature{0.0};
   // What the object takes out of the field: the flux arriving at its sides.
   glm::dvec3 interceptedByObject{0.0};
   double imbalance() const; // |emitted - the rest| / emitted, max over channels

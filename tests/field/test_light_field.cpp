@@ -111,3 +111,21 @@ TEST(LightField, TheMemoryGuardRefusesAbsurdResolutionsAtOnce) {
     EXPECT_NE(std::string(e.what()).find("would fit"), std::string::npos) << e.what();
   }
 }
+
+TEST(LightField, AClosedBoxLeaksNothing) {
+  // Six inward faces, each emitting and reflecting: nothing escapes but the
+  // few rays that slip through the box's edges (8 of 6.3 M crossings at the
+  // default preset); what the direct-light points and the crossing counts
+  // make of the emitted power is the quadrature term, not a leak.
+  const Scene box = scenes::furnaceBox(0.5, 1.0);
+  for (const Quality quality : {Quality::Draft, Quality::Default}) {
+    const LightField field = buildLightField(box, FieldParameters::preset(quality, box), quiet());
+    const LedgerEntry& last = field.solution.ledger.back();
+    EXPECT_LT(last.imbalance(), 1e-9);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(last.escaped[c], 0.0, 1e-5 * last.emitted[c]) << "quality " << int(quality);
+      EXPECT_GT(std::abs(last.quadrature[c]), 1e-5 * last.emitted[c]) << "the counts are not the areas";
+      EXPECT_LT(std::abs(last.quadrature[c]), 0.01 * last.emitted[c]);
+    }
+  }
+}

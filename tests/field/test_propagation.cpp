@@ -87,8 +87,10 @@ TEST(Propagation, LedgerBalancesAtEveryIteration) {
   ASSERT_GT(field.solution.ledger.size(), 3u);
   for (const LedgerEntry& e : field.solution.ledger) EXPECT_LT(e.imbalance(), 1e-6) << "iteration " << e.iteration;
   const LedgerEntry& last = field.solution.ledger.back();
-  // Converged: everything emitted is absorbed or escapes.
-  for (int c = 0; c < 3; ++c) EXPECT_NEAR(last.absorbed[c] + last.escaped[c], last.emitted[c], 1e-7 * last.emitted[c]);
+  // Converged: everything emitted is absorbed or escapes, up to the direct
+  // light's quadrature term.
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(last.absorbed[c] + last.escaped[c] + last.quadrature[c], last.emitted[c], 1e-7 * last.emitted[c]);
   // The emitted power is the emitter's pi * area * Le, up to the projected-area discretisation.
   EXPECT_NEAR(last.emitted.x, std::numbers::pi * 1.0 * 3.0, 0.02 * std::numbers::pi * 3.0);
 }

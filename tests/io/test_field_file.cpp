@@ -146,6 +146,7 @@ void expectSameLedger(const std::vector<LedgerEntry>& a, const std::vector<Ledge
     EXPECT_EQ(a[i].absorbed, b[i].absorbed);
     EXPECT_EQ(a[i].escaped, b[i].escaped);
     EXPECT_EQ(a[i].unshot, b[i].unshot);
+    EXPECT_EQ(a[i].quadrature, b[i].quadrature);
     EXPECT_EQ(a[i].residual, b[i].residual);
   }
 }

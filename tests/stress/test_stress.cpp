@@ -252,7 +252,8 @@ void expectLedgerBalances(const LightField& field) {
   for (const LedgerEntry& e : field.solution.ledger) EXPECT_LT(e.imbalance(), 1e-9) << "iteration " << e.iteration;
   const LedgerEntry& last = field.solution.ledger.back();
   for (int c = 0; c < 3; ++c)
-    EXPECT_NEAR(last.absorbed[c] + last.escaped[c], last.emitted[c], 1e-5 * last.emitted[c]) << "channel " << c;
+    EXPECT_NEAR(last.absorbed[c] + last.escaped[c] + last.quadrature[c], last.emitted[c], 1e-5 * last.emitted[c])
+        << "channel " << c;
 }
 
 std::string text(double value) {

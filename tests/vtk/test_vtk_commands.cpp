@@ -247,7 +247,7 @@ TEST_F(Commands, InspectWritesTheEnergyAsChartAndAsTable)
   std::string header, first;
   std::getline(in, header);
   std::getline(in, first);
-  EXPECT_EQ(header, "iteration,emitted,absorbed,escaped,unshot,residual");
+  EXPECT_EQ(header, "iteration,emitted,absorbed,escaped,unshot,quadrature,residual");
   EXPECT_EQ(first.rfind("0,", 0), 0u) << first;
 }
 

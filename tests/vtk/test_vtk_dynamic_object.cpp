@@ -365,7 +365,7 @@ TEST_F(DynamicObject, ByDefaultTheObjectIsInTheFieldAndItsLedgerCloses)
 
   vtkTable* energy = inField->GetEnergy();
   ASSERT_EQ(energy->GetNumberOfRows(), 1);
-  for (const char* name : { "emitted", "absorbed_by_scene", "absorbed_by_object", "escaped", "unshot", "imbalance",
+  for (const char* name : { "emitted", "absorbed_by_scene", "absorbed_by_object", "escaped", "unshot", "quadrature", "imbalance",
          "cut_rays", "iterations", "intercepted", "update_ms" })
   {
     ASSERT_NE(energy->GetColumnByName(name), nullptr) << name;
@@ -376,7 +376,7 @@ TEST_F(DynamicObject, ByDefaultTheObjectIsInTheFieldAndItsLedgerCloses)
   const double emitted = value("emitted");
   ASSERT_GT(emitted, 0.0);
   const double accounted =
-    value("absorbed_by_scene") + value("absorbed_by_object") + value("escaped") + value("unshot");
+    value("absorbed_by_scene") + value("absorbed_by_object") + value("escaped") + value("unshot") + value("quadrature");
   std::cout << "coupled ledger: emitted " << emitted << ", absorbed by scene " << value("absorbed_by_scene")
             << ", by object " << value("absorbed_by_object") << ", escaped " << value("escaped") << ", unshot "
             << value("unshot") << "; " << value("cut_rays") << " cut rays, " << value("iterations")

@@ -650,7 +650,7 @@ TEST_F(CornellBox, EnergyTableBalancesEveryIteration)
   vtkTable* table = energy->GetOutput();
   const auto& ledger = field().solution.ledger;
   ASSERT_EQ(table->GetNumberOfRows(), static_cast<vtkIdType>(ledger.size()));
-  for (const char* name : { "iteration", "emitted", "absorbed", "escaped", "unshot", "residual" })
+  for (const char* name : { "iteration", "emitted", "absorbed", "escaped", "unshot", "quadrature", "residual" })
   {
     ASSERT_NE(table->GetColumnByName(name), nullptr) << name;
   }
@@ -658,7 +658,8 @@ TEST_F(CornellBox, EnergyTableBalancesEveryIteration)
   {
     const double emitted = table->GetValueByName(row, "emitted").ToDouble();
     const double sum = table->GetValueByName(row, "absorbed").ToDouble() +
-      table->GetValueByName(row, "escaped").ToDouble() + table->GetValueByName(row, "unshot").ToDouble();
+      table->GetValueByName(row, "escaped").ToDouble() + table->GetValueByName(row, "unshot").ToDouble() +
+      table->GetValueByName(row, "quadrature").ToDouble();
     EXPECT_NEAR(sum, emitted, 1e-6 * emitted) << "iteration " << row;
   }
   const vtkIdType lastRow = table->GetNumberOfRows() - 1;

@@ -577,6 +577,7 @@ void vtkLightFieldDynamicObject::FillEnergyOutput(vtkTable* output)
     { "absorbed_by_object", ledger.absorbedByObject },
     { "escaped", ledger.escaped },
     { "unshot", ledger.unshot },
+    { "quadrature", ledger.quadrature },
     { "intercepted_by_object", ledger.interceptedByObject },
     { "imbalance", ledger.imbalance() },
     { "cut_rays", update.cutRays },

@@ -32,7 +32,7 @@
  *    channel sums) and the work counts. With a field mode (SHADING_FIELD or
  *    SHADOWS_FIELD), also the coupled ledger of the field with the object in
  *    it (vlf::CoupledLedger, channel sums): `emitted`, `absorbed_by_scene`,
- *    `absorbed_by_object`, `escaped`, `unshot`, `intercepted_by_object`,
+ *    `absorbed_by_object`, `escaped`, `unshot`, `quadrature`, `intercepted_by_object`,
  *    `imbalance` (the ledger's own, max over channels), and the solve:
  *    `cut_rays`, `iterations`, `residual`, `cut_ms`, `direct_ms`, `solve_ms`.
  *

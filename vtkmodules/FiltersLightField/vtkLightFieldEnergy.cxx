@@ -43,6 +43,7 @@ int vtkLightFieldEnergy::RequestData(
       auto absorbed = column("absorbed");
       auto escaped = column("escaped");
       auto unshot = column("unshot");
+      auto quadrature = column("quadrature");
       auto residual = column("residual");
       auto channelSum = [](const glm::dvec3& v) { return v.x + v.y + v.z; };
       for (vtkIdType row = 0; row < rows; ++row)
@@ -53,6 +54,7 @@ int vtkLightFieldEnergy::RequestData(
         absorbed->SetValue(row, channelSum(entry.absorbed));
         escaped->SetValue(row, channelSum(entry.escaped));
         unshot->SetValue(row, channelSum(entry.unshot));
+        quadrature->SetValue(row, channelSum(entry.quadrature));
         residual->SetValue(row, entry.residual);
       }
     });

@@ -4,9 +4,11 @@
  *
  * Input port 0: a vtkLightFieldDataObject. Output: a vtkTable with one row
  * per iteration of the propagation (the first for the emission alone) and
- * the columns `iteration`, `emitted`, `absorbed`, `escaped`, `unshot` (power,
- * summed over the colour channels; unshot is the signed residual power, so
- * emitted = absorbed + escaped + unshot) and `residual` (the largest over the
+ * the columns `iteration`, `emitted`, `absorbed`, `escaped`, `unshot`,
+ * `quadrature` (power, summed over the colour channels; unshot is the signed
+ * residual power and quadrature the direct light's discretisation error,
+ * vlf::LedgerEntry, so emitted = absorbed + escaped + unshot + quadrature)
+ * and `residual` (the largest over the
  * channels of the absolute residual power relative to the emitted power).
  */
 #ifndef vtkLightFieldEnergy_h
