@@ -29,15 +29,11 @@ struct SelfLink {
   Side side; // the side of the hit surface that faces the sample
 };
 
-constexpr Named<ObjectShadingMode> shadingNames[] = {{ObjectShadingMode::Simple, "simple"},
-                                                      {ObjectShadingMode::Advanced, "advanced"},
-                                                      {ObjectShadingMode::Full, "full"},
-                                                      {ObjectShadingMode::Field, "field"}};
+using enum ObjectShadingMode;
+constexpr Named<ObjectShadingMode> shadingNames[] = {{Simple, "simple"}, {Advanced, "advanced"}, {Full, "full"}, {Field, "field"}};
 } // namespace
 
-ObjectShadingMode parseObjectShading(const std::string& name) {
-  return valueNamed(shadingNames, name, "shadingMode", "mode");
-}
+ObjectShadingMode parseObjectShading(const std::string& name) { return valueNamed(shadingNames, name, "shadingMode", "mode"); }
 
 const char* toString(ObjectShadingMode mode) { return nameIn(shadingNames, mode); }
 

@@ -14,16 +14,11 @@
 namespace vlf {
 
 namespace {
-constexpr Named<ObjectShadowMode> shadowNames[] = {{ObjectShadowMode::None, "none"},
-                                                    {ObjectShadowMode::Hard, "hard"},
-                                                    {ObjectShadowMode::Soft, "soft"},
-                                                    {ObjectShadowMode::Full, "full"},
-                                                    {ObjectShadowMode::Field, "field"}};
+using enum ObjectShadowMode;
+constexpr Named<ObjectShadowMode> shadowNames[] = {{None, "none"}, {Hard, "hard"}, {Soft, "soft"}, {Full, "full"}, {Field, "field"}};
 } // namespace
 
-ObjectShadowMode parseObjectShadows(const std::string& name) {
-  return valueNamed(shadowNames, name, "shadowMode", "mode");
-}
+ObjectShadowMode parseObjectShadows(const std::string& name) { return valueNamed(shadowNames, name, "shadowMode", "mode"); }
 
 const char* toString(ObjectShadowMode mode) { return nameIn(shadowNames, mode); }
 
