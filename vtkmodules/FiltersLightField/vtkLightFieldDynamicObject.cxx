@@ -559,32 +559,21 @@ void vtkLightFieldDynamicObject::FillEnergyOutput(vtkTable* output)
   const vlf::FieldUpdate none;
   const vlf::FieldUpdate& update = placement.update ? *placement.update : none;
   const vlf::CoupledLedger& ledger = update.ledger;
+  // Grouped on lines by source: the object's energy, the work done and its
+  // timings; then, only with a field mode, the coupled ledger, the solve and
+  // its timings.
   const std::pair<const char*, Total> columns[] = {
-    { "intercepted", energy.intercepted },
-    { "absorbed", energy.absorbed },
-    { "reemitted", energy.reemitted },
+    { "intercepted", energy.intercepted }, { "absorbed", energy.absorbed }, { "reemitted", energy.reemitted },
     { "static_received_change", energy.staticReceivedChange },
-    { "static_absorbed_change", energy.staticAbsorbedChange },
-    { "closed_imbalance", energy.closedImbalance() },
-    { "evaluated_sides", this->Last.evaluatedSides },
-    { "skipped_sides", this->Last.skippedSides },
+    { "static_absorbed_change", energy.staticAbsorbedChange }, { "closed_imbalance", energy.closedImbalance() },
+    { "evaluated_sides", this->Last.evaluatedSides }, { "skipped_sides", this->Last.skippedSides },
     { "bounces", placement.lighting.bounces },
-    { "shading_ms", this->Last.shadingMs },
-    { "shadow_ms", this->Last.shadowMs },
-    { "update_ms", this->Last.updateMs },
-    { "emitted", ledger.emitted },
-    { "absorbed_by_scene", ledger.absorbedByScene },
-    { "absorbed_by_object", ledger.absorbedByObject },
-    { "escaped", ledger.escaped },
-    { "unshot", ledger.unshot },
-    { "intercepted_by_object", ledger.interceptedByObject },
-    { "imbalance", ledger.imbalance() },
-    { "cut_rays", update.cutRays },
-    { "iterations", update.iterations },
-    { "residual", update.residual },
-    { "cut_ms", this->Last.cutMs },
-    { "direct_ms", this->Last.directMs },
-    { "solve_ms", this->Last.solveMs },
+    { "shading_ms", this->Last.shadingMs }, { "shadow_ms", this->Last.shadowMs }, { "update_ms", this->Last.updateMs },
+    { "emitted", ledger.emitted }, { "absorbed_by_scene", ledger.absorbedByScene },
+    { "absorbed_by_object", ledger.absorbedByObject }, { "escaped", ledger.escaped }, { "unshot", ledger.unshot },
+    { "intercepted_by_object", ledger.interceptedByObject }, { "imbalance", ledger.imbalance() },
+    { "cut_rays", update.cutRays }, { "iterations", update.iterations }, { "residual", update.residual },
+    { "cut_ms", this->Last.cutMs }, { "direct_ms", this->Last.directMs }, { "solve_ms", this->Last.solveMs },
   };
   constexpr std::size_t withoutFieldMode = 12;
   const std::size_t shown = placement.update ? std::size(columns) : withoutFieldMode;
