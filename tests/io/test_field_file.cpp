@@ -72,13 +72,23 @@ void writeBytes(const fs::path& path, const std::string& bytes) {
 }
 
 // The message of the InputError that loading `path` throws ("" if none).
-std::string loadError(const fs::path& path, const Scene& scene = cornellBox()) {
+// The message of the InputError `action` throws; a sentence no test expects
+// when it throws none.
+template <typename Action> std::string inputError(Action&& action) {
   try {
-    loadLightField(path, scene);
+    action();
   } catch (const InputError& e) {
     return e.what();
   }
-  return "";
+  return "(no InputError was thrown)";
+}
+
+std::string loadError(const fs::path& path, const Scene& scene = cornellBox()) {
+  return inputError([&] { loadLightField(path, scene); });
+}
+
+std::string infoError(const fs::path& path) {
+  return inputError([&] { readFieldFileInfo(path); });
 }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
@@ -323,12 +333,8 @@ TEST_F(FieldFile, SavingLeavesOnlyTheFieldAndFailsCleanlyInAMissingFolder) {
   EXPECT_EQ(names, std::vector<std::string>{"field.vdb"});
 
   const fs::path missing = file("no-such-folder") / "field.vdb";
-  try {
-    saveLightField(builtField(), cornellBox(), missing);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_TRUE(contains(e.what(), missing.string())) << e.what();
-  }
+  const std::string error = inputError([&] { saveLightField(builtField(), cornellBox(), missing); });
+  EXPECT_TRUE(contains(error, missing.string())) << error;
   EXPECT_FALSE(fs::exists(missing.parent_path()));
 }
 
@@ -336,12 +342,7 @@ TEST_F(FieldFile, RefusesAMissingFile) {
   const fs::path path = file("missing.vdb");
   const std::string error = loadError(path);
   EXPECT_TRUE(contains(error, path.string()) && contains(error, "no such file")) << error;
-  try {
-    readFieldFileInfo(path);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_TRUE(contains(e.what(), "no such file")) << e.what();
-  }
+  EXPECT_TRUE(contains(infoError(path), "no such file")) << infoError(path);
 }
 
 TEST_F(FieldFile, RefusesATextFileNamedVdb) {
@@ -377,12 +378,7 @@ TEST_F(FieldFile, RefusesAFlippedByteAnywhere) {
   for (std::size_t at = bytes.size() / 2; at < bytes.size() / 2 + 16; ++at) damaged[at] = char(~damaged[at]);
   writeBytes(path, damaged);
   EXPECT_TRUE(contains(loadError(path), "damaged: its bytes do not match its checksum")) << loadError(path);
-  try {
-    readFieldFileInfo(path);
-    FAIL() << "expected readFieldFileInfo to refuse the damaged file too";
-  } catch (const InputError& e) {
-    EXPECT_TRUE(contains(e.what(), "checksum")) << e.what();
-  }
+  EXPECT_TRUE(contains(infoError(path), "checksum")) << "readFieldFileInfo: " << infoError(path);
 }
 
 TEST_F(FieldFile, RefusesAFieldOfAnotherScene) {
@@ -461,13 +457,9 @@ TEST_F(FieldFile, ACrossingOfAMissingElementIsRefusedWhenTheSubfieldsAreDecoded)
   writeBytes(path, *made);
 
   const LightField loaded = loadLightField(path, cornellBox());
-  try {
-    (void)loaded.subfields->size();
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    const std::string expected = "inconsistent: grid pair_00000 names element " + std::to_string(missing);
-    EXPECT_TRUE(contains(e.what(), path.string()) && contains(e.what(), expected)) << e.what();
-  }
+  const std::string error = inputError([&] { (void)loaded.subfields->size(); });
+  const std::string expected = "inconsistent: grid pair_00000 names element " + std::to_string(missing);
+  EXPECT_TRUE(contains(error, path.string()) && contains(error, expected)) << error;
   EXPECT_THROW((void)loaded.transport->sides(), InputError);
 }
 

@@ -144,6 +144,13 @@ std::string readBytes(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// TinyVdb's bytes with `value` written over the item marked `offset`.
+template <typename T> std::string patched(const std::string& offset, T value, bool withDelayedLoad = false) {
+  TinyVdb vdb(withDelayedLoad);
+  vdb.patch(offset, value);
+  return vdb.bytes;
+}
+
 #define EXPECT_REFUSED(bytes, problem)                                                                                \
   do {                                                                                                                 \
     const std::string message = walkError(bytes);                                                                      \
@@ -167,16 +174,13 @@ TEST(VdbWalk, TheHandWrittenFilePasses) { EXPECT_EQ(walkError(TinyVdb().bytes), 
 
 TEST(VdbWalk, DelayedLoadMetadataMustCountTheLeaves) {
   EXPECT_EQ(walkError(TinyVdb(true).bytes), "");
-  TinyVdb leaves(true);
-  leaves.patch("delayed-load leaves", std::uint32_t(2));
-  EXPECT_REFUSED(leaves.bytes, "the delayed-load metadata of grid pair_00000 counts 2 leaves, its tree has 1");
+  EXPECT_REFUSED(patched("delayed-load leaves", std::uint32_t(2), true),
+                 "the delayed-load metadata of grid pair_00000 counts 2 leaves, its tree has 1");
   // Blosc's header sizes OpenVDB's buffer, so it cannot say more than the count.
-  TinyVdb many(true);
-  many.patch("delayed-load leaves", std::uint32_t(1u << 31));
-  EXPECT_REFUSED(many.bytes, "its Blosc header says 24 bytes decoding to 128, not 24 to 2147483648");
-  TinyVdb decoded(true);
-  decoded.patch("delayed-load decoded bytes", std::uint32_t(1u << 30));
-  EXPECT_REFUSED(decoded.bytes, "its Blosc header says 24 bytes decoding to 1073741824, not 24 to 128");
+  EXPECT_REFUSED(patched("delayed-load leaves", std::uint32_t(1u << 31), true),
+                 "its Blosc header says 24 bytes decoding to 128, not 24 to 2147483648");
+  EXPECT_REFUSED(patched("delayed-load decoded bytes", std::uint32_t(1u << 30), true),
+                 "its Blosc header says 24 bytes decoding to 1073741824, not 24 to 128");
 }
 
 // Every cut of a real field is refused, at the item that runs out.
@@ -193,53 +197,36 @@ TEST(VdbWalk, RefusesEveryTruncation) {
 }
 
 TEST(VdbWalk, RefusesOutOfRangeLengthsCountsAndOffsets) {
-  TinyVdb name;
-  name.patch("grid name", std::uint32_t(0xffffffff));
-  EXPECT_REFUSED(name.bytes, "the name of grid 0 is 4294967295 bytes long, vlf writes at most 256");
-  TinyVdb size;
-  size.patch("bool size", std::uint32_t(1u << 30));
-  EXPECT_REFUSED(size.bytes, "metadata vlf_converged of the file (bool) has size 1073741824, not 1");
-  TinyVdb count;
-  count.patch("grid metadata", std::uint32_t(0x7fffffff));
-  EXPECT_REFUSED(count.bytes, "grid pair_00000 claims 2147483647 metadata entries, more than its bytes can hold");
-  TinyVdb positions;
-  positions.patch("positions", std::int64_t(1) << 40);
-  EXPECT_REFUSED(positions.bytes, "the positions of grid pair_00000 (1099511627776,");
-  TinyVdb version;
-  version.patch("version", std::uint32_t(225));
-  EXPECT_REFUSED(version.bytes, "VDB file format version 225, vlf reads 222 to 224");
-  TinyVdb origin;
-  origin.patch("child origin", std::int32_t(8));
-  EXPECT_REFUSED(origin.bytes, "the origin of root child 0 of grid pair_00000 is not on the root's grid of 4096");
+  EXPECT_REFUSED(patched("grid name", std::uint32_t(0xffffffff)),
+                 "the name of grid 0 is 4294967295 bytes long, vlf writes at most 256");
+  EXPECT_REFUSED(patched("bool size", std::uint32_t(1u << 30)),
+                 "metadata vlf_converged of the file (bool) has size 1073741824, not 1");
+  EXPECT_REFUSED(patched("grid metadata", std::uint32_t(0x7fffffff)),
+                 "grid pair_00000 claims 2147483647 metadata entries, more than its bytes can hold");
+  EXPECT_REFUSED(patched("positions", std::int64_t(1) << 40), "the positions of grid pair_00000 (1099511627776,");
+  EXPECT_REFUSED(patched("version", std::uint32_t(225)), "VDB file format version 225, vlf reads 222 to 224");
+  EXPECT_REFUSED(patched("child origin", std::int32_t(8)),
+                 "the origin of root child 0 of grid pair_00000 is not on the root's grid of 4096");
 }
 
 TEST(VdbWalk, RefusesBadBools) {
-  TinyVdb tile;
-  tile.patch("tile active", std::uint8_t(2));
-  EXPECT_REFUSED(tile.bytes, "the active flag of root tile 0 of grid pair_00000 is the byte 2, not a bool");
-  TinyVdb meta;
-  meta.patch("bool value", std::uint8_t(255));
-  EXPECT_REFUSED(meta.bytes, "metadata vlf_converged of the file is the byte 255, not a bool");
-  TinyVdb offsets;
-  offsets.patch("grid offsets", std::uint8_t(0));
-  EXPECT_REFUSED(offsets.bytes, "the file has no grid offsets");
+  EXPECT_REFUSED(patched("tile active", std::uint8_t(2)),
+                 "the active flag of root tile 0 of grid pair_00000 is the byte 2, not a bool");
+  EXPECT_REFUSED(patched("bool value", std::uint8_t(255)),
+                 "metadata vlf_converged of the file is the byte 255, not a bool");
+  EXPECT_REFUSED(patched("grid offsets", std::uint8_t(0)), "the file has no grid offsets");
 }
 
 TEST(VdbWalk, RefusesOversizedBlocks) {
-  TinyVdb blosc;
-  blosc.patch("leaf block size", std::int64_t(1) << 40);
-  EXPECT_REFUSED(blosc.bytes, "the values of leaf 0 of grid pair_00000 is a Blosc block of 1099511627776 bytes, "
-                              "but holds 4 (at most 20 compressed)");
+  EXPECT_REFUSED(patched("leaf block size", std::int64_t(1) << 40),
+                 "the values of leaf 0 of grid pair_00000 is a Blosc block of 1099511627776 bytes, "
+                 "but holds 4 (at most 20 compressed)");
   // Stored raw, OpenVDB would read 8 bytes into the leaf's 4 before comparing.
-  TinyVdb raw;
-  raw.patch("leaf block size", std::int64_t(-8));
-  EXPECT_REFUSED(raw.bytes, "is stored uncompressed as 8 bytes, but holds 4");
-  TinyVdb minimum;
-  minimum.patch("leaf block size", std::numeric_limits<std::int64_t>::min());
-  EXPECT_REFUSED(minimum.bytes, "is stored uncompressed as 9223372036854775808 bytes, but holds 4");
-  TinyVdb layout;
-  layout.patch("leaf layout", std::uint8_t(7));
-  EXPECT_REFUSED(layout.bytes, "leaf 0 of grid pair_00000 has value layout 7, OpenVDB writes 0 to 6");
+  EXPECT_REFUSED(patched("leaf block size", std::int64_t(-8)), "is stored uncompressed as 8 bytes, but holds 4");
+  EXPECT_REFUSED(patched("leaf block size", std::numeric_limits<std::int64_t>::min()),
+                 "is stored uncompressed as 9223372036854775808 bytes, but holds 4");
+  EXPECT_REFUSED(patched("leaf layout", std::uint8_t(7)),
+                 "leaf 0 of grid pair_00000 has value layout 7, OpenVDB writes 0 to 6");
 }
 
 // The inputs that made OpenVDB allocate gigabytes or read an invalid bool
