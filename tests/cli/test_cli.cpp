@@ -302,9 +302,28 @@ TEST_F(Cli, BuildMissingMtlFile) {
 
 // ------------------------------------------------------------------ values
 
-TEST_F(Cli, BuildResolutionZero) {
-  expectRefused(build(kCornellBox, file("field.vdb"), {"--resolution", "0"}), file("field.vdb"),
-                {"--resolution 0", "between 1 and"});
+// Each row: the options after the scene and the output, and what the
+// message must say.
+TEST_F(Cli, BuildRefusesBadValues) {
+  const struct {
+    std::vector<std::string> options, expected;
+  } cases[] = {
+      {{"--resolution", "0"}, {"--resolution 0", "between 1 and"}},
+      {{"--directions", "0"}, {"--directions 0", "between 12 and"}},
+      {{"--element-size", "-1"}, {"--element-size -1", "positive"}},
+      {{"--tolerance", "0"}, {"--tolerance 0", "(0, 1)"}},
+      {{"--quality", "ultra"}, {"--quality ultra", "draft, default or high"}},
+      {{"--max-memory", "1M"}, {"needs about", "1 MB is available"}},
+      {{"--max-memory", "lots"}, {"--max-memory lots"}},
+      {{"--frobnicate"}, {"--frobnicate"}},
+      {{"--resolution", "many"}, {"--resolution", "many"}},
+  };
+  for (const auto& c : cases) {
+    std::string options;
+    for (const std::string& option : c.options) options += " " + option;
+    SCOPED_TRACE("options" + options);
+    expectRefused(build(kCornellBox, file("field.vdb"), c.options), file("field.vdb"), c.expected);
+  }
 }
 
 TEST_F(Cli, BuildResolutionHuge) {
@@ -320,43 +339,6 @@ TEST_F(Cli, BuildLargestParametersRefusedByMemoryGuard) {
   // than any machine here has: the guard refuses with its estimate at once.
   expectRefused(build(kCornellBox, file("field.vdb"), {"--resolution", "8192", "--directions", "200000"}),
                 file("field.vdb"), {"needs about", "GB", "--resolution 8192", "would fit"});
-}
-
-TEST_F(Cli, BuildDirectionsZero) {
-  expectRefused(build(kCornellBox, file("field.vdb"), {"--directions", "0"}), file("field.vdb"),
-                {"--directions 0", "between 12 and"});
-}
-
-TEST_F(Cli, BuildNegativeElementSize) {
-  expectRefused(build(kCornellBox, file("field.vdb"), {"--element-size", "-1"}), file("field.vdb"),
-                {"--element-size -1", "positive"});
-}
-
-TEST_F(Cli, BuildToleranceZero) {
-  expectRefused(build(kCornellBox, file("field.vdb"), {"--tolerance", "0"}), file("field.vdb"), {"--tolerance 0", "(0, 1)"});
-}
-
-TEST_F(Cli, BuildUnknownQuality) {
-  expectRefused(build(kCornellBox, file("field.vdb"), {"--quality", "ultra"}), file("field.vdb"),
-                {"--quality ultra", "draft, default or high"});
-}
-
-TEST_F(Cli, BuildMaxMemoryTooSmall) {
-  expectRefused(build(kCornellBox, file("field.vdb"), {"--max-memory", "1M"}), file("field.vdb"),
-                {"needs about", "1 MB is available"});
-}
-
-TEST_F(Cli, BuildMaxMemoryNotASize) {
-  expectRefused(build(kCornellBox, file("field.vdb"), {"--max-memory", "lots"}), file("field.vdb"), {"--max-memory lots"});
-}
-
-TEST_F(Cli, BuildUnknownOption) {
-  expectRefused(build(kCornellBox, file("field.vdb"), {"--frobnicate"}), file("field.vdb"), {"--frobnicate"});
-}
-
-TEST_F(Cli, BuildNotANumber) {
-  expectRefused(build(kCornellBox, file("field.vdb"), {"--resolution", "many"}), file("field.vdb"),
-                {"--resolution", "many"});
 }
 
 TEST_F(Cli, UnknownSubcommand) {
