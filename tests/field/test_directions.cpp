@@ -24,10 +24,23 @@ glm::dvec3 fromAngles(double theta, double phi) {
   return {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
 }
 
+// An azimuth uniform in [0, 2 pi).
+double randomPhi(std::mt19937_64& rng) { return std::uniform_real_distribution<double>(0.0, 2.0 * kPi)(rng); }
+
 // Uniform on the sphere: z and phi uniform (Archimedes).
 glm::dvec3 randomDirection(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> z(-1.0, 1.0), phi(0.0, 2.0 * kPi);
-  return fromAngles(std::acos(z(rng)), phi(rng));
+  std::uniform_real_distribution<double> z(-1.0, 1.0);
+  return fromAngles(std::acos(z(rng)), randomPhi(rng));
+}
+
+// One value a direction, uniform in [0, 1): data in which a jump in any
+// interpolation weight shows.
+std::vector<double> randomValues(const DirectionSet& set, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> value(0.0, 1.0);
+  std::vector<double> values(set.size());
+  for (double& v : values)
+    v = value(rng);
+  return values;
 }
 
 // d turned by `angle` towards a random direction perpendicular to it.
@@ -318,12 +331,11 @@ TEST(DirectionSet, NearestIsAntipodallySymmetric) {
 // rings Ns and 3 Ns; cells with a centre on phi = 0 straddle phi = 2 pi.
 TEST(DirectionSet, NearestIsConsistentAcrossItsSeams) {
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> phi(0.0, 2.0 * kPi);
   for (int nside : kNsides) {
     SCOPED_TRACE(nside);
     const DirectionSet set(nside);
     for (int n = 0; n < 2000; ++n) {
-      const double p = phi(rng);
+      const double p = randomPhi(rng);
       for (double z : {2.0 / 3.0, -2.0 / 3.0}) {
         const double s = std::sqrt(1.0 - z * z);
         const glm::dvec3 at(s * std::cos(p), s * std::sin(p), z);
@@ -434,13 +446,10 @@ TEST(DirectionSet, InterpolationWeightsArePartitionOfUnity) {
 
 TEST(DirectionSet, InterpolationReproducesCentres) {
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> value(0.0, 1.0);
   for (int nside : kNsides) {
     SCOPED_TRACE(nside);
     const DirectionSet set(nside);
-    std::vector<double> values(set.size());
-    for (double& v : values)
-      v = value(rng);
+    const std::vector<double> values = randomValues(set, rng);
     for (std::size_t i = 0; i < set.size(); ++i) {
       double own = 0.0;
       for (const DirectionSet::Weight& w : set.interpolation(set.direction(i)))
@@ -491,24 +500,22 @@ TEST(DirectionSet, InterpolationConvergesForSmoothFunctions) {
 // near the poles, across phi = 0.
 TEST(DirectionSet, InterpolationIsContinuous) {
   std::mt19937_64 rng(9);
-  std::uniform_real_distribution<double> value(0.0, 1.0), phi(0.0, 2.0 * kPi);
+  std::uniform_real_distribution<double> value(0.0, 1.0);
   for (int nside : kNsides) {
     SCOPED_TRACE(nside);
     const DirectionSet set(nside);
-    std::vector<double> values(set.size());
-    for (double& v : values)
-      v = value(rng);
+    const std::vector<double> values = randomValues(set, rng);
     std::vector<glm::dvec3> points;
     for (int n = 0; n < 20000; ++n)
       points.push_back(randomDirection(rng));
     for (int r = 1; r < 4 * nside; ++r)
       for (double offset : {-1e-10, 0.0, 1e-10})
         for (int n = 0; n < 20; ++n)
-          points.push_back(fromAngles(ringTheta(r, nside) + offset, phi(rng)));
+          points.push_back(fromAngles(ringTheta(r, nside) + offset, randomPhi(rng)));
     for (double theta : {0.0, 1e-12, 1e-9, 1e-6, 1e-3})
       for (int n = 0; n < 20; ++n) {
-        points.push_back(fromAngles(theta, phi(rng)));
-        points.push_back(fromAngles(kPi - theta, phi(rng)));
+        points.push_back(fromAngles(theta, randomPhi(rng)));
+        points.push_back(fromAngles(kPi - theta, randomPhi(rng)));
       }
     for (int n = 0; n < 200; ++n)
       points.push_back(fromAngles(std::acos(2.0 * value(rng) - 1.0), n % 2 ? 1e-10 : -1e-10));

@@ -17,6 +17,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <utility>
 
 using namespace vlf;
 
@@ -265,6 +266,18 @@ std::string text(double value) {
 // The measured figure, in the XML report (--gtest_output=xml).
 void record(const std::string& key, double value) { ::testing::Test::RecordProperty(key, text(value)); }
 
+// Every shading mode's image within 1% of the reference's (mean relative
+// difference), each recorded as "<prefix><mode> image".
+void expectImagesMatch(const Images& images, const Images& reference, const std::string& prefix) {
+  const std::pair<const char*, Image Images::*> modes[] = {
+      {"hybrid", &Images::hybrid}, {"elements", &Images::elements}, {"lookup", &Images::lookup}};
+  for (const auto& [mode, image] : modes) {
+    const double difference = imageDifference(images.*image, reference.*image);
+    EXPECT_LT(difference, 0.01) << prefix << mode << " image";
+    record(prefix + mode + " image", difference);
+  }
+}
+
 const LightField& referenceRoom() {
   static const LightField field = build(room(1.0));
   return field;
@@ -319,20 +332,12 @@ TEST(Stress, CoincidentAndOverlappingFloorsLightTheRoomAsOneFloor) {
       worstCopy = std::max(worstCopy, maxRelative(meanRadiance(scene, field, first, first + 2, up), referenceFloor));
     }
     EXPECT_LT(worstCopy, 0.02);
-    const double hybridDifference = imageDifference(images.hybrid, referenceImages.hybrid);
-    EXPECT_LT(hybridDifference, 0.01);
-    const double elementsDifference = imageDifference(images.elements, referenceImages.elements);
-    EXPECT_LT(elementsDifference, 0.01);
-    const double lookupDifference = imageDifference(images.lookup, referenceImages.lookup);
-    EXPECT_LT(lookupDifference, 0.01);
+    expectImagesMatch(images, referenceImages, c.name + " ");
     record(c.name + " crossing ratio", crossingRatio);
     record(c.name + " floor", floorDeviation);
     record(c.name + " face", worstFace);
     record(c.name + " element", worstElement);
     if (c.wholeCopies) record(c.name + " copy", worstCopy);
-    record(c.name + " hybrid image", hybridDifference);
-    record(c.name + " elements image", elementsDifference);
-    record(c.name + " lookup image", lookupDifference);
   }
 }
 
@@ -407,17 +412,9 @@ TEST(Stress, SliversAndTinyTrianglesChangeNothingButTheirOwnElements) {
   // none, so its own radiance is coarse; but it is too thin to be seen, and
   // the image must not change beyond what the floor's other lattices change.
   const Images referenceImages = expectFiniteOutputs(referenceScene, reference);
-  const double hybridDifference = imageDifference(images.hybrid, referenceImages.hybrid);
-  EXPECT_LT(hybridDifference, 0.01);
-  const double elementsDifference = imageDifference(images.elements, referenceImages.elements);
-  EXPECT_LT(elementsDifference, 0.01);
-  const double lookupDifference = imageDifference(images.lookup, referenceImages.lookup);
-  EXPECT_LT(lookupDifference, 0.01);
+  expectImagesMatch(images, referenceImages, "");
   record("floor", floorDeviation);
   record("face", worstFace);
-  record("hybrid image", hybridDifference);
-  record("elements image", elementsDifference);
-  record("lookup image", lookupDifference);
   record("element", worstElement);
 }
 

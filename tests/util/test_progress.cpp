@@ -74,6 +74,14 @@ private:
   const std::int64_t tick_;
 };
 
+// `steps` steps of `count` units of work, each taking `each` on `time`.
+void work(vlf::Progress& progress, TestClock& time, int steps, std::chrono::nanoseconds each, std::size_t count = 1) {
+  for (int i = 0; i < steps; ++i) {
+    time.advance(each);
+    progress.advance(count);
+  }
+}
+
 TEST(Progress, ObserverHearsOncePerRedrawIntervalFromZeroToOne) {
   TestClock time;
   std::vector<double> fractions;
@@ -135,10 +143,7 @@ TEST(Progress, FastWorkPrintsOnlyTheFinalLine) {
   TestClock time;
   {
     vlf::Progress progress("trace", 1000000, "rays", false, {}, time.clock());
-    for (int i = 0; i < 1000; ++i) {
-      time.advance(90us);
-      progress.advance(1000);
-    }
+    work(progress, time, 1000, 90us, 1000);
   }
   const auto lines = captured.stop();
   ASSERT_EQ(lines.size(), 1u) << joined(lines);
@@ -150,10 +155,7 @@ TEST(Progress, SlowWorkPrintsSparseLinesThenTheTotal) {
   TestClock time;
   {
     vlf::Progress progress("bake", 100, "voxels", false, {}, time.clock());
-    for (int i = 0; i < 100; ++i) {
-      time.advance(25ms);
-      progress.advance();
-    }
+    work(progress, time, 100, 25ms);
   }
   // 2.5 s of work: a line once 2 s have passed, then the total.
   EXPECT_EQ(joined(captured.stop()), "bake: 80% (80 of 100 voxels, 40 voxels/s, 0.5s left)\n"
@@ -166,15 +168,9 @@ TEST(Progress, PlainLinesComeAtMostOncePerTenthAndOncePerTwoSeconds) {
   {
     vlf::Progress progress("bake", 1000, "voxels", false, {}, time.clock());
     // A tenth of the work in 1 s: a line every 2 s, at 20% and 40%.
-    for (int i = 0; i < 400; ++i) {
-      time.advance(10ms);
-      progress.advance();
-    }
+    work(progress, time, 400, 10ms);
     // Then a tenth in 100 s: a line once that tenth is done, at 50%.
-    for (int i = 0; i < 150; ++i) {
-      time.advance(1s);
-      progress.advance();
-    }
+    work(progress, time, 150, 1s);
   }
   // Counts under 1000 are whole: 500 in 104 s is "5 voxels/s".
   EXPECT_EQ(joined(captured.stop()), "bake: 20% (200 of 1.00k voxels, 100 voxels/s, 8.0s left)\n"
