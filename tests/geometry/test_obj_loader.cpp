@@ -9,11 +9,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <initializer_list>
 #include <map>
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -56,6 +58,23 @@ protected:
     }
     ADD_FAILURE() << "loading " << path << " threw no InputError";
     return "";
+  }
+
+  // A file that loading refuses: what it has wrong, the lines that make it and
+  // the message after the path of the file they are in.
+  struct Refusal {
+    const char* wrong;
+    std::string lines, message;
+  };
+
+  // Each refusal's lines written by `writeScene` (which returns the OBJ file),
+  // refused with its message after the OBJ's path, or lamp.mtl's with `inMtl`.
+  void expectRefusals(const std::vector<Refusal>& refusals,
+                      const std::function<fs::path(const std::string&)>& writeScene, bool inMtl = false) {
+    for (const Refusal& r : refusals) {
+      const fs::path path = writeScene(r.lines);
+      EXPECT_EQ(loadError(path), (inMtl ? folder / "lamp.mtl" : path).string() + r.message) << r.wrong;
+    }
   }
 };
 
@@ -106,20 +125,24 @@ TEST_F(ObjLoader, LineContinuationIsRejected) {
 
 // ---- Face indices
 
-TEST_F(ObjLoader, FaceIndexZero) {
-  const fs::path path = writeObj(lampTriangle + "f 0 1 2\n");
-  EXPECT_EQ(loadError(path), path.string() + ":7: face vertex index 0 is out of range: OBJ indices start at 1");
-}
-
-TEST_F(ObjLoader, FaceIndexBeyondTheFile) {
-  const fs::path path = writeObj(lampTriangle + "f 1 2 9\n");
-  EXPECT_EQ(loadError(path), path.string() + ":7: face refers to vertex 9, which is out of range: the file has 3 vertices");
-}
-
-TEST_F(ObjLoader, NegativeFaceIndexBeforeTheFirstVertex) {
-  const fs::path path = writeObj(lampTriangle + "f -1 -2 -4\n");
-  EXPECT_EQ(loadError(path),
-            path.string() + ":7: face vertex index -4 is out of range: only 3 defined before this line");
+// Each row: what the case is, the lines after lampTriangle (which ends on
+// line 6) and the message after the file's path.
+TEST_F(ObjLoader, RefusesBadFaces) {
+  expectRefusals(
+      {
+          {"index zero", "f 0 1 2\n", ":7: face vertex index 0 is out of range: OBJ indices start at 1"},
+          {"index beyond the file", "f 1 2 9\n",
+           ":7: face refers to vertex 9, which is out of range: the file has 3 vertices"},
+          {"negative index before the first vertex", "f -1 -2 -4\n",
+           ":7: face vertex index -4 is out of range: only 3 defined before this line"},
+          {"two vertices", "f 1 2\n", ":7: face 2 has 2 vertices; a face needs at least 3"},
+          {"index not an integer", "f 1 2 3.5\n", ":7: face vertex index '3.5' is not an integer index"},
+          {"malformed corner", "f 1 2/ 3\n",
+           ":7: face corner '2/' is not a vertex reference (v, v/vt, v//vn or v/vt/vn)"},
+          {"normal index out of range", "vn 0 0 1\nf 1//1 2//1 3//2\n",
+           ":8: face normal index 2 is out of range: only 1 defined before this line"},
+      },
+      [&](const std::string& lines) { return writeObj(lampTriangle + lines); });
 }
 
 TEST_F(ObjLoader, FaceReferringToALaterVertex) {
@@ -127,26 +150,6 @@ TEST_F(ObjLoader, FaceReferringToALaterVertex) {
   EXPECT_EQ(loadError(path), path.string() +
                                  ":5: face refers to vertex 3, which is defined after the face (only 2 vertices before "
                                  "this line)");
-}
-
-TEST_F(ObjLoader, FaceWithTwoVertices) {
-  const fs::path path = writeObj(lampTriangle + "f 1 2\n");
-  EXPECT_EQ(loadError(path), path.string() + ":7: face 2 has 2 vertices; a face needs at least 3");
-}
-
-TEST_F(ObjLoader, FaceIndexThatIsNotAnInteger) {
-  const fs::path path = writeObj(lampTriangle + "f 1 2 3.5\n");
-  expectContains(loadError(path), {path.string() + ":7: face vertex index '3.5' is not an integer"});
-}
-
-TEST_F(ObjLoader, MalformedFaceCorner) {
-  const fs::path path = writeObj(lampTriangle + "f 1 2/ 3\n");
-  expectContains(loadError(path), {path.string() + ":7: face corner '2/' is not a vertex reference"});
-}
-
-TEST_F(ObjLoader, NormalIndexOutOfRange) {
-  const fs::path path = writeObj(lampTriangle + "vn 0 0 1\nf 1//1 2//1 3//2\n");
-  EXPECT_EQ(loadError(path), path.string() + ":8: face normal index 2 is out of range: only 1 defined before this line");
 }
 
 TEST_F(ObjLoader, NegativeIndicesCountBackFromTheLastVertex) {
@@ -164,91 +167,49 @@ TEST_F(ObjLoader, TextureAndNormalReferencesAreAccepted) {
 
 // ---- Numbers in v lines
 
-TEST_F(ObjLoader, UnparsableCoordinate) {
-  const fs::path path = writeObj("mtllib lamp.mtl\nusemtl lamp\nv 1.0 abc 2\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  EXPECT_EQ(loadError(path), path.string() + ":3: vertex coordinate 'abc' is not a number");
-}
-
-TEST_F(ObjLoader, CoordinateWithTrailingGarbage) {
-  const fs::path path = writeObj("mtllib lamp.mtl\nusemtl lamp\nv 1.0 2x 2\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  EXPECT_EQ(loadError(path), path.string() + ":3: vertex coordinate '2x' is not a number");
-}
-
-TEST_F(ObjLoader, NaNCoordinate) {
-  const fs::path path = writeObj("mtllib lamp.mtl\nusemtl lamp\nv 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n");
-  EXPECT_EQ(loadError(path), path.string() + ":4: vertex coordinate 'nan' is not a finite number");
-}
-
-TEST_F(ObjLoader, InfiniteCoordinate) {
-  const fs::path path = writeObj("mtllib lamp.mtl\nusemtl lamp\nv 0 0 0\nv 1 0 0\nv 0 1 -inf\nf 1 2 3\n");
-  EXPECT_EQ(loadError(path), path.string() + ":5: vertex coordinate '-inf' is not a finite number");
-}
-
-TEST_F(ObjLoader, CoordinateAbove1e30) {
-  const fs::path path = writeObj("mtllib lamp.mtl\nusemtl lamp\nv 0 0 0\nv 2e30 0 0\nv 0 1 0\nf 1 2 3\n");
-  EXPECT_EQ(loadError(path), path.string() + ":4: vertex coordinate '2e30' exceeds 1e30 in magnitude (overflowing)");
-}
-
-TEST_F(ObjLoader, CoordinateBeyondDouble) {
-  const fs::path path = writeObj("mtllib lamp.mtl\nusemtl lamp\nv 0 0 0\nv 1 0 0\nv 0 1e400 0\nf 1 2 3\n");
-  EXPECT_EQ(loadError(path), path.string() + ":5: vertex coordinate '1e400' is out of range (overflows)");
-}
-
-// 0, but tinyobjloader would read 0 * 10^400 as NaN.
-TEST_F(ObjLoader, ZeroWithAnExponentBeyondDouble) {
-  const fs::path path = writeObj("mtllib lamp.mtl\nusemtl lamp\nv 0 0 0\nv 1 0 0\nv 0 1 0.E400\nf 1 2 3\n");
-  EXPECT_EQ(loadError(path), path.string() + ":5: vertex coordinate '0.E400' has an exponent beyond 308 in magnitude");
-}
-
-TEST_F(ObjLoader, VertexWithTwoCoordinates) {
-  const fs::path path = writeObj("mtllib lamp.mtl\nusemtl lamp\nv 0 0 0\nv 1 0\nv 0 1 0\nf 1 2 3\n");
-  EXPECT_EQ(loadError(path), path.string() + ":4: vertex needs 3 coordinates (x y z), found 2");
+// Each row: what the case is, the three v lines of a one-triangle lamp file
+// (lines 3 to 5) and the message after the file's path.
+TEST_F(ObjLoader, RefusesBadCoordinates) {
+  expectRefusals(
+      {
+          {"unparsable", "v 1.0 abc 2\nv 1 0 0\nv 0 1 0\n", ":3: vertex coordinate 'abc' is not a number"},
+          {"trailing garbage", "v 1.0 2x 2\nv 1 0 0\nv 0 1 0\n", ":3: vertex coordinate '2x' is not a number"},
+          {"NaN", "v 0 0 0\nv 1 nan 0\nv 0 1 0\n", ":4: vertex coordinate 'nan' is not a finite number"},
+          {"infinite", "v 0 0 0\nv 1 0 0\nv 0 1 -inf\n", ":5: vertex coordinate '-inf' is not a finite number"},
+          {"above 1e30", "v 0 0 0\nv 2e30 0 0\nv 0 1 0\n",
+           ":4: vertex coordinate '2e30' exceeds 1e30 in magnitude (overflowing)"},
+          {"beyond double", "v 0 0 0\nv 1 0 0\nv 0 1e400 0\n",
+           ":5: vertex coordinate '1e400' is out of range (overflows)"},
+          // 0, but tinyobjloader would read 0 * 10^400 as NaN.
+          {"zero with an exponent beyond double", "v 0 0 0\nv 1 0 0\nv 0 1 0.E400\n",
+           ":5: vertex coordinate '0.E400' has an exponent beyond 308 in magnitude"},
+          {"two coordinates", "v 0 0 0\nv 1 0\nv 0 1 0\n", ":4: vertex needs 3 coordinates (x y z), found 2"},
+      },
+      [&](const std::string& lines) { return writeObj("mtllib lamp.mtl\nusemtl lamp\n" + lines + "f 1 2 3\n"); });
 }
 
 // ---- Materials
 
-TEST_F(ObjLoader, UnparsableReflectance) {
-  const fs::path path = writeObj(lampTriangle, "newmtl lamp\nKd 0.5 x 0.5\nKe 1 1 1\n");
-  EXPECT_EQ(loadError(path), (folder / "lamp.mtl").string() + ":2: material 'lamp': Kd: 'x' is not a number");
-}
-
-TEST_F(ObjLoader, NaNReflectance) {
-  const fs::path path = writeObj(lampTriangle, "newmtl lamp\nKd 0.5 0.5 NaN\nKe 1 1 1\n");
-  EXPECT_EQ(loadError(path), (folder / "lamp.mtl").string() + ":2: material 'lamp': Kd: 'NaN' is not a finite number");
-}
-
-TEST_F(ObjLoader, OverflowingEmission) {
-  const fs::path path = writeObj(lampTriangle, "newmtl lamp\nKd 0.5 0.5 0.5\nKe 1 1e31 1\n");
-  EXPECT_EQ(loadError(path),
-            (folder / "lamp.mtl").string() + ":3: material 'lamp': Ke: '1e31' exceeds 1e30 in magnitude (overflowing)");
-}
-
-TEST_F(ObjLoader, ReflectanceOfOne) {
-  const fs::path path = writeObj(lampTriangle, "newmtl lamp\nKd 0.5 1 0.5\nKe 1 1 1\n");
-  EXPECT_EQ(loadError(path), (folder / "lamp.mtl").string() +
-                                 ":2: material 'lamp': reflectance must be in [0, 1) per channel, but green is 1");
-}
-
-TEST_F(ObjLoader, NegativeReflectance) {
-  const fs::path path = writeObj(lampTriangle, "newmtl lamp\nKd -0.1 0.5 0.5\nKe 1 1 1\n");
-  EXPECT_EQ(loadError(path), (folder / "lamp.mtl").string() +
-                                 ":2: material 'lamp': reflectance must be in [0, 1) per channel, but red is -0.1");
-}
-
-TEST_F(ObjLoader, NegativeEmission) {
-  const fs::path path = writeObj(lampTriangle, "newmtl lamp\nKd 0.5 0.5 0.5\nKe 1 1 -2\n");
-  EXPECT_EQ(loadError(path), (folder / "lamp.mtl").string() +
-                                 ":3: material 'lamp': emitted radiance must be finite and not negative, but blue is -2");
-}
-
-TEST_F(ObjLoader, NaNEmission) {
-  const fs::path path = writeObj(lampTriangle, "newmtl lamp\nKd 0.5 0.5 0.5\nKe nan 1 1\n");
-  EXPECT_EQ(loadError(path), (folder / "lamp.mtl").string() + ":3: material 'lamp': Ke: 'nan' is not a finite number");
-}
-
-TEST_F(ObjLoader, ReflectanceWithOneValue) {
-  const fs::path path = writeObj(lampTriangle, "newmtl lamp\nKd 0.5\nKe 1 1 1\n");
-  EXPECT_EQ(loadError(path), (folder / "lamp.mtl").string() + ":2: material 'lamp': Kd needs 3 values (r g b), found 1");
+// Each row: what the case is, the lamp's Kd and Ke lines (lines 2 and 3 of
+// lamp.mtl) and the message after the MTL file's path.
+TEST_F(ObjLoader, RefusesBadColours) {
+  expectRefusals(
+      {
+          {"unparsable reflectance", "Kd 0.5 x 0.5\nKe 1 1 1\n", ":2: material 'lamp': Kd: 'x' is not a number"},
+          {"NaN reflectance", "Kd 0.5 0.5 NaN\nKe 1 1 1\n", ":2: material 'lamp': Kd: 'NaN' is not a finite number"},
+          {"overflowing emission", "Kd 0.5 0.5 0.5\nKe 1 1e31 1\n",
+           ":3: material 'lamp': Ke: '1e31' exceeds 1e30 in magnitude (overflowing)"},
+          {"reflectance of one", "Kd 0.5 1 0.5\nKe 1 1 1\n",
+           ":2: material 'lamp': reflectance must be in [0, 1) per channel, but green is 1"},
+          {"negative reflectance", "Kd -0.1 0.5 0.5\nKe 1 1 1\n",
+           ":2: material 'lamp': reflectance must be in [0, 1) per channel, but red is -0.1"},
+          {"negative emission", "Kd 0.5 0.5 0.5\nKe 1 1 -2\n",
+           ":3: material 'lamp': emitted radiance must be finite and not negative, but blue is -2"},
+          {"NaN emission", "Kd 0.5 0.5 0.5\nKe nan 1 1\n", ":3: material 'lamp': Ke: 'nan' is not a finite number"},
+          {"reflectance with one value", "Kd 0.5\nKe 1 1 1\n",
+           ":2: material 'lamp': Kd needs 3 values (r g b), found 1"},
+      },
+      [&](const std::string& lines) { return writeObj(lampTriangle, "newmtl lamp\n" + lines); }, true);
 }
 
 TEST_F(ObjLoader, MaterialDefinedTwice) {
