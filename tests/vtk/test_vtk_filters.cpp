@@ -74,6 +74,21 @@ class CornellBox : public DraftCornellBox
 {
 };
 
+// The Cornell box read from its file into a builder at draft quality, not yet
+// built: for the tests that watch a build or count runs (DraftCornellBox has
+// one built for reading).
+struct UnbuiltCornellBox
+{
+  vtkNew<vtkVLFSceneReader> reader;
+  vtkNew<vtkLightFieldBuilder> builder;
+  UnbuiltCornellBox()
+  {
+    reader->SetFileName(cornellBoxPath.c_str());
+    builder->SetInputConnection(reader->GetOutputPort());
+    builder->SetQualityToDraft();
+  }
+};
+
 } // namespace
 
 TEST(SceneConversion, RoundTripKeepsTheSceneHash)
@@ -360,11 +375,8 @@ TEST_F(CornellBox, PointRadianceIsAWeightedMeanOfTheElementsAround)
 
 TEST(Builder, ProgressGoesFromZeroToOneInOrder)
 {
-  vtkNew<vtkVLFSceneReader> reader;
-  reader->SetFileName(cornellBoxPath.c_str());
-  vtkNew<vtkLightFieldBuilder> builder;
-  builder->SetInputConnection(reader->GetOutputPort());
-  builder->SetQualityToDraft();
+  UnbuiltCornellBox cornell;
+  auto& builder = cornell.builder;
   std::vector<double> progress;
   vtkNew<vtkCallbackCommand> onProgress;
   onProgress->SetClientData(&progress);
@@ -382,11 +394,8 @@ TEST(Builder, ProgressGoesFromZeroToOneInOrder)
 
 TEST(Builder, AbortingStopsTheBuildAndLeavesEmptyOutputs)
 {
-  vtkNew<vtkVLFSceneReader> reader;
-  reader->SetFileName(cornellBoxPath.c_str());
-  vtkNew<vtkLightFieldBuilder> builder;
-  builder->SetInputConnection(reader->GetOutputPort());
-  builder->SetQualityToDraft();
+  UnbuiltCornellBox cornell;
+  auto& builder = cornell.builder;
   vtkNew<vtkCallbackCommand> abortAtOnce;
   abortAtOnce->SetCallback([](vtkObject* caller, unsigned long, void*, void*)
     { static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1); });
@@ -419,15 +428,12 @@ TEST(Builder, ABadSceneIsAnError)
 
 TEST(Pipeline, ReExecutesOnlyWhatChanged)
 {
-  vtkNew<vtkVLFSceneReader> reader;
-  reader->SetFileName(cornellBoxPath.c_str());
-  vtkNew<vtkLightFieldBuilder> builder;
-  builder->SetInputConnection(reader->GetOutputPort());
-  builder->SetQualityToDraft();
+  UnbuiltCornellBox cornell;
+  auto& builder = cornell.builder;
   vtkNew<vtkLightFieldProbe> probe;
   probe->SetInputConnection(builder->GetOutputPort(1));
   probe->SetPoint(278, 273, 279);
-  const EventCounter readerRuns(reader, vtkCommand::StartEvent), builderRuns(builder, vtkCommand::StartEvent),
+  const EventCounter readerRuns(cornell.reader, vtkCommand::StartEvent), builderRuns(builder, vtkCommand::StartEvent),
     probeRuns(probe, vtkCommand::StartEvent);
 
   probe->Update();

@@ -39,7 +39,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
+#include <string>
+#include <vector>
 #include <sys/wait.h>
 
 namespace fs = std::filesystem;
@@ -201,26 +204,34 @@ TEST_F(ObjectView, MovingByAVectorMovesTheShadowTheSameWay)
 TEST_F(ObjectView, SAndDCycleTheModesAndTheStatusSaysSo)
 {
   EXPECT_NE(std::string(view->GetStatusText()).find("shading advanced"), std::string::npos);
-  press('s', "s");
-  EXPECT_EQ(filter->GetShadingMode(), vtkLightFieldDynamicObject::SHADING_FULL);
-  EXPECT_NE(std::string(view->GetStatusText()).find("shading full"), std::string::npos);
-  press('d', "d");
-  EXPECT_EQ(filter->GetShadowMode(), vtkLightFieldDynamicObject::SHADOWS_FULL);
-  EXPECT_NE(std::string(view->GetStatusText()).find("shadows full"), std::string::npos);
-  EXPECT_NE(std::string(view->GetStatusText()).find(" ms"), std::string::npos);
   // Each press is one step, though the key reaches the interactor twice;
-  // the field modes come last.
-  press('s', "s");
-  EXPECT_EQ(filter->GetShadingMode(), vtkLightFieldDynamicObject::SHADING_FIELD);
-  EXPECT_NE(std::string(view->GetStatusText()).find("shading field"), std::string::npos);
-  press('d', "d");
-  EXPECT_EQ(filter->GetShadowMode(), vtkLightFieldDynamicObject::SHADOWS_FIELD);
-  EXPECT_NE(std::string(view->GetStatusText()).find("shadows field"), std::string::npos);
-  EXPECT_NE(std::string(view->GetStatusText()).find("iterations"), std::string::npos) << view->GetStatusText();
-  press('s', "s");
-  EXPECT_EQ(filter->GetShadingMode(), vtkLightFieldDynamicObject::SHADING_SIMPLE);
-  press('d', "d");
-  EXPECT_EQ(filter->GetShadowMode(), vtkLightFieldDynamicObject::SHADOWS_NONE);
+  // the field modes come last. Each row: the key, the mode it steps and where
+  // to, and what the status line then says.
+  using Filter = vtkLightFieldDynamicObject;
+  const struct
+  {
+    char key;
+    int (Filter::*mode)();
+    int next;
+    std::vector<std::string> status;
+  } presses[] = {
+    { 's', &Filter::GetShadingMode, Filter::SHADING_FULL, { "shading full" } },
+    { 'd', &Filter::GetShadowMode, Filter::SHADOWS_FULL, { "shadows full", " ms" } },
+    { 's', &Filter::GetShadingMode, Filter::SHADING_FIELD, { "shading field" } },
+    { 'd', &Filter::GetShadowMode, Filter::SHADOWS_FIELD, { "shadows field", "iterations" } },
+    { 's', &Filter::GetShadingMode, Filter::SHADING_SIMPLE, {} },
+    { 'd', &Filter::GetShadowMode, Filter::SHADOWS_NONE, {} },
+  };
+  for (std::size_t i = 0; i < std::size(presses); ++i)
+  {
+    const auto& p = presses[i];
+    const char symbol[] = { p.key, '\0' };
+    press(p.key, symbol);
+    EXPECT_EQ((filter.Get()->*p.mode)(), p.next) << "press " << i + 1 << ", " << p.key;
+    for (const std::string& part : p.status)
+      EXPECT_NE(std::string(view->GetStatusText()).find(part), std::string::npos)
+        << "press " << i + 1 << ", " << p.key << ": " << view->GetStatusText();
+  }
 }
 
 TEST_F(ObjectView, TheEnergyChartDrawsTheCoupledLedgerInAFieldMode)
