@@ -335,17 +335,37 @@ const Case& caseNamed(const Arguments& a, const std::string& command) {
   return *found;
 }
 
-int runCase(const Arguments& a) {
+// What `run` and `truth` know of the case their one argument names: the
+// files named after it and how to run vlf for it.
+struct CaseRun {
+  const Arguments& a;
+  const Case& c;
+
+  // Written by the run into --out: the case's name, then `suffix`.
+  fs::path output(const std::string& suffix) const { return fs::path(a.out) / (std::string(c.name) + suffix); }
+  fs::path baseline() const { return fs::path(VLF_DATA_DIR) / "baselines" / (std::string(c.name) + ".exr"); }
+  std::string scene() const { return (fs::path(VLF_DATA_DIR) / c.scene).string(); }
+  // vlf with `arguments`, on --threads threads when given.
+  void vlf(std::vector<std::string> arguments) const {
+    arguments.insert(arguments.begin(), a.vlf);
+    if (!a.threads.empty()) arguments.insert(arguments.end(), {"--threads", a.threads});
+    mustRun(arguments);
+  }
+};
+
+CaseRun caseRun(const Arguments& a, const std::string& command) {
   requireRunOptions(a);
-  const Case& c = caseNamed(a, "run");
-  const fs::path data = VLF_DATA_DIR;
-  const fs::path image = fs::path(a.out) / (std::string(c.name) + ".exr");
-  const fs::path baseline = data / "baselines" / (std::string(c.name) + ".exr");
-  std::vector<std::string> argv = {a.vlf, "render", (data / c.scene).string(), "--quality", "draft", "-o",
-                                   image.string(), "--png", (fs::path(a.out) / (std::string(c.name) + ".png")).string()};
-  argv.insert(argv.end(), c.arguments.begin(), c.arguments.end());
-  if (!a.threads.empty()) argv.insert(argv.end(), {"--threads", a.threads});
-  mustRun(argv);
+  return {a, caseNamed(a, command)};
+}
+
+int runCase(const Arguments& a) {
+  const CaseRun run = caseRun(a, "run");
+  const Case& c = run.c;
+  const fs::path image = run.output(".exr"), baseline = run.baseline();
+  std::vector<std::string> arguments = {"render", run.scene(), "--quality", "draft", "-o", image.string(),
+                                        "--png", run.output(".png").string()};
+  arguments.insert(arguments.end(), c.arguments.begin(), c.arguments.end());
+  run.vlf(arguments);
   bool pass = true;
   if (c.furnace) pass = checkConstant(image, furnaceValue, furnaceTolerance) && pass;
   if (a.update) {
@@ -358,7 +378,7 @@ int runCase(const Arguments& a) {
     // What the baseline stores is what later runs compare with: show the half-float rounding.
     return compareExr(baseline, image, std::nullopt) ? 0 : 1;
   }
-  pass = compareExr(baseline, image, fs::path(a.out) / (std::string(c.name) + "-diff.png")) && pass;
+  pass = compareExr(baseline, image, run.output("-diff.png")) && pass;
   return pass ? 0 : 1;
 }
 
@@ -369,20 +389,17 @@ int runCase(const Arguments& a) {
 // over the whole image. The furnace's baseline is checked against its
 // analytic value instead.
 int runTruth(const Arguments& a) {
-  requireRunOptions(a);
-  const Case& c = caseNamed(a, "truth");
-  const fs::path data = VLF_DATA_DIR;
-  const fs::path reference = fs::path(a.out) / (std::string(c.name) + "-reference.exr");
-  const fs::path baselinePath = data / "baselines" / (std::string(c.name) + ".exr");
+  const CaseRun run = caseRun(a, "truth");
+  const Case& c = run.c;
+  const fs::path reference = run.output("-reference.exr"), baselinePath = run.baseline();
   if (c.furnace) return checkConstant(baselinePath, furnaceValue, furnaceTolerance) ? 0 : 1;
-  std::vector<std::string> argv = {a.vlf, "reference", (data / c.scene).string(), "--spp", std::to_string(truthPaths),
-                                   "--seed", "1", "-o", reference.string()};
+  std::vector<std::string> arguments = {"reference", run.scene(), "--spp", std::to_string(truthPaths),
+                                        "--seed", "1", "-o", reference.string()};
   // The view, without the field renderer's own sampling options.
   for (std::size_t i = 0; i + 1 < c.arguments.size(); i += 2)
     if (c.arguments[i] != "--spp" && c.arguments[i] != "--light-samples")
-      argv.insert(argv.end(), {c.arguments[i], c.arguments[i + 1]});
-  if (!a.threads.empty()) argv.insert(argv.end(), {"--threads", a.threads});
-  mustRun(argv);
+      arguments.insert(arguments.end(), {c.arguments[i], c.arguments[i + 1]});
+  run.vlf(arguments);
   const vlf::Image truth = vlf::readExr(reference), baseline = vlf::readExr(baselinePath);
   const vlf::BlockError blocks = vlf::blockError(truth, baseline, truthBlockSize, blockFloor);
   const double meanError = std::abs(vlf::meanValue(baseline) / vlf::meanValue(truth) - 1.0);
@@ -395,7 +412,7 @@ int runTruth(const Arguments& a) {
               100.0 * c.truthBlockMeanTolerance, 100.0 * blocks.maxBlockError, 100.0 * c.truthBlockTolerance,
               blocks.worstX, blocks.worstY);
   std::fflush(stdout);
-  if (!pass) writeLinearDiff(truth, baseline, fs::path(a.out) / (std::string(c.name) + "-truth-diff.png"));
+  if (!pass) writeLinearDiff(truth, baseline, run.output("-truth-diff.png"));
   return pass ? 0 : 1;
 }
 
