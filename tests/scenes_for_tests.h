@@ -18,6 +18,17 @@ inline void addQuad(Scene& s, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c, glm::dve
   s.triangleMaterial.insert(s.triangleMaterial.end(), {m, m});
 }
 
+// A 2 x 2 floor at y = 0 (facing up, material 0, "floor") with a wall 1 high
+// standing on it along x = wallX from z = -1 to z = 1 (facing -x, material 1,
+// "wall"); both reflect 0.5 and nothing emits.
+inline Scene wallOnFloor(double wallX) {
+  Scene s;
+  s.materials = {{"floor", glm::dvec3(0.5), glm::dvec3(0.0)}, {"wall", glm::dvec3(0.5), glm::dvec3(0.0)}};
+  addQuad(s, {-1, 0, -1}, {-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, 0);
+  addQuad(s, {wallX, 0, -1}, {wallX, 0, 1}, {wallX, 1, 1}, {wallX, 1, -1}, 1);
+  return s;
+}
+
 // Closed box [0, size]^3 whose six faces look inwards, all emitting Le and
 // reflecting rho: the radiance inside is Le / (1 - rho) everywhere.
 inline Scene furnaceBox(double rho, double Le, double size = 1.0) {

@@ -10,16 +10,6 @@ using namespace vlf;
 
 namespace {
 
-// A 2 x 2 floor at y = 0 (facing up, material 0) with a wall standing on it
-// along x = 0.5 from z = -1 to z = 1 (facing -x, material 1).
-Scene wallOnFloor() {
-  Scene s;
-  s.materials = {{"floor", glm::dvec3(0.5), glm::dvec3(0.0)}, {"wall", glm::dvec3(0.5), glm::dvec3(0.0)}};
-  scenes::addQuad(s, {-1, 0, -1}, {-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, 0);
-  scenes::addQuad(s, {0.5, 0, -1}, {0.5, 0, 1}, {0.5, 1, 1}, {0.5, 1, -1}, 1);
-  return s;
-}
-
 std::vector<Contact> on(const std::vector<Contact>& contacts, std::uint32_t triangle) {
   std::vector<Contact> result;
   std::copy_if(contacts.begin(), contacts.end(), std::back_inserter(result),
@@ -37,7 +27,7 @@ void expectSegment(const Contact& c, const glm::dvec3& a, const glm::dvec3& b, d
 } // namespace
 
 TEST(Contacts, AWallOnAFloorCutsTheFloorAlongItsFoot) {
-  const Scene s = wallOnFloor();
+  const Scene s = scenes::wallOnFloor(0.5);
   const std::vector<Contact> contacts = findContacts(s, 0.01);
   // The floor's two triangles meet along the diagonal (-1,-1)-(1,1), which
   // the foot crosses at (0.5, 0.5): each holds one part of the foot.
@@ -104,7 +94,7 @@ TEST(Contacts, ATriangleThroughAFloorCutsItWhereItPasses) {
 }
 
 TEST(Contacts, FollowScaleAndPosition) {
-  const Scene base = wallOnFloor();
+  const Scene base = scenes::wallOnFloor(0.5);
   const std::vector<Contact> reference = findContacts(base, 0.01);
   for (const double scale : {1e-3, 1e4}) {
     glm::dmat4 m(scale);

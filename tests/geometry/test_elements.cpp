@@ -67,16 +67,6 @@ TEST(Elements, RejectsNonPositiveSize) {
 
 namespace {
 
-// A 2 x 2 floor (material 0) with a wall standing across it at x = 0.3
-// (material 1), the wall's own face cut too.
-Scene wallOnFloor() {
-  Scene s;
-  s.materials = {{"floor", glm::dvec3(0.5), glm::dvec3(0.0)}, {"wall", glm::dvec3(0.5), glm::dvec3(0.0)}};
-  scenes::addQuad(s, {-1, 0, -1}, {-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, 0);
-  scenes::addQuad(s, {0.3, 0, -1}, {0.3, 0, 1}, {0.3, 1, 1}, {0.3, 1, -1}, 1);
-  return s;
-}
-
 glm::dvec3 pointAt(const Scene& s, std::size_t t, const glm::dvec2& uv) {
   const glm::dvec3 p0 = s.vertex(t, 0);
   return p0 + uv.x * (s.vertex(t, 1) - p0) + uv.y * (s.vertex(t, 2) - p0);
@@ -85,7 +75,7 @@ glm::dvec3 pointAt(const Scene& s, std::size_t t, const glm::dvec2& uv) {
 } // namespace
 
 TEST(Elements, CellsUnderAWallAreCutIntoOnePartPerSide) {
-  const Scene s = wallOnFloor();
+  const Scene s = scenes::wallOnFloor(0.3);
   const ElementMesh mesh(s, 0.1);
   ASSERT_GT(mesh.cutCells(), 0u);
   EXPECT_GT(mesh.size(), mesh.latticeCells());
@@ -116,7 +106,7 @@ TEST(Elements, CellsUnderAWallAreCutIntoOnePartPerSide) {
 }
 
 TEST(Elements, APartsQuadratureCoversItsOutline) {
-  const Scene s = wallOnFloor();
+  const Scene s = scenes::wallOnFloor(0.3);
   const ElementMesh mesh(s, 0.1);
   int cut = 0;
   for (std::uint32_t e = 0; e < mesh.size(); ++e) {
@@ -140,7 +130,7 @@ TEST(Elements, APartsQuadratureCoversItsOutline) {
 }
 
 TEST(Elements, AnObjectsLatticeIgnoresContacts) {
-  const ElementMesh mesh(wallOnFloor(), 0.1, ContactCuts::Ignore);
+  const ElementMesh mesh(scenes::wallOnFloor(0.3), 0.1, ContactCuts::Ignore);
   EXPECT_EQ(mesh.cutCells(), 0u);
   EXPECT_EQ(mesh.size(), mesh.latticeCells());
 }
