@@ -72,6 +72,23 @@ vtkSmartPointer<vtkPolyData> cornellPolyData()
 
 class CornellBox : public DraftCornellBox
 {
+protected:
+  // The built field saved as `name` in the temporary folder.
+  static std::filesystem::path savedField(const char* name)
+  {
+    const std::filesystem::path file = std::filesystem::temp_directory_path() / name;
+    vlf::saveLightField(field(), scene(), file);
+    return file;
+  }
+
+  // A field reader of `file` on the scene reader's output.
+  static vtkSmartPointer<vtkLightFieldReader> fieldReaderOf(const std::filesystem::path& file)
+  {
+    auto fieldReader = vtkSmartPointer<vtkLightFieldReader>::New();
+    fieldReader->SetInputConnection(reader->GetOutputPort());
+    fieldReader->SetFileName(file.c_str());
+    return fieldReader;
+  }
 };
 
 // The Cornell box read from its file into a builder at draft quality, not yet
@@ -701,11 +718,8 @@ TEST_F(CornellBox, ToneMapIsThePngToneMap)
 
 TEST_F(CornellBox, ReaderLoadsWhatBuildSaved)
 {
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "vlf_test_vtk_field.vdb";
-  vlf::saveLightField(field(), scene(), file);
-  vtkNew<vtkLightFieldReader> fieldReader;
-  fieldReader->SetInputConnection(reader->GetOutputPort());
-  fieldReader->SetFileName(file.c_str());
+  const std::filesystem::path file = savedField("vlf_test_vtk_field.vdb");
+  const vtkSmartPointer<vtkLightFieldReader> fieldReader = fieldReaderOf(file);
   fieldReader->Update();
   std::filesystem::remove(file);
   ASSERT_TRUE(fieldReader->GetField()->HasField());
@@ -738,9 +752,7 @@ TEST_F(CornellBox, AFieldWhosePairGridsAreInconsistentIsRefusedByTheFilterThatRe
   ASSERT_TRUE(bytes) << "the first leaf of pair_00000 is not where OpenVDB 10 writes it";
   std::ofstream(made, std::ios::binary) << *bytes;
 
-  vtkNew<vtkLightFieldReader> fieldReader;
-  fieldReader->SetInputConnection(reader->GetOutputPort());
-  fieldReader->SetFileName(made.c_str());
+  const vtkSmartPointer<vtkLightFieldReader> fieldReader = fieldReaderOf(made);
   vtkNew<vtkLightFieldSlice> slice;
   slice->SetInputConnection(fieldReader->GetOutputPort(1));
   vtkNew<vtkLightFieldProbe> probe;
@@ -761,8 +773,7 @@ TEST_F(CornellBox, AFieldWhosePairGridsAreInconsistentIsRefusedByTheFilterThatRe
 
 TEST_F(CornellBox, ReaderRejectsAFieldOfAnotherScene)
 {
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "vlf_test_vtk_foreign.vdb";
-  vlf::saveLightField(field(), scene(), file);
+  const std::filesystem::path file = savedField("vlf_test_vtk_foreign.vdb");
   vtkNew<vtkLightFieldReader> fieldReader;
   fieldReader->SetInputData(vlf::polyDataFromScene(vlf::scenes::furnaceBox(0.5, 1.0)));
   fieldReader->SetFileName(file.c_str());
@@ -815,11 +826,8 @@ TEST(Algorithm, RunCoreReportsTheCoresErrorsAndNamesParametersAsProperties)
 // filters ask for it in their information pass.
 TEST_F(CornellBox, SliceGivesItsWholeExtentBeforeTheFieldIsRead)
 {
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "vlf_test_vtk_extent.vdb";
-  vlf::saveLightField(field(), scene(), file);
-  vtkNew<vtkLightFieldReader> fieldReader;
-  fieldReader->SetInputConnection(reader->GetOutputPort());
-  fieldReader->SetFileName(file.c_str());
+  const std::filesystem::path file = savedField("vlf_test_vtk_extent.vdb");
+  const vtkSmartPointer<vtkLightFieldReader> fieldReader = fieldReaderOf(file);
   vtkNew<vtkLightFieldSlice> slice;
   slice->SetInputConnection(fieldReader->GetOutputPort(1));
   slice->UpdateInformation();
