@@ -18,8 +18,9 @@ inline void addQuad(Scene& s, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c, glm::dve
   s.triangleMaterial.insert(s.triangleMaterial.end(), {m, m});
 }
 
-// A 2 x 2 floor at y = 0 (facing up, material 0) with a wall standing on it
-// across the floor at x = wallX (facing -x, material 1): a contact.
+// A 2 x 2 floor at y = 0 (facing up, material 0, "floor") with a wall 1 high
+// standing on it along x = wallX from z = -1 to z = 1 (facing -x, material 1,
+// "wall"); both reflect 0.5 and nothing emits.
 inline Scene wallOnFloor(double wallX) {
   Scene s;
   s.materials = {{"floor", glm::dvec3(0.5), glm::dvec3(0.0)}, {"wall", glm::dvec3(0.5), glm::dvec3(0.0)}};
