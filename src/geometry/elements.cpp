@@ -113,13 +113,15 @@ ElementMesh::ElementMesh(const Scene& scene, double elementSize, ContactCuts cut
   if (cuts == ContactCuts::Cut) cutAlongContacts(scene);
 }
 
-void ElementMesh::cutAlongContacts(const Scene& scene) {
-  const std::vector<Contact> contacts = findContacts(scene, contactTolerance * elementSize_);
-  // The cells each contact touches, walked row by row of its triangle's lattice.
+namespace {
+// The cells each contact touches, walked row by row of its triangle's
+// lattice, with the length of the contact inside each.
+std::map<std::uint32_t, std::vector<CellContact>> touchedCells(const ElementMesh& mesh,
+                                                               const std::vector<Contact>& contacts) {
   std::map<std::uint32_t, std::vector<CellContact>> touched;
   for (std::uint32_t c = 0; c < contacts.size(); ++c) {
     const Contact& contact = contacts[c];
-    const std::uint32_t m = subdivision_[contact.triangle];
+    const std::uint32_t m = mesh.subdivision(contact.triangle);
     const glm::dvec2 a = contact.fromUV * double(m), b = contact.toUV * double(m);
     const auto row = [&](double y) { return std::clamp(int(std::floor(y)), 0, int(m) - 1); };
     for (int r = row(std::min(a.y, b.y) - touching); r <= row(std::max(a.y, b.y) + touching); ++r) {
@@ -135,89 +137,104 @@ void ElementMesh::cutAlongContacts(const Scene& scene) {
       for (int col = std::max(0, int(std::floor(x0)) - 1); col <= std::min(last, int(std::floor(x1)) + 1); ++col)
         for (bool down : {false, true}) {
           if (down && col + r + 2 > int(m)) continue;
-          const std::uint32_t cell = firstElement_[contact.triangle] + localIndex(m, col, r, down);
-          std::array<glm::dvec2, 3> corners = latticeCorners(cell);
+          const std::uint32_t cell = mesh.firstElement(contact.triangle) + localIndex(m, col, r, down);
+          std::array<glm::dvec2, 3> corners = mesh.latticeCorners(cell);
           for (glm::dvec2& p : corners) p *= double(m);
           const double length = lengthInside(corners, a, b);
           if (length >= 0.0) touched[cell].push_back({c, length});
         }
     }
   }
+  return touched;
+}
+} // namespace
 
+void ElementMesh::cutAlongContacts(const Scene& scene) {
+  const std::vector<Contact> contacts = findContacts(scene, contactTolerance * elementSize_);
   cutOf_.assign(latticeCells_, none);
-  for (auto& [cell, list] : touched) {
-    const std::uint32_t t = parent_[cell];
+  for (auto& [cell, list] : touchedCells(*this, contacts)) {
     // The longest first; ties (and the order of equal lines) by contact number.
     std::stable_sort(list.begin(), list.end(), [](const CellContact& x, const CellContact& y) { return x.length > y.length; });
-    Cut cut;
-    for (const CellContact& entry : list) {
-      if (cut.lineCount == maxCuts) break;
-      const Contact& contact = contacts[entry.contact];
-      const glm::dvec2 d = contact.toUV - contact.fromUV;
-      const glm::dvec3 line = glm::dvec3(d.y * contact.fromUV.x - d.x * contact.fromUV.y, -d.y, d.x) / glm::length(d);
-      // Collinear contacts (a wall cut in strips) make one line.
-      bool repeated = false;
-      for (int i = 0; i < cut.lineCount; ++i)
-        repeated |= glm::length(line - cut.lines[i]) < 1e-9 || glm::length(line + cut.lines[i]) < 1e-9;
-      if (repeated) continue;
-      const glm::dvec3 normal = glm::normalize(glm::cross(contact.to - contact.from, scene.normal(t)));
-      cut.planes[cut.lineCount] = {normal, glm::dot(normal, contact.from)};
-      cut.lines[cut.lineCount++] = line;
-    }
-    // One part per sign pattern that holds area.
-    ElementOutline whole;
-    for (const glm::dvec2& p : latticeCorners(cell)) whole.points[whole.count++] = p;
-    const double cellArea = std::abs(signedArea(whole));
-    const int patterns = 1 << cut.lineCount;
-    std::array<ElementOutline, 1 << maxCuts> parts;
-    std::array<double, 1 << maxCuts> partArea{};
-    int nonEmpty = 0;
-    for (int s = 0; s < patterns; ++s) {
-      parts[s] = whole;
-      for (int i = 0; i < cut.lineCount && parts[s].count > 0; ++i) parts[s] = clip(parts[s], cut.lines[i], (s >> i) & 1);
-      partArea[s] = parts[s].count >= 3 ? std::abs(signedArea(parts[s])) : 0.0;
-      if (partArea[s] > emptyPart * cellArea) ++nonEmpty;
-    }
-    cut.elementOf.fill(none);
-    const double wholeArea = area_[cell];
-    bool first = true;
-    for (int s = 0; s < patterns; ++s) {
-      if (!(partArea[s] > emptyPart * cellArea)) continue;
-      std::uint32_t element = cell;
-      if (!first) {
-        element = std::uint32_t(parent_.size());
-        parent_.push_back(t);
-        area_.push_back(0.0);
-        partCell_.push_back(cell);
-      }
-      first = false;
-      cut.elementOf[s] = element;
-      area_[element] = wholeArea * partArea[s] / cellArea;
-      if (nonEmpty > 1) {
-        if (outlineOf_.size() < parent_.size()) outlineOf_.resize(parent_.size(), none);
-        outlineOf_[element] = std::uint32_t(outlines_.size());
-        outlines_.push_back(parts[s]);
-      }
-    }
-    // A point on a line may read a pattern with no area: give it the part
-    // that differs from it in the fewest lines (the larger on a tie).
-    for (int s = 0; s < patterns; ++s) {
-      if (cut.elementOf[s] != none) continue;
-      int best = -1;
-      for (int q = 0; q < patterns; ++q) {
-        if (!(partArea[q] > emptyPart * cellArea)) continue;
-        if (best < 0 || std::popcount(unsigned(q ^ s)) < std::popcount(unsigned(best ^ s)) ||
-            (std::popcount(unsigned(q ^ s)) == std::popcount(unsigned(best ^ s)) && partArea[q] > partArea[best]))
-          best = q;
-      }
-      cut.elementOf[s] = cut.elementOf[best];
-    }
+    std::vector<const Contact*> longestFirst;
+    for (const CellContact& entry : list) longestFirst.push_back(&contacts[entry.contact]);
+    Cut cut = linesThrough(scene, cell, longestFirst);
+    addParts(cell, cut);
     cutOf_[cell] = std::uint32_t(cuts_.size());
     cuts_.push_back(cut);
   }
   if (parent_.size() >= (1ull << 31))
     throw ParameterError("elementSize", std::to_string(elementSize_) + ": more than 2^31 elements; use a larger size");
   outlineOf_.resize(parent_.size(), none);
+}
+
+ElementMesh::Cut ElementMesh::linesThrough(const Scene& scene, std::uint32_t cell,
+                                           const std::vector<const Contact*>& longestFirst) const {
+  Cut cut;
+  for (const Contact* contact : longestFirst) {
+    if (cut.lineCount == maxCuts) break;
+    const glm::dvec2 d = contact->toUV - contact->fromUV;
+    const glm::dvec3 line = glm::dvec3(d.y * contact->fromUV.x - d.x * contact->fromUV.y, -d.y, d.x) / glm::length(d);
+    // Collinear contacts (a wall cut in strips) make one line.
+    bool repeated = false;
+    for (int i = 0; i < cut.lineCount; ++i)
+      repeated |= glm::length(line - cut.lines[i]) < 1e-9 || glm::length(line + cut.lines[i]) < 1e-9;
+    if (repeated) continue;
+    const glm::dvec3 normal = glm::normalize(glm::cross(contact->to - contact->from, scene.normal(parent_[cell])));
+    cut.planes[cut.lineCount] = {normal, glm::dot(normal, contact->from)};
+    cut.lines[cut.lineCount++] = line;
+  }
+  return cut;
+}
+
+void ElementMesh::addParts(std::uint32_t cell, Cut& cut) {
+  // One part per sign pattern that holds area.
+  ElementOutline whole;
+  for (const glm::dvec2& p : latticeCorners(cell)) whole.points[whole.count++] = p;
+  const double cellArea = std::abs(signedArea(whole));
+  const int patterns = 1 << cut.lineCount;
+  std::array<ElementOutline, 1 << maxCuts> parts;
+  std::array<double, 1 << maxCuts> partArea{};
+  const auto holdsArea = [&](int s) { return partArea[s] > emptyPart * cellArea; };
+  int nonEmpty = 0;
+  for (int s = 0; s < patterns; ++s) {
+    parts[s] = whole;
+    for (int i = 0; i < cut.lineCount && parts[s].count > 0; ++i) parts[s] = clip(parts[s], cut.lines[i], (s >> i) & 1);
+    partArea[s] = parts[s].count >= 3 ? std::abs(signedArea(parts[s])) : 0.0;
+    if (holdsArea(s)) ++nonEmpty;
+  }
+  cut.elementOf.fill(none);
+  const double wholeArea = area_[cell];
+  bool first = true;
+  for (int s = 0; s < patterns; ++s) {
+    if (!holdsArea(s)) continue;
+    std::uint32_t element = cell;
+    if (!first) {
+      element = std::uint32_t(parent_.size());
+      parent_.push_back(parent_[cell]);
+      area_.push_back(0.0);
+      partCell_.push_back(cell);
+    }
+    first = false;
+    cut.elementOf[s] = element;
+    area_[element] = wholeArea * partArea[s] / cellArea;
+    if (nonEmpty > 1) {
+      if (outlineOf_.size() < parent_.size()) outlineOf_.resize(parent_.size(), none);
+      outlineOf_[element] = std::uint32_t(outlines_.size());
+      outlines_.push_back(parts[s]);
+    }
+  }
+  // A point on a line may read a pattern with no area: give it the part
+  // that differs from it in the fewest lines (the larger on a tie).
+  for (int s = 0; s < patterns; ++s) {
+    if (cut.elementOf[s] != none) continue;
+    int best = -1;
+    for (int q = 0; q < patterns; ++q) {
+      if (!holdsArea(q)) continue;
+      const int differ = std::popcount(unsigned(q ^ s)), bestDiffer = best < 0 ? 99 : std::popcount(unsigned(best ^ s));
+      if (differ < bestDiffer || (differ == bestDiffer && partArea[q] > partArea[best])) best = q;
+    }
+    cut.elementOf[s] = cut.elementOf[best];
+  }
 }
 
 std::uint32_t ElementMesh::signature(const Cut& cut, double u, double v) const {

@@ -16,6 +16,8 @@
 
 namespace vlf {
 
+struct Contact;
+
 enum Side : std::uint32_t { Front = 0, Back = 1 };
 // Element sides are numbered 2 * element + side.
 inline std::uint32_t sideIndex(std::uint32_t element, Side side) { return 2 * element + side; }
@@ -101,6 +103,10 @@ private:
     std::array<std::uint32_t, 1 << maxCuts> elementOf;
   };
   void cutAlongContacts(const Scene& scene);
+  // The lines of the first contacts (up to maxCuts, collinear ones once).
+  Cut linesThrough(const Scene& scene, std::uint32_t cell, const std::vector<const Contact*>& longestFirst) const;
+  // The cell's parts: new elements for all but the first, their areas and outlines.
+  void addParts(std::uint32_t cell, Cut& cut);
   std::uint32_t signature(const Cut& cut, double u, double v) const;
 
   double elementSize_ = 0.0;
