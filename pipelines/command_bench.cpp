@@ -434,19 +434,19 @@ ConfigurationResult measureConfiguration(const Scene& scene, const Configuration
 }
 
 json fieldRowJson(const FieldRow& row) {
+  const json seconds = {{"build", row.buildSeconds},
+                        {"render", row.renderSeconds},
+                        {"move", row.moveSeconds},
+                        {"first_view", row.firstSeconds},
+                        {"further_view", row.furtherSeconds},
+                        {"reference_to_equal_rmse", row.referenceSeconds}};
   return {{"label", row.label},
           {"parameters", row.parameters.toJson()},
-          {"build_seconds", row.buildSeconds},
-          {"render_seconds", row.renderSeconds},
-          {"move_seconds", row.moveSeconds},
-          {"first_view_seconds", row.firstSeconds},
-          {"further_view_seconds", row.furtherSeconds},
-          {"peak_memory_bytes", row.peakMemoryBytes},
-          {"file_bytes", row.fileBytes},
+          {"seconds", seconds},
+          {"reference_time_extrapolated", row.referenceExtrapolated},
+          {"bytes", {{"peak_memory", row.peakMemoryBytes}, {"file", row.fileBytes}}},
           {"block_error", row.blockError},
           {"relative_rmse", row.rmse},
-          {"reference_seconds_to_equal_rmse", row.referenceSeconds},
-          {"reference_time_extrapolated", row.referenceExtrapolated},
           {"surfaces", row.surfaces},
           {"build", row.build},
           {"object", row.object}};

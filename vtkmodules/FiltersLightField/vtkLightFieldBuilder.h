@@ -28,17 +28,16 @@ public:
   vtkTypeMacro(vtkLightFieldBuilder, vtkLightFieldProducer);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  ///@{
+  /**
+   * The preset the parameters start from (default: DEFAULT).
+   */
   enum QualityPreset
   {
     DRAFT = 0,
     DEFAULT = 1,
     HIGH = 2
   };
-
-  ///@{
-  /**
-   * The preset the parameters start from (default: DEFAULT).
-   */
   vtkSetClampMacro(Quality, int, DRAFT, HIGH);
   vtkGetMacro(Quality, int);
   void SetQualityToDraft() { this->SetQuality(DRAFT); }

@@ -63,6 +63,13 @@ public:
   vtkTypeMacro(vtkLightFieldDynamicObject, vtkLightFieldAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  ///@{
+  /**
+   * The light the object receives and what it does to the scene; by
+   * default the core's (vlf::ObjectShadingSettings, ObjectShadowSettings:
+   * SHADING_FIELD and SHADOWS_FIELD, the object in the field's own
+   * transport).
+   */
   /// The values of vlf::ObjectShadingMode.
   enum ShadingModes
   {
@@ -80,14 +87,6 @@ public:
     SHADOWS_FULL = 3,
     SHADOWS_FIELD = 4
   };
-
-  ///@{
-  /**
-   * The light the object receives and what it does to the scene; by
-   * default the core's (vlf::ObjectShadingSettings, ObjectShadowSettings:
-   * SHADING_FIELD and SHADOWS_FIELD, the object in the field's own
-   * transport).
-   */
   vtkSetClampMacro(ShadingMode, int, SHADING_SIMPLE, SHADING_FIELD);
   vtkGetMacro(ShadingMode, int);
   const char* GetShadingModeAsString() const;

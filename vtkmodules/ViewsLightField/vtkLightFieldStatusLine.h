@@ -27,12 +27,6 @@ public:
   vtkTypeMacro(vtkLightFieldStatusLine, vtkTextActor);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum Anchor
-  {
-    BOTTOM_LEFT = 0,
-    TOP_LEFT
-  };
-
   ///@{
   /**
    * The text before wrapping.
@@ -50,6 +44,11 @@ public:
   /**
    * Where the lines start (default BOTTOM_LEFT).
    */
+  enum Anchor
+  {
+    BOTTOM_LEFT = 0,
+    TOP_LEFT
+  };
   void SetAnchor(int anchor);
   int GetAnchor() const { return this->AnchorCorner; }
   ///@}
