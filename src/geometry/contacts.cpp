@@ -188,9 +188,8 @@ std::vector<Contact> findContacts(const Scene& scene, double tolerance) {
       if (surface[w] == surface[t]) continue;
       for (int k = 0; k < 3; ++k) {
         const glm::dvec3 p = scene.vertex(w, k), q = scene.vertex(w, (k + 1) % 3);
-        const double hp = frame.height(p), hq = frame.height(q);
-        if (boundary[w][k] && std::abs(hp) <= tolerance && std::abs(hq) <= tolerance)
-          add(p - hp * frame.normal, q - hq * frame.normal);
+        if (boundary[w][k] && std::abs(frame.height(p)) <= tolerance && std::abs(frame.height(q)) <= tolerance)
+          add(p, q); // uv() reads the point projected onto the plane
       }
       if (const auto crossing = crossingSegment(scene, w, frame, tolerance)) add((*crossing)[0], (*crossing)[1]);
     }
