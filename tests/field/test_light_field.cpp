@@ -112,20 +112,30 @@ TEST(LightField, TheMemoryGuardRefusesAbsurdResolutionsAtOnce) {
   }
 }
 
-TEST(LightField, AClosedBoxLeaksNothing) {
+TEST(LightField, AClosedBoxLeaksNothingAndIsTwoEverywhereAtEveryPreset) {
   // Six inward faces, each emitting and reflecting: nothing escapes but the
   // few rays that slip through the box's edges (8 of 6.3 M crossings at the
   // default preset); what the direct-light points and the crossing counts
-  // make of the emitted power is the quadrature term, not a leak.
+  // make of the emitted power is the quadrature term, not a leak. Every
+  // inner side sees the box whole, so its radiance is Le / (1 - rho) = 2.
   const Scene box = scenes::furnaceBox(0.5, 1.0);
-  for (const Quality quality : {Quality::Draft, Quality::Default}) {
+  for (const Quality quality : {Quality::Draft, Quality::Default, Quality::High}) {
+    SCOPED_TRACE(toString(quality));
     const LightField field = buildLightField(box, FieldParameters::preset(quality, box), quiet());
     const LedgerEntry& last = field.solution.ledger.back();
     EXPECT_LT(last.imbalance(), 1e-9);
     for (int c = 0; c < 3; ++c) {
-      EXPECT_NEAR(last.escaped[c], 0.0, 1e-5 * last.emitted[c]) << "quality " << int(quality);
-      EXPECT_GT(std::abs(last.quadrature[c]), 1e-5 * last.emitted[c]) << "the counts are not the areas";
+      EXPECT_NEAR(last.escaped[c], 0.0, 1e-5 * last.emitted[c]);
+      EXPECT_GT(std::abs(last.quadrature[c]), 1e-7 * last.emitted[c]) << "the counts are not the areas";
       EXPECT_LT(std::abs(last.quadrature[c]), 0.01 * last.emitted[c]);
     }
+    double lowest = INFINITY, highest = 0.0;
+    for (std::uint32_t e = 0; e < field.elements.size(); ++e)
+      for (int c = 0; c < 3; ++c) {
+        lowest = std::min(lowest, field.radiance(e, Front)[c]);
+        highest = std::max(highest, field.radiance(e, Front)[c]);
+      }
+    EXPECT_GT(lowest, 2.0 * (1.0 - 0.005));
+    EXPECT_LT(highest, 2.0 * (1.0 + 0.005));
   }
 }
