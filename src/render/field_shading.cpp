@@ -20,6 +20,9 @@ constexpr double weldTolerance = 1e-6;
 // Normals of triangles whose shared vertices are welded agree this closely.
 constexpr double weldCosine = 0.999;
 constexpr std::uint32_t noPart = std::numeric_limits<std::uint32_t>::max();
+// A gradient is fitted only where the centroids span the plane: det(M) above
+// this times trace(M)^2 (1/4 for centroids spread evenly in every direction).
+constexpr double gradientConditioning = 1e-3;
 // Lookup: a ray's crossing belongs to the shaded surface if its depth is this
 // close to the point's, in ray spacings.
 constexpr double lookupDepthTolerance = 1.5;
@@ -134,9 +137,7 @@ void FieldShading::computeVertexValues() {
       partOf_[e] = std::uint32_t(partCentroids_.size());
       partCentroids_.push_back({e, cellWeights(e, mesh.centroidUV(e))});
     }
-  vertexArea_.assign(vertexCount, 0.0);
-  for (std::uint32_t e = 0; e < mesh.size(); ++e)
-    for (int c = 0; c < 3; ++c) vertexArea_[elementVertices_[e][c]] += mesh.area(e);
+  reconstructionTerms(vertexCount);
   std::vector<glm::dvec3> indirect(solution.irradiance.size());
   for (std::size_t x = 0; x < indirect.size(); ++x) indirect[x] = solution.irradiance[x] - solution.directIrradiance[x];
   radiance_ = smoothed(solution.radiance);
@@ -220,17 +221,121 @@ glm::dvec3 FieldShading::smoothIndirectIrradiance(const SurfacePoint& point, Sid
   return glm::max(interpolate(indirectIrradiance_, point, side), glm::dvec3(0.0));
 }
 
+void FieldShading::reconstructionTerms(std::size_t vertexCount) {
+  const ElementMesh& mesh = field_.elements;
+  std::vector<std::uint32_t> ringStart(vertexCount + 1, 0), ring(3 * mesh.size());
+  for (const auto& corners : elementVertices_)
+    for (const std::uint32_t v : corners) ++ringStart[v + 1];
+  for (std::size_t v = 0; v < vertexCount; ++v) ringStart[v + 1] += ringStart[v];
+  std::vector<std::uint32_t> filled(ringStart.begin(), ringStart.end() - 1);
+  std::vector<glm::dvec3> centroid(mesh.size()), position(vertexCount);
+  for (std::uint32_t e = 0; e < mesh.size(); ++e) {
+    centroid[e] = mesh.centroid(scene_, e);
+    const std::uint32_t t = mesh.parent(e);
+    const glm::dvec3 p0 = scene_.vertex(t, 0), e1 = scene_.vertex(t, 1) - p0, e2 = scene_.vertex(t, 2) - p0;
+    const auto corners = mesh.latticeCorners(e);
+    for (int c = 0; c < 3; ++c) {
+      const std::uint32_t v = elementVertices_[e][c];
+      ring[filled[v]++] = e;
+      position[v] = p0 + corners[c].x * e1 + corners[c].y * e2;
+    }
+  }
+  const auto around = [&](std::uint32_t v) {
+    return std::span<const std::uint32_t>(ring.data() + ringStart[v], ring.data() + ringStart[v + 1]);
+  };
+
+  // A vertex on a surface's edge or on a contact has its elements on one side:
+  // their mean is the light a little inside, too flat where the light falls
+  // towards the edge (the floor at a block's foot, a room's corners). So the
+  // mean is moved to the vertex along the gradient fitted, by area-weighted
+  // least squares, to the elements around the ring's vertices (on the same
+  // side of every contact, since split vertices are not shared). Inside a
+  // surface the ring's centroid is the vertex and nothing moves.
+  termStart_.assign(vertexCount + 1, 0);
+  terms_.clear();
+  std::vector<Term> vertexTerms;
+  std::vector<std::uint32_t> wide;
+  for (std::uint32_t v = 0; v < vertexCount; ++v) {
+    vertexTerms.clear();
+    wide.clear();
+    double area = 0.0;
+    glm::dvec3 mean(0.0);
+    for (const std::uint32_t e : around(v)) {
+      area += mesh.area(e);
+      mean += mesh.area(e) * centroid[e];
+      for (const std::uint32_t w : elementVertices_[e])
+        for (const std::uint32_t f : around(w)) wide.push_back(f);
+    }
+    if (area > 0.0) {
+      mean /= area;
+      for (const std::uint32_t e : around(v)) vertexTerms.push_back({e, mesh.area(e) / area});
+      std::sort(wide.begin(), wide.end());
+      wide.erase(std::unique(wide.begin(), wide.end()), wide.end());
+      addGradientTerms(wide, centroid, position[v] - mean, vertexTerms);
+    }
+    std::sort(vertexTerms.begin(), vertexTerms.end(), [](const Term& a, const Term& b) { return a.element < b.element; });
+    for (const Term& term : vertexTerms) {
+      if (!terms_.empty() && terms_.size() > termStart_[v] && terms_.back().element == term.element)
+        terms_.back().weight += term.weight;
+      else
+        terms_.push_back(term);
+    }
+    termStart_[v + 1] = std::uint32_t(terms_.size());
+  }
+}
+
+void FieldShading::addGradientTerms(std::span<const std::uint32_t> elements, const std::vector<glm::dvec3>& centroid,
+                                    const glm::dvec3& offset, std::vector<Term>& terms) const {
+  const ElementMesh& mesh = field_.elements;
+  const glm::dvec3 normal = normals_[mesh.parent(elements.front())];
+  const glm::dvec3 t1 = glm::normalize(std::abs(normal.x) < 0.9 ? glm::cross(normal, glm::dvec3(1, 0, 0))
+                                                                : glm::cross(normal, glm::dvec3(0, 1, 0)));
+  const glm::dvec3 t2 = glm::cross(normal, t1);
+  double area = 0.0;
+  glm::dvec3 mean(0.0);
+  for (const std::uint32_t e : elements) {
+    area += mesh.area(e);
+    mean += mesh.area(e) * centroid[e];
+  }
+  mean /= area;
+  const auto tangent = [&](const glm::dvec3& d) { return glm::dvec2(glm::dot(d, t1), glm::dot(d, t2)); };
+  // Normal equations of f(x) = a + g . (x - mean): M g = sum A_e d_e f_e.
+  double m00 = 0.0, m01 = 0.0, m11 = 0.0;
+  for (const std::uint32_t e : elements) {
+    const glm::dvec2 d = tangent(centroid[e] - mean);
+    m00 += mesh.area(e) * d.x * d.x;
+    m01 += mesh.area(e) * d.x * d.y;
+    m11 += mesh.area(e) * d.y * d.y;
+  }
+  const double det = m00 * m11 - m01 * m01, trace = m00 + m11;
+  if (!(det > gradientConditioning * trace * trace)) return; // the centroids (nearly) on a line: no gradient
+  // The value at the vertex moves by g . offset = sum A_e (d_e . M^-1 offset) f_e.
+  const glm::dvec2 o = tangent(offset);
+  const glm::dvec2 q{(m11 * o.x - m01 * o.y) / det, (m00 * o.y - m01 * o.x) / det};
+  for (const std::uint32_t e : elements) terms.push_back({e, mesh.area(e) * glm::dot(tangent(centroid[e] - mean), q)});
+}
+
 FieldShading::VertexField FieldShading::smoothed(const std::vector<glm::dvec3>& perSide) const {
   const ElementMesh& mesh = field_.elements;
   if (perSide.size() != 2 * mesh.size()) throw std::invalid_argument("FieldShading::smoothed: not one value per element side");
-  std::vector<std::array<glm::dvec3, 2>> sums(vertexArea_.size(), {glm::dvec3(0.0), glm::dvec3(0.0)});
-  for (std::uint32_t e = 0; e < mesh.size(); ++e)
-    for (int c = 0; c < 3; ++c)
-      for (Side side : {Front, Back}) sums[elementVertices_[e][c]][side] += mesh.area(e) * perSide[sideIndex(e, side)];
   VertexField field;
-  field.values.resize(sums.size());
-  for (std::size_t v = 0; v < sums.size(); ++v)
-    for (Side side : {Front, Back}) field.values[v][side] = glm::vec3(sums[v][side] / vertexArea_[v]);
+  field.values.resize(termStart_.size() - 1);
+  for (std::size_t v = 0; v + 1 < termStart_.size(); ++v)
+    for (Side side : {Front, Back}) {
+      glm::dvec3 sum(0.0), lowest(INFINITY), highest(-INFINITY);
+      for (std::uint32_t i = termStart_[v]; i < termStart_[v + 1]; ++i) {
+        const glm::dvec3& value = perSide[sideIndex(terms_[i].element, side)];
+        sum += terms_[i].weight * value;
+        lowest = glm::min(lowest, value);
+        highest = glm::max(highest, value);
+      }
+      // A steep or noisy fit may reach at most the range of the values it
+      // read beyond them (a linear function's extrapolation to a corner
+      // takes up to about half of it).
+      if (termStart_[v + 1] > termStart_[v])
+        sum = glm::clamp(sum, 2.0 * lowest - highest, 2.0 * highest - lowest);
+      field.values[v][side] = glm::vec3(sum);
+    }
   // The interpolation is linear over a part, so its mean is its value at the
   // part's centroid.
   field.partOffsets.resize(partCentroids_.size());

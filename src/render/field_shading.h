@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace vlf {
@@ -104,10 +105,19 @@ private:
     std::array<double, 3> weights; // of the element's corners, as in latticeCorners
   };
   Interpolation interpolation(const SurfacePoint& point) const;
+  struct Term {
+    std::uint32_t element;
+    double weight;
+  };
   void computeVertexValues();
   // Gives the elements on each side of a contact their own copy of the
   // vertices they share; returns the new vertex count.
   std::size_t splitVerticesAtContacts(std::size_t vertexCount);
+  void reconstructionTerms(std::size_t vertexCount);
+  // Appends the terms that move a vertex's ring mean by `offset` along the
+  // gradient that `elements` fit.
+  void addGradientTerms(std::span<const std::uint32_t> elements, const std::vector<glm::dvec3>& centroid,
+                        const glm::dvec3& offset, std::vector<Term>& terms) const;
   // Weights of the element's lattice corners at (u, v).
   std::array<double, 3> cellWeights(std::uint32_t element, const glm::dvec2& uv) const;
 
@@ -116,7 +126,11 @@ private:
   LightSampler light_;
   std::vector<glm::dvec3> normals_; // per triangle, unit, front side
   std::vector<std::array<std::uint32_t, 3>> elementVertices_; // welded vertex of each corner
-  std::vector<double> vertexArea_; // of the elements around each welded vertex
+  // Each vertex's value as a weighted sum of element values: the
+  // area-weighted mean of the elements around it, moved along the gradient
+  // that the elements around those fit (see reconstructionTerms).
+  std::vector<std::uint32_t> termStart_; // per vertex, into terms_; one more at the end
+  std::vector<Term> terms_;
   // The parts of cells that contacts cut or touch, with their centroid's weights.
   struct PartCentroid {
     std::uint32_t element;

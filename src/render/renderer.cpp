@@ -21,6 +21,11 @@ constexpr std::uint32_t background = std::numeric_limits<std::uint32_t>::max();
 // Sample keys of a pixel's renderings: the first from 0, the edge samples and
 // the penumbra's from these on, so each is a fresh set.
 constexpr std::uint32_t edgeKey = 1u << 24, penumbraKey = 1u << 25;
+// An emitter's rim is an edge a hundred times brighter on one side than on
+// the other: at RenderOptions::edgeSamplesPerPixel its aliasing was a fifth
+// of a Cornell box view's squared per-pixel error (docs/BENCHMARKS.md), so
+// pixels there take this many times more samples; they are few.
+constexpr int emitterEdgeFactor = 8;
 constexpr std::uint32_t patternKey = 0x9e3779b9u; // sets the shadow patterns' seeds apart from the samples'
 
 // One rendering of a pixel: its primary samples, each shaded with `settings`.
@@ -39,7 +44,15 @@ struct PixelValue {
 class PixelRenderer {
 public:
   PixelRenderer(const Scene& scene, const EmbreeScene& embree, const SurfaceShader& shader, const Camera& camera)
-      : scene_(scene), embree_(embree), shader_(shader), camera_(camera), surface_(planarSurfaces(scene)) {}
+      : scene_(scene), embree_(embree), shader_(shader), camera_(camera), surface_(planarSurfaces(scene)) {
+    for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
+      if (surface_[t] >= emits_.size()) emits_.resize(surface_[t] + 1, false);
+      if (scene.material(t).emission != glm::dvec3(0.0)) emits_[surface_[t]] = true;
+    }
+  }
+
+  // Whether the surface (an id from surfaceAt) emits light.
+  bool emits(std::uint32_t surface) const { return surface != background && emits_[surface]; }
 
   // The surface seen through (px, py), or background.
   std::uint32_t surfaceAt(double px, double py) const {
@@ -89,6 +102,7 @@ private:
   const SurfaceShader& shader_;
   const Camera& camera_;
   std::vector<std::uint32_t> surface_;
+  std::vector<bool> emits_; // per planar surface
 };
 
 // Whether any pixel of the 3x3 neighbourhood of (x, y) within the image has `flags` set.
@@ -113,8 +127,11 @@ struct Tiling {
   }
 };
 
+enum EdgeKind : char { NoEdge = 0, SurfaceEdge, EmitterEdge };
+
 // Where the surface seen at a pixel centre differs from a neighbour's: the
-// pixels near geometric edges, known before shading.
+// pixels near geometric edges, known before shading, and which of them have
+// an emitter on one side.
 std::vector<char> edgesBetweenCentres(const PixelRenderer& pixels, const Tiling& tiling) {
   const int width = tiling.width, height = tiling.height;
   std::vector<std::uint32_t> centre(std::size_t(width) * height);
@@ -129,7 +146,10 @@ std::vector<char> edgesBetweenCentres(const PixelRenderer& pixels, const Tiling&
         const std::uint32_t own = centre[std::size_t(y) * width + x];
         for (int ny = std::max(0, y - 1); ny <= std::min(height - 1, y + 1); ++ny)
           for (int nx = std::max(0, x - 1); nx <= std::min(width - 1, x + 1); ++nx)
-            if (centre[std::size_t(ny) * width + nx] != own) edge[std::size_t(y) * width + x] = 1;
+            if (const std::uint32_t other = centre[std::size_t(ny) * width + nx]; other != own) {
+              char& kind = edge[std::size_t(y) * width + x];
+              kind = std::max<char>(kind, pixels.emits(own) || pixels.emits(other) ? EmitterEdge : SurfaceEdge);
+            }
       }
   });
   return edge;
@@ -142,21 +162,31 @@ std::vector<char> edgesBetweenCentres(const PixelRenderer& pixels, const Tiling&
 // pixel's shadow rays are the same total, spread over its samples.
 struct Passes {
   bool adaptiveLight;
-  Pass first, edgeFirst, penumbra, edgePenumbra;
+  Pass first, edgeFirst, penumbra, edgePenumbra, emitterEdgeFirst, emitterEdgePenumbra;
+  const Pass& firstFor(char edge) const { return edge == EmitterEdge ? emitterEdgeFirst : edge ? edgeFirst : first; }
+  const Pass& penumbraFor(char edge) const {
+    return edge == EmitterEdge ? emitterEdgePenumbra : edge ? edgePenumbra : penumbra;
+  }
 };
 
 Passes passesFor(const RenderOptions& options, const SurfaceShader& shader) {
   const bool adaptiveLight = options.mode == FieldMode::Hybrid && shader.reportsVisibility();
   const int firstLight = adaptiveLight ? std::max(1, options.lightSamples / 4) : options.lightSamples;
   const int penumbraLight = 2 * options.lightSamples;
-  const auto perEdgeSample = [&](int perSample) {
-    return std::max(1, perSample * options.samplesPerPixel / std::max(1, options.edgeSamplesPerPixel));
+  const int emitterEdgeSamples = emitterEdgeFactor * options.edgeSamplesPerPixel;
+  const auto perSample = [&](int perPixelSample, int samples) {
+    return std::max(1, perPixelSample * options.samplesPerPixel / std::max(1, samples));
+  };
+  const auto pass = [&](int samples, int light, std::uint32_t key) {
+    return Pass{samples, {options.mode, perSample(light, samples)}, key};
   };
   return {adaptiveLight,
-          {options.samplesPerPixel, {options.mode, firstLight}, 0},
-          {options.edgeSamplesPerPixel, {options.mode, perEdgeSample(firstLight)}, edgeKey},
-          {options.samplesPerPixel, {options.mode, penumbraLight}, penumbraKey},
-          {options.edgeSamplesPerPixel, {options.mode, perEdgeSample(penumbraLight)}, edgeKey | penumbraKey}};
+          pass(options.samplesPerPixel, firstLight, 0),
+          pass(options.edgeSamplesPerPixel, firstLight, edgeKey),
+          pass(options.samplesPerPixel, penumbraLight, penumbraKey),
+          pass(options.edgeSamplesPerPixel, penumbraLight, edgeKey | penumbraKey),
+          pass(emitterEdgeSamples, firstLight, edgeKey),
+          pass(emitterEdgeSamples, penumbraLight, edgeKey | penumbraKey)};
 }
 
 } // namespace
@@ -190,13 +220,13 @@ Image render(const Scene& scene, const EmbreeScene& embree, const SurfaceShader&
         // An edge seen from the centres is known before shading; one that only
         // the pixel's own samples find takes it again.
         const std::size_t i = std::size_t(y) * camera.width + x;
-        const bool knownEdge = adaptive && knownEdges[i];
-        PixelValue value = pixels.radiance(x, y, knownEdge ? passes.edgeFirst : passes.first);
+        const char knownEdge = adaptive ? knownEdges[i] : NoEdge;
+        PixelValue value = pixels.radiance(x, y, passes.firstFor(knownEdge));
         const bool foundEdge = adaptive && !knownEdge && value.severalSurfaces;
         if (foundEdge) value = pixels.radiance(x, y, passes.edgeFirst);
         image.at(x, y) = glm::vec3(value.radiance);
         if (passes.adaptiveLight) {
-          edge[i] = knownEdge || foundEdge;
+          edge[i] = foundEdge ? SurfaceEdge : knownEdge;
           shadowEdge[i] = value.shadowEdge;
         }
       }
@@ -210,9 +240,9 @@ Image render(const Scene& scene, const EmbreeScene& embree, const SurfaceShader&
     tiling.forEach([&](int x0, int y0, int x1, int y1) {
       for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x) {
-          const bool onEdge = edge[std::size_t(y) * camera.width + x];
-          const Pass& again = onEdge ? passes.edgePenumbra : passes.penumbra;
-          if (again.settings.lightSamples > (onEdge ? passes.edgeFirst : passes.first).settings.lightSamples &&
+          const char onEdge = edge[std::size_t(y) * camera.width + x];
+          const Pass& again = passes.penumbraFor(onEdge);
+          if (again.settings.lightSamples > passes.firstFor(onEdge).settings.lightSamples &&
               anyAround(shadowEdge, camera.width, camera.height, x, y))
             image.at(x, y) = glm::vec3(pixels.radiance(x, y, again).radiance);
         }

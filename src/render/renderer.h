@@ -18,7 +18,9 @@ struct RenderOptions {
   // neighbours, see more than one surface) take this many primary rays
   // instead, with the shadow rays per sample cut so that the pixel's shadow
   // rays stay the same: the aliasing of edges is most of a render's per-pixel
-  // error at a few samples, and edges are few. Below samplesPerPixel: off.
+  // error at a few samples, and edges are few. Pixels on an emitter's rim
+  // take 8 times as many (its contrast is a hundredfold). Below
+  // samplesPerPixel: off.
   int edgeSamplesPerPixel = 32;
   FieldShading::Mode mode = FieldShading::Mode::Hybrid;
   // Shadow rays per primary sample (Hybrid). With a shader that reports

@@ -30,7 +30,7 @@ glm::dvec3 linear(const glm::dvec3& x, double offset) { return glm::dvec3(offset
 
 } // namespace
 
-TEST(FieldShading, ElementsModeReproducesALinearRadianceAcrossTheDiagonal) {
+TEST(FieldShading, ElementsModeReproducesALinearRadianceAcrossTheDiagonalAndUpToTheEdges) {
   // Floor [-1, 1]^2 (two triangles sharing a diagonal) under a small emitter.
   const Scene scene = scenes::squareEmitterOverFloor(0.2, 0.5, 1.0, 1.0);
   LightField field = build(scene, parameters(108, 32, 0.25));
@@ -48,12 +48,14 @@ TEST(FieldShading, ElementsModeReproducesALinearRadianceAcrossTheDiagonal) {
   const EmbreeScene embree(scene);
   // The area-weighted mean of a linear function over the elements around a
   // vertex is its value at the vertex when they surround it symmetrically: at
-  // every vertex off the floor's border, including those on the diagonal.
-  // Barycentric interpolation then reproduces the function wherever no
-  // corner lies on the border (lattice spacing 2/9 here).
+  // every vertex off the floor's border, including those on the diagonal. On
+  // the border the mean is moved along the fitted gradient, which is exact
+  // for a linear function. Barycentric interpolation then reproduces the
+  // function everywhere (lattice spacing 2/9 here), up to the floor's edges
+  // and corners, where the mean alone would be a third of a cell inside.
   int checked = 0;
-  for (double x = -0.5; x <= 0.5; x += 0.05)
-    for (double z = -0.5; z <= 0.5; z += 0.05) {
+  for (double x = -0.99; x <= 0.99; x += 0.06)
+    for (double z = -0.99; z <= 0.99; z += 0.06) {
       const SurfacePoint p = pointHit(scene, embree, {x, 0.1, z}, {0, -1, 0});
       ASSERT_LT(p.triangle, 2u);
       const glm::dvec3 at(x, 0, z);
@@ -65,7 +67,7 @@ TEST(FieldShading, ElementsModeReproducesALinearRadianceAcrossTheDiagonal) {
       }
       ++checked;
     }
-  EXPECT_GT(checked, 400);
+  EXPECT_GT(checked, 1000);
 }
 
 TEST(FieldShading, ElementsModeIsContinuousAcrossTheCornellFloorDiagonal) {

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -219,6 +221,54 @@ TEST(Renderer, EdgePixelsTakeMoreSamplesAndOnlyThey) {
   EXPECT_LT(errorEdges, errorOne / 4.0);
   EXPECT_GT(changed, 0u);
   EXPECT_LT(changed, truth.pixels.size() / 5) << "only pixels at the outline change";
+}
+
+// Counts the shading calls on each material (0 and 1).
+class CountingShader : public SurfaceShader {
+public:
+  CountingShader(const SurfaceShader& shader, const Scene& scene) : shader_(shader), scene_(scene) {}
+  glm::dvec3 radiance(const EmbreeScene& occluders, const SurfacePoint& point, const glm::dvec3& toEye,
+                      const ShadingSettings& settings, SampleRandom& random) const override {
+    ++calls[scene_.triangleMaterial[point.triangle]];
+    return shader_.radiance(occluders, point, toEye, settings, random);
+  }
+  mutable std::array<std::atomic<long>, 2> calls{};
+
+private:
+  const SurfaceShader& shader_;
+  const Scene& scene_;
+};
+
+TEST(Renderer, AnEmittersRimTakesMoreSamplesThanOtherEdges) {
+  // A light and a grey card of one size, mirror images in the view, against
+  // the black background: their outlines cross the same pixels alike. A rim
+  // pixel takes 1 sample without edge samples, N on a card's outline and 8 N
+  // on the light's; a fraction c of them lands on the square, so the
+  // outlines' extra samples are in the ratio (8 N - 1) c / (N - 1) c.
+  Scene scene;
+  scene.materials = {{"light", glm::dvec3(0.0), glm::dvec3(1.0)}, {"card", glm::dvec3(0.5), glm::dvec3(0.0)}};
+  scenes::addQuad(scene, {-0.3, -0.1, 0}, {-0.1, -0.1, 0}, {-0.1, 0.1, 0}, {-0.3, 0.1, 0}, 0);
+  scenes::addQuad(scene, {0.1, -0.1, 0}, {0.3, -0.1, 0}, {0.3, 0.1, 0}, {0.1, 0.1, 0}, 1);
+  const Rendered squares(std::move(scene), 108, 32, 0.5);
+  Camera camera;
+  camera.eye = {0.0, 0.0, 2.0};
+  camera.at = {0.0, 0.0, 0.0};
+  camera.width = 64;
+  camera.height = 32;
+  camera.fovDegrees = 20;
+  const auto calls = [&](int edgeSamples) {
+    const CountingShader counter(*squares.shading, squares.scene);
+    RenderOptions options = withMode(FieldMode::Elements, 1);
+    options.edgeSamplesPerPixel = edgeSamples;
+    options.quiet = true;
+    render(squares.scene, *squares.embree, counter, camera, options);
+    return std::array<long, 2>{counter.calls[0].load(), counter.calls[1].load()};
+  };
+  const int n = 4;
+  const auto single = calls(1), edges = calls(n);
+  const double light = double(edges[0] - single[0]), card = double(edges[1] - single[1]);
+  ASSERT_GT(card, 50.0); // the card's outline is some 80 pixels long
+  EXPECT_NEAR(light / card, (8.0 * n - 1.0) / (n - 1.0), 1.0);
 }
 
 TEST(Renderer, ImagesDoNotDependOnTheThreadCount) {
