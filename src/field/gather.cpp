@@ -28,22 +28,15 @@ bool FieldGather::upstream(std::size_t pair, std::size_t cell, const glm::dvec3&
   // A ray parallel to the plane meets it nowhere; its weight, the cosine, is nil.
   const double facing = reading.plane ? glm::dot(g.w, *reading.plane) : 0.0;
   const double depth = facing != 0.0 ? glm::dot(toX, *reading.plane) / facing : glm::dot(toX, g.w);
-  const std::uint32_t begin = s.rayStart[cell], end = s.rayStart[cell + 1];
   // Crossings are sorted along +w: travelling +w, the source is the last one
-  // before x; travelling -w, the first one after it.
-  std::int64_t found = -1;
-  for (std::uint32_t k = begin; k < end; ++k) {
-    const double d = crossingDepth(scene_, field_.elements, g, cell, s.crossings[k]);
-    if (forward) {
-      if (d < depth) found = k;
-      else break;
-    } else if (d > depth) {
-      found = k;
-      break;
-    }
-  }
-  if (found < 0) return false;
-  const std::uint32_t element = s.crossings[std::size_t(found)];
+  // before x; travelling -w, the first one after it. A ray through a deep
+  // scene crosses hundreds of surfaces, so the search halves.
+  const auto first = s.crossings.begin() + s.rayStart[cell], last = s.crossings.begin() + s.rayStart[cell + 1];
+  const auto depthOf = [&](std::uint32_t element) { return crossingDepth(scene_, field_.elements, g, cell, element); };
+  const auto beyond = forward ? std::partition_point(first, last, [&](std::uint32_t e) { return depthOf(e) < depth; })
+                              : std::partition_point(first, last, [&](std::uint32_t e) { return depthOf(e) <= depth; });
+  if (forward ? beyond == first : beyond == last) return false;
+  const std::uint32_t element = forward ? *(beyond - 1) : *beyond;
   const glm::dvec3 travel = forward ? g.w : -g.w;
   // The source sends light along `travel` from its side facing that way.
   const Side side = glm::dot(scene_.normal(field_.elements.parent(element)), travel) >= 0.0 ? Front : Back;

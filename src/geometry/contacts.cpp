@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
+#include <tuple>
 #include <optional>
 
 namespace vlf {
@@ -15,11 +15,23 @@ namespace {
 // Barycentric (u, v) within this of a triangle's edge counts as on it.
 constexpr double onEdge = 1e-7;
 
-// Which edges (corner k to corner k + 1) of each triangle are not shared with
-// another triangle of its planar surface. Endpoints are matched by position,
-// quantised relative to the scene's size, so that meshes with duplicated
-// vertices are read the same as indexed ones.
-std::vector<std::array<bool, 3>> surfaceBoundaryEdges(const Scene& scene, const std::vector<std::uint32_t>& surface) {
+// Neighbouring facets of one smooth surface (a finely tessellated sphere)
+// bend by less than this between them (cosine of 30 degrees): they are one
+// surface to the contacts, not a surface touching another.
+constexpr double smoothCosine = 0.866;
+
+// How each triangle's edges (corner k to corner k + 1) are shared. Endpoints
+// are matched by position, quantised relative to the scene's size, so that
+// meshes with duplicated vertices are read the same as indexed ones.
+struct EdgeSharing {
+  // Whether the edge is not shared with another triangle of the same planar surface.
+  std::vector<std::array<bool, 3>> boundary;
+  // Per triangle: its smooth surface, triangles joined across shared edges
+  // with one material and normals within smoothCosine (their smallest index).
+  std::vector<std::uint32_t> smooth;
+};
+
+EdgeSharing shareEdges(const Scene& scene, const std::vector<std::uint32_t>& surface) {
   const Bounds bounds = scene.bounds();
   const double scale = std::max(bounds.radius(), 1e-300);
   using Point = std::array<std::int64_t, 3>;
@@ -27,74 +39,197 @@ std::vector<std::array<bool, 3>> surfaceBoundaryEdges(const Scene& scene, const 
     const glm::dvec3 q = (p - bounds.centre()) / scale * 1e9;
     return Point{std::llround(q.x), std::llround(q.y), std::llround(q.z)};
   };
-  std::map<std::tuple<std::uint32_t, Point, Point>, int> uses;
-  const auto key = [&](std::size_t t, int k) {
-    Point a = quantise(scene.vertex(t, k)), b = quantise(scene.vertex(t, (k + 1) % 3));
-    if (b < a) std::swap(a, b);
-    return std::make_tuple(surface[t], a, b);
+  struct Use {
+    Point a, b;
+    std::uint32_t triangle;
+    int corner;
+    bool operator<(const Use& o) const { return std::tie(a, b, triangle, corner) < std::tie(o.a, o.b, o.triangle, o.corner); }
   };
-  for (std::size_t t = 0; t < scene.triangleCount(); ++t)
-    for (int k = 0; k < 3; ++k) ++uses[key(t, k)];
-  std::vector<std::array<bool, 3>> boundary(scene.triangleCount());
-  for (std::size_t t = 0; t < scene.triangleCount(); ++t)
-    for (int k = 0; k < 3; ++k) boundary[t][k] = uses[key(t, k)] == 1;
-  return boundary;
+  std::vector<Use> uses;
+  uses.reserve(3 * scene.triangleCount());
+  for (std::uint32_t t = 0; t < scene.triangleCount(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      Point a = quantise(scene.vertex(t, k)), b = quantise(scene.vertex(t, (k + 1) % 3));
+      if (b < a) std::swap(a, b);
+      uses.push_back({a, b, t, k});
+    }
+  std::sort(uses.begin(), uses.end());
+
+  EdgeSharing sharing{std::vector<std::array<bool, 3>>(scene.triangleCount(), {true, true, true}),
+                      std::vector<std::uint32_t>(scene.triangleCount())};
+  std::vector<std::uint32_t>& parent = sharing.smooth;
+  for (std::uint32_t t = 0; t < parent.size(); ++t) parent[t] = t;
+  const auto root = [&](std::uint32_t t) {
+    while (parent[t] != t) t = parent[t] = parent[parent[t]];
+    return t;
+  };
+  for (std::size_t first = 0, last; first < uses.size(); first = last) {
+    for (last = first + 1; last < uses.size() && uses[last].a == uses[first].a && uses[last].b == uses[first].b; ++last) {}
+    for (std::size_t i = first; i < last; ++i)
+      for (std::size_t j = first; j < last; ++j) {
+        const std::uint32_t s = uses[i].triangle, t = uses[j].triangle;
+        if (i == j) continue;
+        if (surface[s] == surface[t]) sharing.boundary[s][uses[i].corner] = false;
+        if (scene.triangleMaterial[s] == scene.triangleMaterial[t] &&
+            glm::dot(scene.normal(s), scene.normal(t)) > smoothCosine) {
+          const std::uint32_t a = root(s), b = root(t);
+          parent[std::max(a, b)] = std::min(a, b);
+        }
+      }
+  }
+  for (std::uint32_t t = 0; t < parent.size(); ++t) parent[t] = root(t);
+  return sharing;
 }
 
-// Triangles binned by their bounding boxes (grown by the tolerance) in a
-// uniform grid, so that each triangle meets only its neighbours.
-class TriangleGrid {
+// An axis-aligned box.
+struct Box {
+  glm::dvec3 lo, hi;
+};
+
+// Triangles binned by their bounding boxes in a uniform grid of one cell
+// size; only occupied cells are stored (sorted keys), so a fine grid over a
+// large scene costs what its triangles cover.
+class GridLevel {
 public:
-  TriangleGrid(const Scene& scene, double margin) : margin_(margin) {
-    const Bounds bounds = scene.bounds();
-    lower_ = bounds.lower - margin;
-    const glm::dvec3 extent = bounds.upper - bounds.lower + 2.0 * margin;
-    const double longest = std::max({extent.x, extent.y, extent.z, 1e-300});
-    const int cellsAlong = std::clamp(int(std::cbrt(double(scene.triangleCount()))), 1, 128);
-    cellSize_ = longest / cellsAlong;
-    dims_ = glm::ivec3(glm::max(glm::dvec3(1.0), glm::ceil(extent / cellSize_)));
-    std::vector<std::uint32_t> counts(std::size_t(dims_.x) * dims_.y * dims_.z + 1, 0);
-    forEachCell(scene, [&](std::size_t, std::size_t cell) { ++counts[cell + 1]; });
-    for (std::size_t c = 1; c < counts.size(); ++c) counts[c] += counts[c - 1];
-    start_ = counts;
-    members_.resize(counts.back());
-    forEachCell(scene, [&](std::size_t t, std::size_t cell) { members_[counts[cell]++] = std::uint32_t(t); });
+  GridLevel(const glm::dvec3& lower, double cell) : lower_(lower), cell_(cell) {}
+
+  // Each cell's triangles in order of their group, so that a query can pass
+  // over its own group's in one step.
+  void build(const std::vector<Box>& boxes, const std::vector<std::uint32_t>& triangles,
+             const std::vector<std::uint32_t>& group) {
+    std::vector<std::tuple<std::uint64_t, std::uint32_t, std::uint32_t>> entries;
+    for (const std::uint32_t t : triangles) {
+      const glm::u64vec3 a = cellOf(boxes[t].lo), b = cellOf(boxes[t].hi);
+      for (std::uint64_t z = a.z; z <= b.z; ++z)
+        for (std::uint64_t y = a.y; y <= b.y; ++y)
+          for (std::uint64_t x = a.x; x <= b.x; ++x) entries.emplace_back(key({x, y, z}), group[t], t);
+    }
+    std::sort(entries.begin(), entries.end());
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      if (k == 0 || std::get<0>(entries[k]) != std::get<0>(entries[k - 1])) {
+        keys_.push_back(std::get<0>(entries[k]));
+        start_.push_back(std::uint32_t(k));
+      }
+      groups_.push_back(std::get<1>(entries[k]));
+      members_.push_back(std::get<2>(entries[k]));
+    }
+    start_.push_back(std::uint32_t(members_.size()));
   }
 
-  // The triangles sharing a cell with triangle t, each once, in order.
-  std::vector<std::uint32_t> neighbours(const Scene& scene, std::size_t t) const {
+  // Every triangle of another group than `own` in a cell that `box` touches
+  // (with repeats).
+  void collect(const Box& box, std::uint32_t own, std::vector<std::uint32_t>& into) const {
+    if (keys_.empty()) return;
+    const glm::u64vec3 a = cellOf(box.lo), b = cellOf(box.hi);
+    const glm::u64vec3 span = b - a + std::uint64_t(1);
+    const auto take = [&](std::size_t k) {
+      const auto first = groups_.begin() + start_[k], last = groups_.begin() + start_[k + 1];
+      const auto [ownFirst, ownLast] = std::equal_range(first, last, own);
+      const auto member = [&](auto g) { return members_.begin() + (g - groups_.begin()); };
+      into.insert(into.end(), member(first), member(ownFirst));
+      into.insert(into.end(), member(ownLast), member(last));
+    };
+    if (double(span.x) * double(span.y) * double(span.z) > double(keys_.size())) {
+      // A box over more cells than are occupied (a floor in a fine grid): read the occupied ones.
+      for (std::size_t k = 0; k < keys_.size(); ++k) {
+        const glm::u64vec3 c = coordinates(keys_[k]);
+        if (glm::all(glm::greaterThanEqual(c, a)) && glm::all(glm::lessThanEqual(c, b))) take(k);
+      }
+      return;
+    }
+    for (std::uint64_t z = a.z; z <= b.z; ++z)
+      for (std::uint64_t y = a.y; y <= b.y; ++y)
+        for (std::uint64_t x = a.x; x <= b.x; ++x) {
+          const auto found = std::lower_bound(keys_.begin(), keys_.end(), key({x, y, z}));
+          if (found != keys_.end() && *found == key({x, y, z})) take(std::size_t(found - keys_.begin()));
+        }
+  }
+
+  // Cells along an axis of the box, at most.
+  double cellsAcross(const Box& box) const {
+    const glm::dvec3 extent = box.hi - box.lo;
+    return std::max({extent.x, extent.y, extent.z}) / cell_;
+  }
+
+private:
+  static constexpr int bits = 21; // per axis; cells are at least 2^-20 of the scene
+  static std::uint64_t key(const glm::u64vec3& c) { return (c.z << (2 * bits)) | (c.y << bits) | c.x; }
+  static glm::u64vec3 coordinates(std::uint64_t k) {
+    const std::uint64_t mask = (std::uint64_t(1) << bits) - 1;
+    return {k & mask, (k >> bits) & mask, k >> (2 * bits)};
+  }
+  glm::u64vec3 cellOf(const glm::dvec3& p) const {
+    const glm::dvec3 c = glm::clamp(glm::floor((p - lower_) / cell_), 0.0, double((1 << bits) - 1));
+    return glm::u64vec3(c);
+  }
+
+  glm::dvec3 lower_;
+  double cell_;
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::uint32_t> start_, groups_, members_;
+};
+
+// Triangles binned by their bounding boxes (grown by the tolerance), so that
+// each triangle meets only its neighbours. Two grids: a fine one, cells half
+// the median grown box, for the triangles that span a few of its cells
+// (a finely tessellated sphere would put thousands of triangles in one cell
+// of a grid sized by the scene, and their pairs grow as their square), and a
+// coarse one, sized by the scene, for the large ones (floors, walls), which
+// would cover too many fine cells.
+class TriangleGrid {
+public:
+  TriangleGrid(const Scene& scene, double margin, std::vector<std::uint32_t> group)
+      : group_(std::move(group)), boxes_(scene.triangleCount()), fine_(origin(scene, margin), fineCell(scene, margin)),
+        coarse_(origin(scene, margin), coarseCell(scene, margin)) {
+    for (std::size_t t = 0; t < scene.triangleCount(); ++t) boxes_[t] = grownBox(scene, t, margin);
+    std::vector<std::uint32_t> small, large;
+    for (std::uint32_t t = 0; t < scene.triangleCount(); ++t)
+      (fine_.cellsAcross(boxes_[t]) <= 8.0 ? small : large).push_back(t);
+    fine_.build(boxes_, small, group_);
+    coarse_.build(boxes_, large, group_);
+  }
+
+  // The triangles of other groups sharing a cell with triangle t, each once, in order.
+  std::vector<std::uint32_t> neighbours(std::size_t t) const {
     std::vector<std::uint32_t> result;
-    forCellsOf(scene, t, [&](std::size_t cell) {
-      result.insert(result.end(), members_.begin() + start_[cell], members_.begin() + start_[cell + 1]);
-    });
+    fine_.collect(boxes_[t], group_[t], result);
+    coarse_.collect(boxes_[t], group_[t], result);
     std::sort(result.begin(), result.end());
     result.erase(std::unique(result.begin(), result.end()), result.end());
     return result;
   }
 
 private:
-  template <class Visit> void forCellsOf(const Scene& scene, std::size_t t, Visit&& visit) const {
-    glm::dvec3 lo = scene.vertex(t, 0), hi = lo;
+  static Box grownBox(const Scene& scene, std::size_t t, double margin) {
+    Box box{scene.vertex(t, 0), scene.vertex(t, 0)};
     for (int k = 1; k < 3; ++k) {
-      lo = glm::min(lo, scene.vertex(t, k));
-      hi = glm::max(hi, scene.vertex(t, k));
+      box.lo = glm::min(box.lo, scene.vertex(t, k));
+      box.hi = glm::max(box.hi, scene.vertex(t, k));
     }
-    const glm::ivec3 a = cellOf(lo - margin_), b = cellOf(hi + margin_);
-    for (int z = a.z; z <= b.z; ++z)
-      for (int y = a.y; y <= b.y; ++y)
-        for (int x = a.x; x <= b.x; ++x) visit((std::size_t(z) * dims_.y + y) * dims_.x + x);
+    return {box.lo - margin, box.hi + margin};
   }
-  template <class Visit> void forEachCell(const Scene& scene, Visit&& visit) const {
-    for (std::size_t t = 0; t < scene.triangleCount(); ++t) forCellsOf(scene, t, [&](std::size_t cell) { visit(t, cell); });
+  static glm::dvec3 origin(const Scene& scene, double margin) { return scene.bounds().lower - margin; }
+  static double longest(const Scene& scene, double margin) {
+    const glm::dvec3 extent = scene.bounds().upper - scene.bounds().lower + 2.0 * margin;
+    return std::max({extent.x, extent.y, extent.z, 1e-300});
   }
-  glm::ivec3 cellOf(const glm::dvec3& p) const {
-    return glm::clamp(glm::ivec3(glm::floor((p - lower_) / cellSize_)), glm::ivec3(0), dims_ - 1);
+  static double fineCell(const Scene& scene, double margin) {
+    std::vector<double> sizes(scene.triangleCount());
+    for (std::size_t t = 0; t < sizes.size(); ++t) {
+      const Box box = grownBox(scene, t, margin);
+      sizes[t] = std::max({box.hi.x - box.lo.x, box.hi.y - box.lo.y, box.hi.z - box.lo.z});
+    }
+    if (sizes.empty()) return longest(scene, margin);
+    std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+    return std::max(0.5 * sizes[sizes.size() / 2], longest(scene, margin) * 0x1p-20);
+  }
+  static double coarseCell(const Scene& scene, double margin) {
+    return longest(scene, margin) / std::clamp(int(std::cbrt(double(scene.triangleCount()))), 1, 128);
   }
 
-  double margin_, cellSize_ = 1.0;
-  glm::dvec3 lower_{0.0};
-  glm::ivec3 dims_{1};
-  std::vector<std::uint32_t> start_, members_;
+  std::vector<std::uint32_t> group_;
+  std::vector<Box> boxes_;
+  GridLevel fine_, coarse_;
 };
 
 // A triangle's plane and barycentric frame.
@@ -167,8 +302,11 @@ std::optional<std::array<glm::dvec3, 2>> crossingSegment(const Scene& scene, std
 
 std::vector<Contact> findContacts(const Scene& scene, double tolerance) {
   const std::vector<std::uint32_t> surface = planarSurfaces(scene);
-  const std::vector<std::array<bool, 3>> boundary = surfaceBoundaryEdges(scene, surface);
-  const TriangleGrid grid(scene, tolerance);
+  const EdgeSharing sharing = shareEdges(scene, surface);
+  const std::vector<std::array<bool, 3>>& boundary = sharing.boundary;
+  // A triangle meets only those of other smooth surfaces (a planar surface is
+  // one or part of one).
+  const TriangleGrid grid(scene, tolerance, sharing.smooth);
   // Shorter segments are a touch at a corner, not a line.
   const double shortest = 1e-6 * scene.bounds().radius();
 
@@ -184,7 +322,7 @@ std::vector<Contact> findContacts(const Scene& scene, double tolerance) {
         if (boundary[t][k] && onTriangleEdge(k, (*clipped)[0], (*clipped)[1])) return; // nothing beyond to straddle
       perTriangle[t].push_back({std::uint32_t(t), from, to, (*clipped)[0], (*clipped)[1]});
     };
-    for (const std::uint32_t w : grid.neighbours(scene, t)) {
+    for (const std::uint32_t w : grid.neighbours(t)) {
       if (surface[w] == surface[t]) continue;
       for (int k = 0; k < 3; ++k) {
         const glm::dvec3 p = scene.vertex(w, k), q = scene.vertex(w, (k + 1) % 3);

@@ -29,6 +29,11 @@ if(TARGET vlf)
     VLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VLF_BUILD_DIR="${CMAKE_BINARY_DIR}")
   add_test(NAME bench_quick COMMAND test_bench_quick)
   set_tests_properties(bench_quick PROPERTIES LABELS bench ${VLF_WITHOUT_X} TIMEOUT 1200)
+
+  # pipelines/make_building.py, the scaling study's scenes (issue 14): what it
+  # writes, a draft build of it, its errors. Label cli.
+  vlf_command_test(test_make_building VLF_EXECUTABLE="$<TARGET_FILE:vlf>" VLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(test_make_building PROPERTIES LABELS cli ${VLF_WITHOUT_X} DISCOVERY_TIMEOUT 60)
 endif()
 
 # The ./vlf script's package and build stamps, on a copy of it in a small
