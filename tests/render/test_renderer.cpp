@@ -46,6 +46,17 @@ struct Rendered {
   }
 };
 
+// A camera at `eye` looking at the origin, y up.
+Camera lookingAtOrigin(const glm::dvec3& eye, int width, int height, double fovDegrees) {
+  Camera camera;
+  camera.eye = eye;
+  camera.at = {0.0, 0.0, 0.0};
+  camera.width = width;
+  camera.height = height;
+  camera.fovDegrees = fovDegrees;
+  return camera;
+}
+
 RenderOptions withMode(FieldMode mode, int spp, int lightSamples = 4) {
   RenderOptions o;
   o.mode = mode;
@@ -197,12 +208,7 @@ TEST(Renderer, EdgePixelsTakeMoreSamplesAndOnlyThey) {
   scene.materials.push_back({"light", glm::dvec3(0.0), glm::dvec3(1.0)});
   scenes::addQuad(scene, {-0.2, -0.15, 0}, {0.25, -0.2, 0}, {0.2, 0.25, 0}, {-0.25, 0.2, 0}, 0);
   const Rendered light(std::move(scene), 108, 32, 0.5);
-  Camera camera;
-  camera.eye = {0.05, 0.02, 2.0};
-  camera.at = {0.0, 0.0, 0.0};
-  camera.width = 64;
-  camera.height = 48;
-  camera.fovDegrees = 20;
+  const Camera camera = lookingAtOrigin({0.05, 0.02, 2.0}, 64, 48, 20);
   RenderOptions truthOptions = withMode(FieldMode::Elements, 1024);
   truthOptions.edgeSamplesPerPixel = 1;
   RenderOptions aliased = withMode(FieldMode::Elements, 1), adaptive = aliased;
@@ -250,12 +256,7 @@ TEST(Renderer, AnEmittersRimTakesMoreSamplesThanOtherEdges) {
   scenes::addQuad(scene, {-0.3, -0.1, 0}, {-0.1, -0.1, 0}, {-0.1, 0.1, 0}, {-0.3, 0.1, 0}, 0);
   scenes::addQuad(scene, {0.1, -0.1, 0}, {0.3, -0.1, 0}, {0.3, 0.1, 0}, {0.1, 0.1, 0}, 1);
   const Rendered squares(std::move(scene), 108, 32, 0.5);
-  Camera camera;
-  camera.eye = {0.0, 0.0, 2.0};
-  camera.at = {0.0, 0.0, 0.0};
-  camera.width = 64;
-  camera.height = 32;
-  camera.fovDegrees = 20;
+  const Camera camera = lookingAtOrigin({0.0, 0.0, 2.0}, 64, 32, 20);
   const auto calls = [&](int edgeSamples) {
     const CountingShader counter(*squares.shading, squares.scene);
     RenderOptions options = withMode(FieldMode::Elements, 1);
