@@ -23,6 +23,9 @@ constexpr std::uint32_t noPart = std::numeric_limits<std::uint32_t>::max();
 // A gradient is fitted only where the centroids span the plane: det(M) above
 // this times trace(M)^2 (1/4 for centroids spread evenly in every direction).
 constexpr double gradientConditioning = 1e-3;
+// A ring whose centroid is this close to its vertex (in element sizes) is
+// centred on it: the gradient would move nothing, so it costs no terms.
+constexpr double centredTolerance = 1e-9;
 // Lookup: a ray's crossing belongs to the shaded surface if its depth is this
 // close to the point's, in ray spacings.
 constexpr double lookupDepthTolerance = 1.5;
@@ -263,19 +266,23 @@ void FieldShading::reconstructionTerms(std::size_t vertexCount) {
     for (const std::uint32_t e : around(v)) {
       area += mesh.area(e);
       mean += mesh.area(e) * centroid[e];
-      for (const std::uint32_t w : elementVertices_[e])
-        for (const std::uint32_t f : around(w)) wide.push_back(f);
     }
     if (area > 0.0) {
       mean /= area;
       for (const std::uint32_t e : around(v)) vertexTerms.push_back({e, mesh.area(e) / area});
-      std::sort(wide.begin(), wide.end());
-      wide.erase(std::unique(wide.begin(), wide.end()), wide.end());
-      addGradientTerms(wide, centroid, position[v] - mean, vertexTerms);
+      // Inside a surface the ring's centroid is the vertex, up to rounding.
+      if (glm::length(position[v] - mean) > centredTolerance * mesh.elementSize()) {
+        for (const std::uint32_t e : around(v))
+          for (const std::uint32_t w : elementVertices_[e])
+            for (const std::uint32_t f : around(w)) wide.push_back(f);
+        std::sort(wide.begin(), wide.end());
+        wide.erase(std::unique(wide.begin(), wide.end()), wide.end());
+        addGradientTerms(wide, centroid, position[v] - mean, vertexTerms);
+      }
     }
     std::sort(vertexTerms.begin(), vertexTerms.end(), [](const Term& a, const Term& b) { return a.element < b.element; });
     for (const Term& term : vertexTerms) {
-      if (!terms_.empty() && terms_.size() > termStart_[v] && terms_.back().element == term.element)
+      if (terms_.size() > termStart_[v] && terms_.back().element == term.element)
         terms_.back().weight += term.weight;
       else
         terms_.push_back(term);
