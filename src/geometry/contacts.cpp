@@ -179,15 +179,8 @@ private:
 class TriangleGrid {
 public:
   TriangleGrid(const Scene& scene, double margin, std::vector<std::uint32_t> group)
-      : group_(std::move(group)), boxes_(scene.triangleCount()), fine_(origin(scene, margin), fineCell(scene, margin)),
-        coarse_(origin(scene, margin), coarseCell(scene, margin)) {
-    for (std::size_t t = 0; t < scene.triangleCount(); ++t) boxes_[t] = grownBox(scene, t, margin);
-    std::vector<std::uint32_t> small, large;
-    for (std::uint32_t t = 0; t < scene.triangleCount(); ++t)
-      (fine_.cellsAcross(boxes_[t]) <= 8.0 ? small : large).push_back(t);
-    fine_.build(boxes_, small, group_);
-    coarse_.build(boxes_, large, group_);
-  }
+      : TriangleGrid(grownBoxes(scene, margin), {scene.bounds().lower - margin, scene.bounds().upper + margin},
+                     std::move(group)) {}
 
   // The triangles of other groups sharing a cell with triangle t, each once, in order.
   std::vector<std::uint32_t> neighbours(std::size_t t) const {
@@ -200,31 +193,38 @@ public:
   }
 
 private:
-  static Box grownBox(const Scene& scene, std::size_t t, double margin) {
-    Box box{scene.vertex(t, 0), scene.vertex(t, 0)};
-    for (int k = 1; k < 3; ++k) {
-      box.lo = glm::min(box.lo, scene.vertex(t, k));
-      box.hi = glm::max(box.hi, scene.vertex(t, k));
-    }
-    return {box.lo - margin, box.hi + margin};
+  // `all`: the scene's bounds, grown alike.
+  TriangleGrid(std::vector<Box> boxes, const Box& all, std::vector<std::uint32_t> group)
+      : group_(std::move(group)), boxes_(std::move(boxes)), fine_(all.lo, fineCell(boxes_, all)),
+        coarse_(all.lo, longest(all) / std::clamp(int(std::cbrt(double(boxes_.size()))), 1, 128)) {
+    std::vector<std::uint32_t> small, large;
+    for (std::uint32_t t = 0; t < boxes_.size(); ++t) (fine_.cellsAcross(boxes_[t]) <= 8.0 ? small : large).push_back(t);
+    fine_.build(boxes_, small, group_);
+    coarse_.build(boxes_, large, group_);
   }
-  static glm::dvec3 origin(const Scene& scene, double margin) { return scene.bounds().lower - margin; }
-  static double longest(const Scene& scene, double margin) {
-    const glm::dvec3 extent = scene.bounds().upper - scene.bounds().lower + 2.0 * margin;
+
+  static std::vector<Box> grownBoxes(const Scene& scene, double margin) {
+    std::vector<Box> boxes(scene.triangleCount());
+    for (std::size_t t = 0; t < boxes.size(); ++t) {
+      Box box{scene.vertex(t, 0), scene.vertex(t, 0)};
+      for (int k = 1; k < 3; ++k) {
+        box.lo = glm::min(box.lo, scene.vertex(t, k));
+        box.hi = glm::max(box.hi, scene.vertex(t, k));
+      }
+      boxes[t] = {box.lo - margin, box.hi + margin};
+    }
+    return boxes;
+  }
+  static double longest(const Box& box) {
+    const glm::dvec3 extent = box.hi - box.lo;
     return std::max({extent.x, extent.y, extent.z, 1e-300});
   }
-  static double fineCell(const Scene& scene, double margin) {
-    std::vector<double> sizes(scene.triangleCount());
-    for (std::size_t t = 0; t < sizes.size(); ++t) {
-      const Box box = grownBox(scene, t, margin);
-      sizes[t] = std::max({box.hi.x - box.lo.x, box.hi.y - box.lo.y, box.hi.z - box.lo.z});
-    }
-    if (sizes.empty()) return longest(scene, margin);
+  static double fineCell(const std::vector<Box>& boxes, const Box& all) {
+    if (boxes.empty()) return longest(all);
+    std::vector<double> sizes(boxes.size());
+    for (std::size_t t = 0; t < sizes.size(); ++t) sizes[t] = longest(boxes[t]);
     std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
-    return std::max(0.5 * sizes[sizes.size() / 2], longest(scene, margin) * 0x1p-20);
-  }
-  static double coarseCell(const Scene& scene, double margin) {
-    return longest(scene, margin) / std::clamp(int(std::cbrt(double(scene.triangleCount()))), 1, 128);
+    return std::max(0.5 * sizes[sizes.size() / 2], longest(all) * 0x1p-20);
   }
 
   std::vector<std::uint32_t> group_;
