@@ -2,7 +2,9 @@
 find_package(VTK 9.1 REQUIRED COMPONENTS ${VLF_VTK_COMPONENTS})
 file(GLOB vlf_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(vlf ${vlf_command_sources})
-target_link_libraries(vlf PRIVATE vlfcore CLI11::CLI11 TBB::tbb
+# `mpirun -np K vlf build`: the build split across ranks (mpi_communicator.cpp).
+find_package(MPI REQUIRED COMPONENTS CXX)
+target_link_libraries(vlf PRIVATE vlfcore CLI11::CLI11 TBB::tbb MPI::MPI_CXX
   VLF::FiltersLightField VLF::IOLightField VLF::ViewsLightField
   VTK::ChartsCore VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOImage VTK::IOXML VTK::ImagingCore
   VTK::InteractionStyle VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingCore

@@ -43,14 +43,18 @@ std::uint64_t availableMemoryBytes() {
 
 // Irradiance straight from the emitters on both sides of every element: the
 // emitter samples split over the element's four quadrature points, seeds
-// fixed per side so any thread count agrees.
-DirectLight sampleDirectLight(const Scene& scene, const ElementMesh& elements, const EmbreeScene& embree, int samples) {
+// fixed per side so any thread count agrees. Across ranks, each samples its
+// part of the elements and the parts are then shared.
+DirectLight sampleDirectLight(const Scene& scene, const ElementMesh& elements, const EmbreeScene& embree, int samples,
+                              Communicator& communicator) {
   const Emitters emitters(scene);
   DirectLight direct;
   direct.emittedPower = emitters.emittedPower();
   direct.irradiance.assign(2 * elements.size(), glm::dvec3(0.0));
   const int perPoint = std::max(1, samples / 4);
-  tbb::parallel_for(std::size_t(0), elements.size(), [&](std::size_t e) {
+  const std::vector<std::size_t> elementParts = parts(elements.size(), communicator.size());
+  const std::size_t rank = std::size_t(communicator.rank());
+  tbb::parallel_for(elementParts[rank], elementParts[rank + 1], [&](std::size_t e) {
     const auto points = elements.quadrature(scene, e);
     const glm::dvec3 n = scene.normal(elements.parent(e));
     for (std::uint32_t side = 0; side < 2; ++side) {
@@ -62,6 +66,9 @@ DirectLight sampleDirectLight(const Scene& scene, const ElementMesh& elements, c
       direct.irradiance[2 * e + side] = sum;
     }
   });
+  // Two sides of three doubles per element.
+  communicator.share(std::span(&direct.irradiance[0].x, 3 * direct.irradiance.size()),
+                     parts(elements.size(), communicator.size(), 6));
   return direct;
 }
 
@@ -156,6 +163,11 @@ double BuildStats::totalSeconds() const {
   return secondsElements + secondsAccelerator + secondsTrace + secondsTransport + secondsDirect + secondsPropagate;
 }
 
+void BuildStats::clearRunFigures() {
+  secondsElements = secondsAccelerator = secondsTrace = secondsTransport = secondsDirect = secondsPropagate = 0.0;
+  peakMemoryBytes = 0;
+}
+
 namespace {
 // Where each statistic stands in the JSON (a JSON pointer): one table that
 // writes and reads them, so the two cannot name a statistic differently.
@@ -230,7 +242,7 @@ double fluxPerRay(const Scene& scene, const DirectionSet& directions, int resolu
   return spacing * spacing * directions.solidAngle(0);
 }
 
-std::uint64_t estimateBuildMemory(const Scene& scene, const FieldParameters& parameters) {
+std::uint64_t estimateBuildMemory(const Scene& scene, const FieldParameters& parameters, int ranks) {
   double area = 0.0;
   for (std::size_t t = 0; t < scene.triangleCount(); ++t) area += scene.area(t);
   const double pairs = double(DirectionSet::withCount(parameters.directions).pairCount());
@@ -240,23 +252,126 @@ std::uint64_t estimateBuildMemory(const Scene& scene, const FieldParameters& par
   const double crossings = pairs * area / (2.0 * spacing * spacing);
   const double cells = pairs * double(parameters.resolution) * parameters.resolution;
   const double elements = area / (std::sqrt(3.0) / 4.0 * parameters.elementSize * parameters.elementSize) + scene.triangleCount();
+  // Replicated at every rank: the scene, the elements and per-element arrays.
+  const double replicated = elements * 400.0 + 64e6;
   // ids (4 B) and, during assembly, a key per segment (8 B) and merged
-  // couplings (16 B, twice); ray offsets (4 B a cell); per-element arrays.
-  return std::uint64_t(crossings * (4.0 + 8.0 + 2.0 * 16.0 / 4.0) + cells * 8.0 + elements * 400.0 + 64e6);
+  // couplings (16 B, twice); ray offsets (4 B a cell). Split across ranks,
+  // the segments are also copied once more (12 B) to the ranks of their rows.
+  const double perCrossing = ranks == 1 ? 4.0 + 8.0 + 2.0 * 16.0 / 4.0 : 4.0 + 8.0 + 2.0 * 16.0 / 4.0 + 12.0;
+  const double part = (crossings * perCrossing + cells * 8.0) / ranks;
+  // Rank 0 collects every subfield for the file once the transport is gone.
+  const double collected = ranks == 1 ? 0.0 : crossings * 4.0 + cells * 4.0;
+  return std::uint64_t(std::max(part, collected) + replicated);
+}
+
+namespace {
+// Refuses a build estimated above the memory limit, saying what would fit.
+void checkMemory(const Scene& scene, const FieldParameters& parameters, const BuildOptions& options, int ranks) {
+  const std::uint64_t needed = estimateBuildMemory(scene, parameters, ranks);
+  const std::uint64_t limit = options.memoryLimit ? *options.memoryLimit : availableMemoryBytes();
+  if (needed <= limit) return;
+  // The crossings grow like n^2 and the pairs like N: scale n down to fit.
+  const double fit = parameters.resolution * std::sqrt(double(limit) / double(needed)) * 0.95;
+  std::string split;
+  for (int more = ranks + 1; more <= 64 && split.empty(); ++more)
+    if (estimateBuildMemory(scene, parameters, more) <= limit) split = ", as would " + std::to_string(more) + " ranks";
+  throw ParameterError("resolution", std::to_string(parameters.resolution) + ": the field needs about " +
+                                         formatBytes(double(needed)) + (ranks > 1 ? " per rank" : "") + " at " +
+                                         std::to_string(parameters.directions) + " directions but " +
+                                         formatBytes(double(limit)) + " is available; " + std::to_string(int(fit)) +
+                                         ", or fewer directions, would fit" + split);
+}
+
+// This rank's part of the direction pairs, traced (progress at rank 0 only).
+std::vector<Subfield> traceSubfields(const EmbreeScene& embree, const Scene& scene, const LightField& field,
+                                     std::size_t first, std::size_t last, const BuildOptions& options, bool quiet) {
+  const int n = field.parameters.resolution;
+  std::vector<Subfield> subfields(last - first);
+  Progress progress("tracing subfields", subfields.size() * std::size_t(n) * std::size_t(n), "rays", quiet,
+                    options.observer);
+  tbb::parallel_for(first, last, [&](std::size_t p) {
+    subfields[p - first] = traceSubfield(embree, scene, field.elements, subfieldGrid(scene, field.directions, p, n));
+    progress.advance(subfields[p - first].grid.cellCount());
+  });
+  return subfields;
+}
+
+// At rank 0, every rank's subfields in pair order; elsewhere none. Each is
+// sent as its two counts (two words each), its ray offsets and its crossings,
+// and freed at its rank once sent.
+std::vector<Subfield> collectSubfields(std::vector<Subfield> mine, const Scene& scene, const LightField& field,
+                                       Communicator& communicator) {
+  if (communicator.size() == 1) return mine;
+  const std::size_t pairs = field.directions.pairCount();
+  const std::vector<std::size_t> pairParts = parts(pairs, communicator.size());
+  const std::size_t first = pairParts[std::size_t(communicator.rank())];
+  std::vector<Subfield> subfields(communicator.rank() == 0 ? pairs : 0);
+  communicator.gatherAtRoot(
+      pairParts,
+      [&](std::size_t pair) {
+        Subfield& s = mine[pair - first];
+        std::vector<std::uint32_t> words;
+        words.reserve(4 + s.rayStart.size() + s.crossings.size());
+        for (std::uint64_t count : {s.tracedRays, s.skippedCells})
+          words.insert(words.end(), {std::uint32_t(count), std::uint32_t(count >> 32)});
+        words.insert(words.end(), s.rayStart.begin(), s.rayStart.end());
+        words.insert(words.end(), s.crossings.begin(), s.crossings.end());
+        s = Subfield{};
+        return words;
+      },
+      [&](std::size_t pair, std::vector<std::uint32_t> words) {
+        Subfield& s = subfields[pair];
+        s.grid = subfieldGrid(scene, field.directions, pair, field.parameters.resolution);
+        const std::uint32_t* in = words.data();
+        s.tracedRays = in[0] | std::uint64_t(in[1]) << 32;
+        s.skippedCells = in[2] | std::uint64_t(in[3]) << 32;
+        in += 4;
+        s.rayStart.assign(in, in + s.grid.cellCount() + 1);
+        in += s.rayStart.size();
+        s.crossings.assign(in, in + s.rayStart.back());
+      });
+  return subfields;
+}
+
+// After the solve: the subfields to rank 0, which gathers the uncrossed
+// elements' light, and the transport the field keeps. One process keeps the
+// matrix it built; across ranks each one's rows are its own, so rank 0
+// assembles the whole again from the subfields if asked, the others none.
+void completeAtRoot(const Scene& scene, LightField& field, std::vector<Subfield> subfields, TransportMatrix transport,
+                    bool directSampled, Communicator& communicator) {
+  if (communicator.size() == 1) {
+    field.transport = std::move(transport);
+    field.subfields = std::move(subfields);
+    gatherUncrossedElements(scene, field, directSampled);
+    return;
+  }
+  // The gather needs only the crossing counts: the rows go before the subfields come.
+  TransportMatrix counted;
+  counted.crossings = std::move(transport.crossings);
+  transport = TransportMatrix{};
+  field.transport = std::move(counted);
+  field.subfields = collectSubfields(std::move(subfields), scene, field, communicator);
+  if (communicator.rank() != 0) {
+    field.transport = TransportMatrix{};
+    return;
+  }
+  gatherUncrossedElements(scene, field, directSampled);
+  const double flux = fluxPerRay(scene, field.directions, field.parameters.resolution);
+  field.transport = Deferred<TransportMatrix>::later([scene, elements = field.elements, subfields = field.subfields, flux] {
+    return assembleTransport(scene, elements, *subfields, flux);
+  });
+}
+} // namespace
+
+void checkBuild(const Scene& scene, const FieldParameters& parameters, const BuildOptions& options) {
+  parameters.validate();
+  checkMemory(scene, parameters, options, options.communicator ? options.communicator->size() : 1);
 }
 
 LightField buildLightField(const Scene& scene, const FieldParameters& parameters, const BuildOptions& options) {
-  parameters.validate();
-  const std::uint64_t needed = estimateBuildMemory(scene, parameters);
-  const std::uint64_t limit = options.memoryLimit ? *options.memoryLimit : availableMemoryBytes();
-  if (needed > limit) {
-    // The crossings grow like n^2 and the pairs like N: scale n down to fit.
-    const double fit = parameters.resolution * std::sqrt(double(limit) / double(needed)) * 0.95;
-    throw ParameterError("resolution", std::to_string(parameters.resolution) + ": the field needs about " +
-                                           formatBytes(double(needed)) + " at " + std::to_string(parameters.directions) +
-                                           " directions but " + formatBytes(double(limit)) + " is available; " +
-                                           std::to_string(int(fit)) + ", or fewer directions, would fit");
-  }
+  checkBuild(scene, parameters, options);
+  Communicator& communicator = options.communicator ? *options.communicator : oneProcess();
+  const int rank = communicator.rank(), ranks = communicator.size();
 
   LightField field;
   field.parameters = parameters;
@@ -275,45 +390,44 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
   stats.secondsAccelerator = since(start);
 
   start = Clock::now();
-  const std::size_t pairs = field.directions.pairCount();
-  std::vector<Subfield> subfields(pairs);
-  {
-    Progress progress("tracing subfields", pairs * std::size_t(parameters.resolution) * parameters.resolution, "rays",
-                      options.quiet, options.observer);
-    tbb::parallel_for(std::size_t(0), pairs, [&](std::size_t p) {
-      subfields[p] = traceSubfield(embree, scene, field.elements, subfieldGrid(scene, field.directions, p, parameters.resolution));
-      progress.advance(subfields[p].grid.cellCount());
-    });
-  }
+  const std::vector<std::size_t> pairParts = parts(field.directions.pairCount(), ranks);
+  std::vector<Subfield> subfields = traceSubfields(embree, scene, field, pairParts[std::size_t(rank)],
+                                                   pairParts[std::size_t(rank) + 1], options, options.quiet || rank != 0);
+  std::uint64_t counts[4] = {0, 0, 0, 0}; // rays, skipped cells, crossings, couplings
   for (const Subfield& s : subfields) {
-    stats.rays += s.tracedRays;
-    stats.skippedCells += s.skippedCells;
-    stats.crossings += s.crossings.size();
+    counts[0] += s.tracedRays;
+    counts[1] += s.skippedCells;
+    counts[2] += s.crossings.size();
   }
   stats.secondsTrace = since(start);
 
   start = Clock::now();
-  field.transport = assembleTransport(scene, field.elements, subfields, fluxPerRay(scene, field.directions, parameters.resolution));
-  field.subfields = std::move(subfields);
-  stats.couplings = field.transport->nonZeros();
+  TransportMatrix transport = assembleTransport(scene, field.elements, subfields,
+                                                fluxPerRay(scene, field.directions, parameters.resolution), communicator);
+  counts[3] = transport.nonZeros();
+  communicator.sum(counts);
+  stats.rays = counts[0];
+  stats.skippedCells = counts[1];
+  stats.crossings = counts[2];
+  stats.couplings = counts[3];
   stats.secondsTransport = since(start);
 
   std::optional<DirectLight> direct;
   if (parameters.directSamples > 0) {
     start = Clock::now();
-    direct = sampleDirectLight(scene, field.elements, embree, parameters.directSamples);
+    direct = sampleDirectLight(scene, field.elements, embree, parameters.directSamples, communicator);
     stats.directShadowRays = std::uint64_t(field.elements.size()) * 2 * 4 * std::max(1, parameters.directSamples / 4);
     stats.secondsDirect = since(start);
   }
 
   start = Clock::now();
-  field.solution = propagate(scene, field.elements, *field.transport, {parameters.tolerance, parameters.maxIterations},
-                             direct ? &*direct : nullptr);
-  gatherUncrossedElements(scene, field, direct.has_value());
+  field.solution = propagate(scene, field.elements, transport, {parameters.tolerance, parameters.maxIterations},
+                             direct ? &*direct : nullptr, communicator);
+  completeAtRoot(scene, field, std::move(subfields), std::move(transport), direct.has_value(), communicator);
   stats.iterations = field.solution.iterations;
   stats.converged = field.solution.converged;
   stats.secondsPropagate = since(start);
-  stats.peakMemoryBytes = peakResidentBytes();
+  stats.peakMemoryBytes = communicator.max(peakResidentBytes());
   return field;
 }
 

@@ -2,6 +2,7 @@
 // The virtual light field of a static scene: directions, one subfield per
 // antipodal pair, surface elements, the transport they imply and the solved
 // radiance. Built once; never rebuilt when a dynamic object moves.
+#include "field/communicator.h"
 #include "field/directions.h"
 #include "geometry/elements.h"
 #include "util/progress.h"
@@ -51,6 +52,9 @@ struct BuildStats {
          secondsPropagate = 0;
   std::uint64_t peakMemoryBytes = 0; // resident set high-water mark of the process
   double totalSeconds() const;
+  // Zeroes what differs from one run to the next (the times, the peak
+  // memory), so that a file written from these statistics is reproducible.
+  void clearRunFigures();
   nlohmann::json toJson() const;
   // The inverse of toJson (the total is derived, so not read). The
   // statistics only inform, so an entry the JSON lacks (written before that
@@ -59,9 +63,10 @@ struct BuildStats {
   static BuildStats fromJson(const nlohmann::json& j);
 };
 
-// Memory the build will need, from the scene's area and the parameters (each
-// crossing costs its id plus its share of the transport assembly).
-std::uint64_t estimateBuildMemory(const Scene& scene, const FieldParameters& parameters);
+// Memory the build will need at the rank that needs most, from the scene's
+// area and the parameters (each crossing costs its id plus its share of the
+// transport assembly), when it is split across `ranks` processes.
+std::uint64_t estimateBuildMemory(const Scene& scene, const FieldParameters& parameters, int ranks = 1);
 
 struct LightField {
   FieldParameters parameters;
@@ -85,9 +90,20 @@ struct LightField {
 struct BuildOptions {
   bool quiet = false;                 // no progress on the terminal
   Progress::Observer observer = {};   // fraction of the build done
-  std::optional<std::uint64_t> memoryLimit; // refuse above this estimate (default: available memory)
+  std::optional<std::uint64_t> memoryLimit; // per rank: refuse above this estimate (default: available memory)
+  // The processes the build is split across (default: this one alone).
+  Communicator* communicator = nullptr;
 };
 
+// What buildLightField refuses before any work: a ParameterError for a bad
+// parameter, or for a field estimated above the memory limit of a rank.
+void checkBuild(const Scene& scene, const FieldParameters& parameters, const BuildOptions& options);
+
+// Split across ranks, each traces a contiguous part of the direction pairs,
+// assembles its part of the transport's rows and multiplies by them; rank 0
+// returns the whole field, the same bit for bit for any number of ranks, and
+// the others a field without subfields or transport (docs/ARCHITECTURE.md,
+// "Distributed build"). Only rank 0 shows progress.
 LightField buildLightField(const Scene& scene, const FieldParameters& parameters, const BuildOptions& options = {});
 
 // The grid of the subfield of pair p: its direction, the scene's bounding sphere, n.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 
 namespace vlf {
 
@@ -39,6 +40,24 @@ void multiplyTransport(const TransportMatrix& T, const std::vector<glm::dvec3>& 
 namespace {
 
 using Field3 = std::vector<glm::dvec3>;
+static_assert(sizeof(glm::dvec3) == 3 * sizeof(double));
+
+// y = G x over every row: across ranks, each multiplies its own rows and the
+// rows are then copied between them, so every y is the one-process y.
+class Product {
+public:
+  Product(const TransportMatrix& T, Communicator& communicator)
+      : T_(T), communicator_(communicator), parts_(parts(T.sides(), communicator.size(), 3)) {}
+  void operator()(const Field3& x, Field3& y) const {
+    multiplyTransport(T_, x, y);
+    communicator_.share(std::span(reinterpret_cast<double*>(y.data()), 3 * y.size()), parts_);
+  }
+
+private:
+  const TransportMatrix& T_;
+  Communicator& communicator_;
+  std::vector<std::size_t> parts_;
+};
 
 glm::dvec3 dot3(const Field3& a, const Field3& b) {
   glm::dvec3 sum(0.0);
@@ -122,12 +141,13 @@ System setUpSystem(const Scene& scene, const ElementMesh& elements, const Transp
 // Preconditioned conjugate gradients from U = q until the ledger's residual
 // is within tolerance; U and GU = G U on return, one ledger entry per
 // iteration in `result`.
-void conjugateGradients(const TransportMatrix& T, const System& s, const PropagationOptions& options,
-                        const DirectLight* direct, Field3& U, Field3& GU, Radiosity& result) {
+void conjugateGradients(const TransportMatrix& T, const Product& multiply, const System& s,
+                        const PropagationOptions& options, const DirectLight* direct, Field3& U, Field3& GU,
+                        Radiosity& result) {
   const std::size_t n = T.sides();
   Field3 Gp, r(n), z(n), p(n, glm::dvec3(0.0)), Mp(n);
   U = s.q;
-  multiplyTransport(T, U, GU);
+  multiply(U, GU);
   for (std::size_t x = 0; x < n; ++x)
     for (int c = 0; c < 3; ++c)
       r[x][c] = s.unknown[x][c] > 0.0 ? s.source[x][c] / s.reflectance[x][c] - s.diagonal[x][c] * U[x][c] + GU[x][c]
@@ -146,7 +166,7 @@ void conjugateGradients(const TransportMatrix& T, const System& s, const Propaga
         const double beta = iteration > 1 && rzPrevious[c] > 0.0 ? rz[c] / rzPrevious[c] : 0.0;
         p[x][c] = z[x][c] + beta * p[x][c];
       }
-    multiplyTransport(T, p, Gp);
+    multiply(p, Gp);
     for (std::size_t x = 0; x < n; ++x) Mp[x] = s.unknown[x] * (s.diagonal[x] * p[x] - Gp[x]);
     const glm::dvec3 pMp = dot3(p, Mp);
     glm::dvec3 alpha(0.0);
@@ -163,14 +183,14 @@ void conjugateGradients(const TransportMatrix& T, const System& s, const Propaga
 }
 
 // Radiance and irradiance per side from the solution U and GU = G U.
-void writeSolution(const TransportMatrix& T, const System& s, const Field3& U, const Field3& GU,
-                   const DirectLight* direct, Radiosity& result) {
+void writeSolution(const TransportMatrix& T, const Product& multiply, const System& s, const Field3& U,
+                   const Field3& GU, const DirectLight* direct, Radiosity& result) {
   const std::size_t n = T.sides();
   result.radiance.resize(n);
   result.irradiance.resize(n);
   result.directIrradiance.resize(n);
   Field3 GLe;
-  if (!direct) multiplyTransport(T, s.emission, GLe);
+  if (!direct) multiply(s.emission, GLe);
   for (std::size_t x = 0; x < n; ++x) {
     const double C = T.crossings[x / 2];
     const glm::dvec3 fieldIrradiance = C > 0.0 ? std::numbers::pi * GU[x] / C : glm::dvec3(0.0);
@@ -189,16 +209,17 @@ void writeSolution(const TransportMatrix& T, const System& s, const Field3& U, c
 } // namespace
 
 Radiosity propagate(const Scene& scene, const ElementMesh& elements, const TransportMatrix& T,
-                    const PropagationOptions& options, const DirectLight* direct) {
+                    const PropagationOptions& options, const DirectLight* direct, Communicator& communicator) {
   const System system = setUpSystem(scene, elements, T, direct);
+  const Product multiply(T, communicator);
   Radiosity result;
   Field3 U, GU;
-  conjugateGradients(T, system, options, direct, U, GU, result);
+  conjugateGradients(T, multiply, system, options, direct, U, GU, result);
   // G U afresh: the running product gathers rounding over the iterations.
-  multiplyTransport(T, U, GU);
+  multiply(U, GU);
   result.ledger.back() = account(result.iterations, T, system, U, GU, direct);
   result.converged = result.ledger.back().residual <= options.tolerance;
-  writeSolution(T, system, U, GU, direct, result);
+  writeSolution(T, multiply, system, U, GU, direct, result);
   return result;
 }
 

@@ -13,6 +13,7 @@
 // so it is solved by Jacobi-preconditioned conjugate gradients: iterations grow
 // like sqrt(1 / (1 - rho)) rather than 1 / (1 - rho), which keeps albedo 0.999
 // in bounded time.
+#include "field/communicator.h"
 #include "geometry/elements.h"
 #include "util/progress.h"
 #include "geometry/scene.h"
@@ -75,7 +76,10 @@ void multiplyTransport(const TransportMatrix& T, const std::vector<glm::dvec3>& 
 // Without `direct`, the field carries everything, the emitters' light included
 // (the original method). With it, the field carries only what the surfaces
 // reflect: C_x R_x = rho_x (C_x E_direct,x / pi + (G R)_x), B = Le + R.
+// Across ranks, each passes its part of the transport's rows
+// (assembleTransport) and gets the whole solution, the same at every rank.
 Radiosity propagate(const Scene& scene, const ElementMesh& elements, const TransportMatrix& transport,
-                    const PropagationOptions& options, const DirectLight* direct = nullptr);
+                    const PropagationOptions& options, const DirectLight* direct = nullptr,
+                    Communicator& communicator = oneProcess());
 
 } // namespace vlf

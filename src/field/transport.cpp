@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <bit>
+#include <span>
+#include <utility>
 
 namespace vlf {
 
@@ -108,42 +110,79 @@ private:
   std::vector<std::uint64_t> touched_;
   std::vector<std::uint32_t> columns_;
 };
-} // namespace
 
-TransportMatrix assembleTransport(const Scene& scene, const ElementMesh& elements,
-                                  const std::vector<Subfield>& subfields, double fluxPerRay) {
+// Sends each segment to the ranks that hold its two rows (once when one holds
+// both); returns the segments that touch this rank's rows, from every rank.
+// Subfields in parallel, each writing where its part of each message starts.
+std::vector<Segment> routeSegments(std::vector<std::vector<Segment>>& perField, std::span<const std::size_t> rowParts,
+                                   Communicator& communicator) {
+  const std::size_t ranks = std::size_t(communicator.size()), fields = perField.size();
+  const auto forEachDestination = [&](const Segment& s, auto&& body) {
+    const auto owner = [&](std::uint32_t row) {
+      return std::size_t(std::upper_bound(rowParts.begin(), rowParts.end(), std::size_t(row)) - rowParts.begin()) - 1;
+    };
+    const std::size_t a = owner(s.from), b = owner(s.to);
+    body(a);
+    if (b != a) body(b);
+  };
+  std::vector<std::size_t> at(fields * ranks, 0); // segments from field f to rank r, then where they start
+  tbb::parallel_for(std::size_t(0), fields, [&](std::size_t f) {
+    for (const Segment& s : perField[f]) forEachDestination(s, [&](std::size_t r) { ++at[f * ranks + r]; });
+  });
+  std::vector<std::size_t> sendStart(ranks + 1, 0);
+  for (std::size_t r = 0, total = 0; r < ranks; ++r) {
+    for (std::size_t f = 0; f < fields; ++f) total += std::exchange(at[f * ranks + r], total);
+    sendStart[r + 1] = total;
+  }
+  std::vector<Segment> send(sendStart[ranks]);
+  tbb::parallel_for(std::size_t(0), fields, [&](std::size_t f) {
+    for (const Segment& s : perField[f]) forEachDestination(s, [&](std::size_t r) { send[at[f * ranks + r]++] = s; });
+    std::vector<Segment>().swap(perField[f]);
+  });
+  return communicator.exchange(send, sendStart);
+}
+
+// The segments of every subfield, in parallel, and the tallies they add:
+// integers, so the sums are exact and independent of the order, the thread
+// count and the ranks.
+struct SegmentTally {
+  std::vector<std::vector<Segment>> perField;
+  std::vector<std::uint32_t> escapes, crossings;
+};
+SegmentTally tallySegments(const Scene& scene, const ElementMesh& elements, std::span<const Subfield> subfields) {
   const std::size_t sides = 2 * elements.size();
-  TransportMatrix T;
-  T.fluxPerRay = fluxPerRay;
-
-  // Per subfield in parallel; tallies are integers, so the sums are exact and
-  // independent of the order and the thread count.
   struct Tally {
     std::vector<std::uint32_t> escapes, crossings;
   };
-  tbb::enumerable_thread_specific<Tally> tallies([&] { return Tally{std::vector<std::uint32_t>(sides, 0), std::vector<std::uint32_t>(elements.size(), 0)}; });
+  tbb::enumerable_thread_specific<Tally> tallies(
+      [&] { return Tally{std::vector<std::uint32_t>(sides, 0), std::vector<std::uint32_t>(elements.size(), 0)}; });
   std::vector<glm::dvec3> triangleNormals(scene.triangleCount());
   for (std::size_t t = 0; t < scene.triangleCount(); ++t) triangleNormals[t] = scene.normal(t);
-  std::vector<std::vector<Segment>> perField(subfields.size());
+  SegmentTally all{std::vector<std::vector<Segment>>(subfields.size()), std::vector<std::uint32_t>(sides, 0),
+                   std::vector<std::uint32_t>(elements.size(), 0)};
   tbb::parallel_for(std::size_t(0), subfields.size(), [&](std::size_t f) {
     Tally& tally = tallies.local();
-    perField[f] = subfieldSegments(triangleNormals, elements, subfields[f], tally.escapes, tally.crossings);
+    all.perField[f] = subfieldSegments(triangleNormals, elements, subfields[f], tally.escapes, tally.crossings);
   });
-  T.escapes.assign(sides, 0);
-  T.crossings.assign(elements.size(), 0);
   for (const Tally& tally : tallies) {
-    for (std::size_t x = 0; x < sides; ++x) T.escapes[x] += tally.escapes[x];
-    for (std::size_t e = 0; e < elements.size(); ++e) T.crossings[e] += tally.crossings[e];
+    for (std::size_t x = 0; x < sides; ++x) all.escapes[x] += tally.escapes[x];
+    for (std::size_t e = 0; e < elements.size(); ++e) all.crossings[e] += tally.crossings[e];
   }
-  // Both halves of the symmetric matrix, bucketed by row (a counting sort),
-  // then each row merged on its own: linear work, rows in parallel, and
-  // integer sums that do not depend on the order. Each thread buckets the
-  // entries of its own range of rows, reading every segment: a row's entries
-  // come in subfield order whatever the split.
+  return all;
+}
+
+// Rows [first, last) of T from the segments that touch them (both halves of
+// the symmetric matrix), the other rows empty: bucketed by row (a counting
+// sort), then each row merged on its own. Linear work, rows in parallel, and
+// integer sums that do not depend on the order. Each thread buckets the
+// entries of its own range of rows, reading every segment.
+void assembleRows(std::vector<std::vector<Segment>>& perField, std::size_t sides, std::size_t first, std::size_t last,
+                  TransportMatrix& T) {
   const std::size_t ranges = std::size_t(tbb::this_task_arena::max_concurrency());
   const auto forEachRowRange = [&](auto&& body) {
     tbb::parallel_for(std::size_t(0), ranges, [&](std::size_t r) {
-      const std::uint32_t lo = std::uint32_t(sides * r / ranges), hi = std::uint32_t(sides * (r + 1) / ranges);
+      const std::uint32_t lo = std::uint32_t(first + (last - first) * r / ranges),
+                          hi = std::uint32_t(first + (last - first) * (r + 1) / ranges);
       for (const auto& list : perField)
         for (const Segment& s : list) {
           if (s.from >= lo && s.from < hi) body(s.from, s.to, s.count);
@@ -180,6 +219,26 @@ TransportMatrix assembleTransport(const Scene& scene, const ElementMesh& element
         T.count[T.rowStart[x] + k] = buckets[bucketStart[x] + k].count;
       }
   });
+}
+} // namespace
+
+TransportMatrix assembleTransport(const Scene& scene, const ElementMesh& elements, std::span<const Subfield> subfields,
+                                  double fluxPerRay, Communicator& communicator) {
+  const std::size_t sides = 2 * elements.size();
+  TransportMatrix T;
+  T.fluxPerRay = fluxPerRay;
+  SegmentTally tally = tallySegments(scene, elements, subfields);
+  communicator.sum(tally.escapes);
+  communicator.sum(tally.crossings);
+  T.escapes = std::move(tally.escapes);
+  T.crossings = std::move(tally.crossings);
+  const std::vector<std::size_t> rowParts = parts(sides, communicator.size());
+  const std::size_t rank = std::size_t(communicator.rank());
+  if (communicator.size() > 1) {
+    std::vector<Segment> mine = routeSegments(tally.perField, rowParts, communicator);
+    tally.perField.assign(1, std::move(mine));
+  }
+  assembleRows(tally.perField, sides, rowParts[rank], rowParts[rank + 1], T);
   return T;
 }
 

@@ -6,10 +6,12 @@
 // subfield is a tube of the same cross-section a and solid angle Omega, so the
 // flux a segment carries from a side of radiance L is L * a * Omega: counts are
 // all the transport needs (docs/ARCHITECTURE.md, "Transport").
+#include "field/communicator.h"
 #include "geometry/elements.h"
 #include "field/subfield.h"
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace vlf {
@@ -34,7 +36,11 @@ struct TransportMatrix {
 // Which side of element `element` faces direction d.
 Side sideFacing(const Scene& scene, const ElementMesh& elements, std::uint32_t element, const glm::dvec3& d);
 
-TransportMatrix assembleTransport(const Scene& scene, const ElementMesh& elements,
-                                  const std::vector<Subfield>& subfields, double fluxPerRay);
+// The transport of `subfields`. Across the ranks of `communicator`, each
+// passes its own subfields and gets every element's crossings and escapes and
+// its own part of the rows (parts(sides, ranks)), the others' rows empty:
+// each row as the one-process assembly has it, column for column.
+TransportMatrix assembleTransport(const Scene& scene, const ElementMesh& elements, std::span<const Subfield> subfields,
+                                  double fluxPerRay, Communicator& communicator = oneProcess());
 
 } // namespace vlf

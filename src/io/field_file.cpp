@@ -759,7 +759,9 @@ public:
     writeHeader(stream.out, /*seekable=*/true);
     meta.writeMeta(stream.out);
     stream.out.write(reinterpret_cast<const char*>(&grids), sizeof grids);
-    return std::move(stream.out).str();
+    std::string bytes = std::move(stream.out).str();
+    deriveUuid(bytes);
+    return bytes;
   }
 
   struct Encoded {
@@ -790,6 +792,22 @@ public:
   }
 
 private:
+  // OpenVDB draws the header's UUID at random. It names the file's contents
+  // (for OpenVDB's caches), so it is derived from the metadata after it
+  // instead: the same field is then the same bytes.
+  static void deriveUuid(std::string& head) {
+    constexpr std::size_t at = 8 + 4 + 4 + 4 + 1, length = 36; // magic, versions, offsets flag
+    const std::string_view after = std::string_view(head).substr(at + length);
+    FileChecksum first, second;
+    first.add(after);
+    second.add("uuid");
+    second.add(after);
+    const std::string digits = hex(first.value()) + hex(second.value());
+    const std::string uuid = digits.substr(0, 8) + "-" + digits.substr(8, 4) + "-" + digits.substr(12, 4) + "-" +
+                             digits.substr(16, 4) + "-" + digits.substr(20, 12);
+    head.replace(at, length, uuid);
+  }
+
   // A stream in memory with the state Archive::write gives its stream, which
   // OpenVDB reaches through a pointer to `metadata`: so both live together.
   struct Stream {

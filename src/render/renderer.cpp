@@ -220,13 +220,13 @@ Image render(const Scene& scene, const EmbreeScene& embree, const SurfaceShader&
         // An edge seen from the centres is known before shading; one that only
         // the pixel's own samples find takes it again.
         const std::size_t i = std::size_t(y) * camera.width + x;
-        const char knownEdge = adaptive ? knownEdges[i] : NoEdge;
+        const char knownEdge = adaptive ? knownEdges[i] : char(NoEdge);
         PixelValue value = pixels.radiance(x, y, passes.firstFor(knownEdge));
         const bool foundEdge = adaptive && !knownEdge && value.severalSurfaces;
         if (foundEdge) value = pixels.radiance(x, y, passes.edgeFirst);
         image.at(x, y) = glm::vec3(value.radiance);
         if (passes.adaptiveLight) {
-          edge[i] = foundEdge ? SurfaceEdge : knownEdge;
+          edge[i] = foundEdge ? char(SurfaceEdge) : knownEdge;
           shadowEdge[i] = value.shadowEdge;
         }
       }

@@ -34,6 +34,11 @@ if(TARGET vlf)
   # writes, a draft build of it, its errors. Label cli.
   vlf_command_test(test_make_building VLF_EXECUTABLE="$<TARGET_FILE:vlf>" VLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(test_make_building PROPERTIES LABELS cli ${VLF_WITHOUT_X} DISCOVERY_TIMEOUT 60)
+
+  # `mpirun -np K vlf build` over loopback (issue 14): the same bytes for K =
+  # 1, 2 and 3, the memory limit per rank, failed and killed ranks. Label mpi.
+  vlf_command_test(test_mpi_build VLF_EXECUTABLE="$<TARGET_FILE:vlf>" VLF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  gtest_discover_tests(test_mpi_build PROPERTIES LABELS mpi ${VLF_WITHOUT_X} DISCOVERY_TIMEOUT 60)
 endif()
 
 # The ./vlf script's package and build stamps, on a copy of it in a small
