@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -78,13 +79,16 @@ DirectLight sampleDirectLight(const Scene& scene, const ElementMesh& elements, c
 // light. They take it instead from a gather at their centroid just off each
 // side. They neither send nor block light in the field, so the ledger is
 // unchanged.
-void gatherUncrossedElements(const Scene& scene, LightField& field, bool directSampled) {
+void gatherUncrossedElements(const Scene& scene, LightField& field, bool directSampled, bool quiet) {
   const FieldGather gather(scene, field);
+  const auto& crossings = field.transport->crossings;
+  const auto uncrossed = std::size_t(std::count(crossings.begin(), crossings.end(), 0u));
+  Progress progress("gathering the light of uncrossed elements", uncrossed, "elements", quiet || uncrossed == 0);
   const double offset = rayOffset * scene.bounds().radius(); // the tracer's step past a crossing
   Radiosity& solution = field.solution;
   // The gather reads only crossed elements, so the writes do not race with it.
   tbb::parallel_for(std::size_t(0), field.elements.size(), [&](std::size_t e) {
-    if (field.transport->crossings[e] > 0) return;
+    if (crossings[e] > 0) return;
     const glm::dvec3 centroid = field.elements.centroid(scene, e);
     const glm::dvec3 n = scene.normal(field.elements.parent(e));
     for (Side side : {Front, Back}) {
@@ -102,6 +106,7 @@ void gatherUncrossedElements(const Scene& scene, LightField& field, bool directS
       solution.radiance[x] = sideEmission(scene, field.elements, x) +
                              sideReflectance(scene, field.elements, x) / std::numbers::pi * solution.irradiance[x];
     }
+    progress.advance();
   });
 }
 
@@ -338,11 +343,11 @@ std::vector<Subfield> collectSubfields(std::vector<Subfield> mine, const Scene& 
 // matrix it built; across ranks each one's rows are its own, so rank 0
 // assembles the whole again from the subfields if asked, the others none.
 void completeAtRoot(const Scene& scene, LightField& field, std::vector<Subfield> subfields, TransportMatrix transport,
-                    bool directSampled, Communicator& communicator) {
+                    bool directSampled, bool quiet, Communicator& communicator) {
   if (communicator.size() == 1) {
     field.transport = std::move(transport);
     field.subfields = std::move(subfields);
-    gatherUncrossedElements(scene, field, directSampled);
+    gatherUncrossedElements(scene, field, directSampled, quiet);
     return;
   }
   // The gather needs only the crossing counts: the rows go before the subfields come.
@@ -355,7 +360,7 @@ void completeAtRoot(const Scene& scene, LightField& field, std::vector<Subfield>
     field.transport = TransportMatrix{};
     return;
   }
-  gatherUncrossedElements(scene, field, directSampled);
+  gatherUncrossedElements(scene, field, directSampled, quiet);
   const double flux = fluxPerRay(scene, field.directions, field.parameters.resolution);
   field.transport = Deferred<TransportMatrix>::later([scene, elements = field.elements, subfields = field.subfields, flux] {
     return assembleTransport(scene, elements, *subfields, flux);
@@ -423,7 +428,8 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
   start = Clock::now();
   field.solution = propagate(scene, field.elements, transport, {parameters.tolerance, parameters.maxIterations},
                              direct ? &*direct : nullptr, communicator);
-  completeAtRoot(scene, field, std::move(subfields), std::move(transport), direct.has_value(), communicator);
+  completeAtRoot(scene, field, std::move(subfields), std::move(transport), direct.has_value(), options.quiet,
+                 communicator);
   stats.iterations = field.solution.iterations;
   stats.converged = field.solution.converged;
   stats.secondsPropagate = since(start);
