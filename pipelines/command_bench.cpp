@@ -6,9 +6,11 @@
 // summary to the folder -o, and, only when --markdown names a file (such as
 // docs/BENCHMARKS.md), replaces its section there.
 #include "io/atomic_file.h"
+#include "bench_common.h"
 #include "bench_object.h"
 #include "bench_plot.h"
 #include "bench_reference.h"
+#include "bench_scaling.h"
 #include "commands.h"
 #include "util/error.h"
 #include "io/field_file.h"
@@ -41,51 +43,7 @@ namespace vlf::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 using nlohmann::json;
-
-double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-// The peak resident memory of the process is reset before each build
-// (/proc/self/clear_refs, "5"), so each point reports its own peak; the heap's
-// free pages go back to the system first, or the last build's would count.
-void resetPeakMemory() {
-  malloc_trim(0);
-  std::ofstream("/proc/self/clear_refs") << "5";
-}
-std::uint64_t peakMemoryBytes() {
-  std::ifstream status("/proc/self/status");
-  for (std::string line; std::getline(status, line);)
-    if (line.rfind("VmHWM:", 0) == 0) return std::stoull(line.substr(6)) * 1024;
-  return 0;
-}
-
-std::string firstLineWith(const std::string& file, const std::string& key) {
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind(key, 0) == 0) {
-      std::string value = line.substr(line.find_first_of(":=") + 1);
-      value.erase(0, value.find_first_not_of(" \t\""));
-      value.erase(value.find_last_not_of(" \t\"") + 1);
-      return value;
-    }
-  return "unknown";
-}
-
-// "24683612 kB" -> "23.5 GiB"
-std::string memoryText(const std::string& meminfo) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(1) << std::atof(meminfo.c_str()) / 1048576.0 << " GiB";
-  return s.str();
-}
-
-json machine() {
-  return {{"cpu", firstLineWith("/proc/cpuinfo", "model name")},
-          {"cores", std::thread::hardware_concurrency()},
-          {"memory", memoryText(firstLineWith("/proc/meminfo", "MemTotal"))},
-          {"os", firstLineWith("/etc/os-release", "PRETTY_NAME")},
-          {"compiler", std::string("g++ ") + __VERSION__}};
-}
 
 // What the bench renders: the scene alone, or with the object placed.
 struct Configuration {
@@ -219,24 +177,6 @@ std::string workSkipped(const json& row, const json& tight) {
   return s.str();
 }
 
-// Replaces the text between the markers in `file`, or appends it with them.
-void replaceSection(const fs::path& file, const std::string& name, const std::string& text) {
-  const std::string begin = "<!-- vlf bench " + name + ": begin (written by vlf bench, do not edit) -->";
-  const std::string end = "<!-- vlf bench " + name + ": end -->";
-  std::string content;
-  if (fs::exists(file)) {
-    std::ifstream in(file);
-    content.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  const std::string section = begin + "\n" + text + end + "\n";
-  const std::size_t a = content.find(begin), b = content.find(end);
-  if (a != std::string::npos && b != std::string::npos && b > a)
-    content.replace(a, b + end.size() + 1 - a, section);
-  else
-    content += (content.empty() || content.back() == '\n' ? "\n" : "\n\n") + section;
-  writeTextFile(file, content);
-}
-
 // What one run is asked for, checked before any long work.
 struct BenchSettings {
   std::string scene, output, markdown;
@@ -287,20 +227,27 @@ struct BenchTable {
 
 BenchSettings settingsOf(const std::string& scene, const std::string& output, const std::string& markdown,
                          const std::string& size, bool quick, int referenceSpp, const RenderOptions& render) {
-  BenchSettings s{scene, output, markdown, quick, 0, 0, 0, render};
-  std::tie(s.width, s.height) = parseSize(size);
-  if (std::min(s.width, s.height) < 16 || std::max(s.width, s.height) > 4096)
-    throw InputError("--size " + size + ": each side must be 16..4096 pixels");
+  BenchSettings s{scene, output, markdown, quick, 0, 0, 0, quietRenderOptions(render)};
+  std::tie(s.width, s.height) = benchImageSize(size);
   s.referenceSpp = referenceSpp > 0 ? referenceSpp : (quick ? 1024 : 4096);
   if (s.referenceSpp < 16) throw InputError("--reference-spp " + std::to_string(s.referenceSpp) + ": must be at least 16");
-  s.render.quiet = true;
-  s.render.validate();
-  if (!markdown.empty()) {
-    checkWritable(markdown);
-    createOutputFolder("--markdown", fs::path(markdown).parent_path() / "bench");
-  }
-  createOutputFolder("--output-dir", output);
-  for (const char* name : {"bench.json", "bench.csv", "summary.md"}) checkWritable(fs::path(output) / name);
+  checkBenchOutputs(output, markdown, {"bench.json", "bench.csv", "summary.md"});
+  return s;
+}
+
+// What the scaling study is asked for, checked before any long work.
+ScalingSettings scalingSettingsOf(const std::string& output, const std::string& markdown, const std::string& size,
+                                  const std::string& sizes, const std::string& presets, const RenderOptions& render) {
+  ScalingSettings s;
+  s.output = output;
+  s.markdown = markdown;
+  s.sizes = parseBuildingSizes(sizes);
+  std::stringstream list(presets);
+  for (std::string name; std::getline(list, name, ',');) s.presets.push_back(parseQuality(name));
+  if (s.presets.empty()) throw InputError("--scaling-presets " + presets + ": no preset given");
+  std::tie(s.width, s.height) = benchImageSize(size);
+  s.render = quietRenderOptions(render);
+  checkBenchOutputs(output, markdown, {"scaling.json", "scaling.csv", "scaling.md"});
   return s;
 }
 
@@ -356,9 +303,9 @@ FieldRow measureField(const Measure& m, const SweepPoint& point) {
   BuildOptions buildOptions;
   buildOptions.quiet = true;
   resetPeakMemory();
-  const auto buildStart = Clock::now();
+  const auto buildStart = BenchClock::now();
   const LightField field = buildLightField(m.scene, point.parameters, buildOptions);
-  row.buildSeconds = since(buildStart);
+  row.buildSeconds = secondsSince(buildStart);
   row.peakMemoryBytes = peakMemoryBytes();
   const fs::path fieldFile = fs::path(m.settings.output) / ".bench-field.vdb";
   saveLightField(field, m.scene, fieldFile);
@@ -639,7 +586,8 @@ void writeOutputs(const BenchTable& table) {
 void addBenchCommand(CLI::App& app) {
   struct Options {
     std::string scene = VLF_DEFAULT_SCENE, output, markdown, size = "256";
-    bool quick = false;
+    std::string scalingSizes = "1:3,2:4,2:5,2:6,4:6", scalingPresets = "default";
+    bool quick = false, scaling = false;
     int referenceSpp = 0, threads = 0;
     RenderOptions render;
   };
@@ -667,8 +615,19 @@ void addBenchCommand(CLI::App& app) {
   command->add_option("--light-samples", o->render.lightSamples, "Shadow rays per primary sample of the field's renders")
       ->capture_default_str();
   command->add_option("--threads", o->threads, "Worker threads (0: all cores)");
+  command->add_flag("--scaling", o->scaling,
+                    "Instead of the sweep, the scaling study: buildings of growing size (make_building.py) built, "
+                    "stored, viewed and with an object moved, at each of --scaling-presets (issue 14)");
+  command->add_option("--scaling-sizes", o->scalingSizes, "The study's buildings, ROOMS:LEVEL,...")
+      ->capture_default_str();
+  command->add_option("--scaling-presets", o->scalingPresets, "The study's presets, e.g. draft,default,high")
+      ->capture_default_str();
   command->callback([o] {
     limitThreads(o->threads);
+    if (o->scaling) {
+      runScalingStudy(scalingSettingsOf(o->output, o->markdown, o->size, o->scalingSizes, o->scalingPresets, o->render));
+      return;
+    }
     BenchTable table;
     table.settings = settingsOf(o->scene, o->output, o->markdown, o->size, o->quick, o->referenceSpp, o->render);
     table.machine = machine();

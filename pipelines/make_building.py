@@ -12,12 +12,19 @@ not follow. The triangle count is printed and grows as
     4 (two slabs) + partitions + rooms * (emitter 2 + 10 BLOCKS + pedestal 10 + 20 * 4^LEVEL)
 e.g. --rooms 8 --level 6: 5.2 M triangles; --rooms 4 --level 6: 1.3 M.
 
+With --bunny FILE the sphere and its pedestal give way to a scanned mesh: the
+Stanford bunny of npm's public-domain `bunny` package (3,674 triangles,
+closed), 1.2 m tall on the floor. FILE is the package's index.js:
+    npm pack bunny@1.0.1 && tar xzf bunny-1.0.1.tgz package/index.js
+
 Faces are wound counter-clockwise seen from where light reaches them (the
 rooms' insides, the solids' outsides). Deterministic: the same arguments
 write the same bytes. Both files appear complete or not at all."""
 import argparse
+import json
 import math
 import os
+import re
 import sys
 import tempfile
 
@@ -107,7 +114,44 @@ def icosphere(mesh, centre, radius, level, material):
         mesh.triangle(material, world[a], world[b], world[c])
 
 
-def room(mesh, i, j, blocks, level):
+BUNNY_HEIGHT = 1200.0
+
+
+def read_bunny(path):
+    """The bunny's (positions, cells) from the `bunny` package's index.js, which sets
+    exports.positions and exports.cells to JSON arrays; ValueError naming the file."""
+    try:
+        with open(path) as source:
+            text = source.read()
+    except OSError as error:
+        raise ValueError(f"--bunny {path}: {error.strerror}")
+    found = re.fullmatch(r"\s*exports\.positions\s*=\s*(\[.*?\])\s*;?\s*exports\.cells\s*=\s*(\[.*\])\s*;?\s*",
+                         text, re.DOTALL)
+    try:
+        positions, cells = json.loads(found.group(1)), json.loads(found.group(2))
+    except (AttributeError, json.JSONDecodeError):
+        raise ValueError(f"--bunny {path}: not the bunny package's index.js (exports.positions, exports.cells)")
+    if (not positions or not all(len(p) == 3 and all(isinstance(c, (int, float)) for c in p) for p in positions)
+            or not cells or not all(len(c) == 3 and all(isinstance(k, int) and 0 <= k < len(positions) for k in c)
+                                    for c in cells)):
+        raise ValueError(f"--bunny {path}: its positions or cells are not triangles over its vertices")
+    return positions, cells
+
+
+def bunny(mesh, centre, shape, material):
+    """The bunny standing on the floor at (centre x, 0, centre z), BUNNY_HEIGHT tall (y up)."""
+    positions, cells = shape
+    low = [min(p[k] for p in positions) for k in range(3)]
+    high = [max(p[k] for p in positions) for k in range(3)]
+    scale = BUNNY_HEIGHT / (high[1] - low[1])
+    mid = [(low[k] + high[k]) / 2 for k in range(3)]
+    world = [(centre[0] + scale * (p[0] - mid[0]), scale * (p[1] - low[1]), centre[2] + scale * (p[2] - mid[2]))
+             for p in positions]
+    for a, b, c in cells:
+        mesh.triangle(material, world[a], world[b], world[c])
+
+
+def room(mesh, i, j, blocks, level, scanned=None):
     x0, z0 = i * ROOM_W, j * ROOM_D
     if (i + j) % 2 == 0:  # every other room lit, facing down
         y = ROOM_H - 1.0
@@ -127,13 +171,16 @@ def room(mesh, i, j, blocks, level):
         elif side == 2: lo = (x0 + ROOM_W - offset - size, 0.0, z0 + ROOM_D - 200.0 - size)
         else: lo = (x0 + 200.0, 0.0, z0 + ROOM_D - offset - size)
         box(mesh, lo, (lo[0] + size, height, lo[2] + size), "block")
-    # A sphere on a pedestal, off the room's centre (under the lamp's edge).
+    # A sphere on a pedestal, or the bunny, off the room's centre (under the lamp's edge).
     px, pz, pedestal, radius = x0 + ROOM_W * 0.62, z0 + ROOM_D * 0.4, 700.0, 350.0
+    if scanned:
+        bunny(mesh, (px, 0.0, pz), scanned, "sphere")
+        return
     box(mesh, (px - 250.0, 0.0, pz - 250.0), (px + 250.0, pedestal, pz + 250.0), "block")
     icosphere(mesh, (px, pedestal + radius, pz), radius, level, "sphere")
 
 
-def building(rooms, blocks, level):
+def building(rooms, blocks, level, scanned=None):
     mesh = Mesh()
     w, d = rooms * ROOM_W, rooms * ROOM_D
     # Floor facing up and ceiling facing down, one quad each: the rooms' walls stand on them.
@@ -149,7 +196,7 @@ def building(rooms, blocks, level):
                       None if outer else r * ROOM_W + ROOM_W / 2, False)
     for i in range(rooms):
         for j in range(rooms):
-            room(mesh, i, j, blocks, level)
+            room(mesh, i, j, blocks, level, scanned)
     return mesh
 
 
@@ -164,6 +211,10 @@ def write_atomically(path, text):
     try:
         with os.fdopen(handle, "w") as out:
             out.write(text)
+        # mkstemp makes the file private; the output is an ordinary file.
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(temporary, 0o666 & ~umask)
         os.replace(temporary, path)
     except BaseException:
         os.unlink(temporary)
@@ -177,6 +228,7 @@ def main():
     parser.add_argument("--rooms", type=int, default=2, help="rooms along each side (default 2)")
     parser.add_argument("--blocks", type=int, default=4, help="blocks per room (default 4, at most 8)")
     parser.add_argument("--level", type=int, default=3, help="subdivisions of each room's sphere (default 3)")
+    parser.add_argument("--bunny", help="the bunny package's index.js: the scanned bunny in place of the spheres")
     args = parser.parse_args()
     if not args.output.endswith(".obj"):
         parser.error(f"--output {args.output}: must end in .obj")
@@ -190,7 +242,7 @@ def main():
     if not os.path.isdir(folder):
         parser.error(f"--output {args.output}: no folder {folder}")
     try:
-        mesh = building(args.rooms, args.blocks, args.level)
+        mesh = building(args.rooms, args.blocks, args.level, read_bunny(args.bunny) if args.bunny else None)
     except ValueError as error:
         parser.error(str(error))
 
@@ -198,8 +250,9 @@ def main():
     mtl = []
     for name, kd, ke in MATERIALS:
         mtl += [f"newmtl {name}", f"Kd {kd}"] + ([f"Ke {ke}"] if ke else []) + [""]
+    shapes = "the Stanford bunny (npm bunny 1.0.1)" if args.bunny else f"spheres of level {args.level}"
     lines = [f"# vlf building: {args.rooms} x {args.rooms} rooms, {args.blocks} blocks each, "
-             f"spheres of level {args.level}; {len(mesh.faces)} triangles",
+             f"{shapes}; {len(mesh.faces)} triangles",
              f"mtllib {os.path.basename(mtl_path)}"]
     lines += [f"v {x:.6g} {y:.6g} {z:.6g}" for x, y, z in mesh.vertices]
     current = None

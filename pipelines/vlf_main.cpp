@@ -5,6 +5,7 @@
 #include "util/error.h"
 
 #include <iostream>
+#include <new>
 
 int main(int argc, char** argv) {
   vlf::installInterruptCleanup();
@@ -36,6 +37,14 @@ int main(int argc, char** argv) {
   } catch (const vlf::InputError& e) {
     std::cerr << "vlf: error: " << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    // Most likely a field, or its transport for the object, too big for this
+    // machine: rendering needs the element mesh and the solution in one
+    // process, the object the subfields and the transport too.
+    std::cerr << "vlf: error: out of memory: this work needs more memory than this process could get (a field's "
+                 "element mesh and solution for rendering, with its subfields and transport for the object; only "
+                 "the build can be split across processes, with mpirun)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "vlf: internal error: " << e.what() << "\n";
     return 1;

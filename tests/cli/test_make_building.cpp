@@ -60,6 +60,10 @@ TEST(MakeBuilding, WritesTheTrianglesItCountsAndTheSameBytesTwice) {
   EXPECT_EQ(obj, readText(two.path / "b.obj"));
   EXPECT_EQ(readText(one.path / "b.mtl"), readText(two.path / "b.mtl"));
   EXPECT_NE(readText(one.path / "b.mtl").find("Ke "), std::string::npos);
+  // Ordinary files, as any other program would make them under the same umask.
+  std::ofstream(one.path / "plain.txt") << "x";
+  for (const char* name : {"b.obj", "b.mtl"})
+    EXPECT_EQ(fs::status(one.path / name).permissions(), fs::status(one.path / "plain.txt").permissions()) << name;
 }
 
 TEST(MakeBuilding, ItsRoomsLeakNoLight) {
@@ -93,4 +97,62 @@ TEST(MakeBuilding, RefusesBadArgumentsWithStatusTwoAndWritesNothing) {
       if (entry.path().filename() != "out.txt") ++written;
     EXPECT_EQ(written, 0u);
   }
+}
+
+// --bunny reads the npm bunny package's index.js (a tetrahedron here in its
+// format) and stands the mesh on the floor in place of each sphere.
+TEST(MakeBuilding, AScannedMeshTakesTheSpheresPlace) {
+  const Folder folder("bunny");
+  std::ofstream(folder.path / "index.js") << "exports.positions=[[0,0,0],[1,0,0],[0,0,1],[0,2,0]];\n"
+                                             "exports.cells=[[0,1,2],[0,3,1],[0,2,3],[1,3,2]];\n";
+  ASSERT_EQ(run(folder.path, generate("-o b.obj --rooms 1 --blocks 0 --bunny index.js")), 0)
+      << readText(folder.path / "out.txt");
+  const std::string obj = readText(folder.path / "b.obj");
+  // Slabs 4, four outer walls 8, the lamp 2 and the tetrahedron 4: no pedestal, no sphere.
+  EXPECT_NE(obj.find("; 18 triangles"), std::string::npos) << obj.substr(0, 200);
+  // 1.2 m tall on the floor.
+  EXPECT_NE(obj.find(" 1200 "), std::string::npos);
+  std::ofstream(folder.path / "other.js") << "module.exports = 42;\n";
+  EXPECT_EQ(run(folder.path, generate("-o c.obj --rooms 1 --bunny other.js")), 2);
+  EXPECT_NE(readText(folder.path / "out.txt").find("--bunny other.js: not the bunny package's index.js"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(folder.path / "c.obj"));
+}
+
+// `vlf bench --scaling` over two of its buildings, relative paths from the
+// caller's folder: a row per building that grows with it, the table, the
+// plots, and the generated scenes removed.
+TEST(MakeBuilding, TheScalingStudyMeasuresEachBuilding) {
+  const Folder folder("scaling");
+  ASSERT_EQ(run(folder.path, "'" VLF_EXECUTABLE "' bench --scaling --scaling-sizes 1:1,2:2 --scaling-presets draft "
+                             "--size 32 -o out"),
+            0)
+      << readText(folder.path / "out.txt");
+  const nlohmann::json table = nlohmann::json::parse(readText(folder.path / "out" / "scaling.json"));
+  const nlohmann::json& rows = table["rows"];
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_GT(rows[1]["triangles"].get<int>(), rows[0]["triangles"].get<int>());
+  // Four rooms have more surface than one: more elements, more rays crossing them.
+  EXPECT_GT(rows[1]["build"]["elements"].get<int>(), rows[0]["build"]["elements"].get<int>());
+  EXPECT_GT(rows[1]["build"]["crossings"].get<double>(), rows[0]["build"]["crossings"].get<double>());
+  for (const nlohmann::json& row : rows) {
+    EXPECT_EQ(row["preset"], "draft");
+    EXPECT_GT(row["file_bytes"].get<double>(), 1e5);
+    EXPECT_GT(row["peak_memory_bytes"].get<double>(), 1e7);
+    // The first view loads the stored field and sets the object up before the render a further view is.
+    EXPECT_GT(row["seconds"]["first_view"].get<double>(), row["seconds"]["load"].get<double>());
+    EXPECT_GT(row["seconds"]["move"].get<double>(), 0.0);
+  }
+  const std::string md = readText(folder.path / "out" / "scaling.md");
+  EXPECT_NE(md.find("| 1:1 | " + std::to_string(rows[0]["triangles"].get<int>()) + " | draft |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("- draft: build n^"), std::string::npos) << md;
+  for (const char* plot : {"scaling-time-draft.png", "scaling-memory-draft.png"})
+    EXPECT_GT(fs::file_size(folder.path / "out" / plot), 1000u) << plot;
+  EXPECT_FALSE(fs::exists(folder.path / "out" / "scaling-scenes"));
+
+  EXPECT_EQ(run(folder.path, "'" VLF_EXECUTABLE "' bench --scaling --scaling-sizes 2-4 -o out"), 2);
+  EXPECT_NE(readText(folder.path / "out.txt").find("--scaling-sizes 2-4: '2-4' is not ROOMS:LEVEL"),
+            std::string::npos)
+      << readText(folder.path / "out.txt");
 }

@@ -1,0 +1,44 @@
+#pragma once
+// What vlf bench's sweeps share: the machine they ran on, each build's own
+// peak memory, and their section of a Markdown file.
+#include "render/renderer.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <initializer_list>
+#include <utility>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace vlf::cli {
+
+using BenchClock = std::chrono::steady_clock;
+inline double secondsSince(BenchClock::time_point start) {
+  return std::chrono::duration<double>(BenchClock::now() - start).count();
+}
+
+// --size (N or WIDTHxHEIGHT, each side 16..4096) and the render options of a
+// sweep's views, made quiet; InputError naming the option otherwise.
+std::pair<int, int> benchImageSize(const std::string& size);
+RenderOptions quietRenderOptions(RenderOptions render);
+
+// The sweep's outputs: the folder made, each of `names` in it writable, and,
+// with --markdown, that file and the bench/ folder of its plots beside it.
+void checkBenchOutputs(const std::string& output, const std::string& markdown, std::initializer_list<const char*> names);
+
+// CPU, cores, memory, OS and compiler.
+nlohmann::json machine();
+
+// The peak resident memory of the process is reset before each build
+// (/proc/self/clear_refs, "5"), so each point reports its own peak.
+void resetPeakMemory();
+std::uint64_t peakMemoryBytes();
+
+// Replaces the text between the markers of section `name` in `file`, or
+// appends it with them.
+void replaceSection(const std::filesystem::path& file, const std::string& name, const std::string& text);
+
+} // namespace vlf::cli
