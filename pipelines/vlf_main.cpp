@@ -38,12 +38,11 @@ int main(int argc, char** argv) {
     std::cerr << "vlf: error: " << e.what() << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
-    // Most likely a field, or its transport for the object, too big for this
-    // machine: rendering needs the element mesh and the solution in one
-    // process, the object the subfields and the transport too.
-    std::cerr << "vlf: error: out of memory: this work needs more memory than this process could get (a field's "
-                 "element mesh and solution for rendering, with its subfields and transport for the object; only "
-                 "the build can be split across processes, with mpirun)\n";
+    // Not bad input, so status 1; but the user can act on it.
+    std::cerr << "vlf: error: out of memory: this needs more memory than the process could get. A build can be "
+                 "split across processes (mpirun -np K vlf build; --max-memory checks its estimate per rank); "
+                 "rendering needs a field's element mesh and solution in one process, the object also its "
+                 "subfields and transport\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "vlf: internal error: " << e.what() << "\n";

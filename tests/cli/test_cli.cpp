@@ -341,6 +341,22 @@ TEST_F(Cli, BuildLargestParametersRefusedByMemoryGuard) {
                 file("field.vdb"), {"needs about", "GB", "--resolution 8192", "would fit"});
 }
 
+TEST_F(Cli, RunningOutOfMemorySaysSoAndLeavesNoFile) {
+  // An address space far below the 1.3 GB the high preset takes, with the
+  // estimate's guard lifted: the build itself runs out.
+  const fs::path output = file("field.vdb"), err = file("err.txt");
+  const std::string line = "ulimit -v 700000 && '" + kVlf.string() + "' build '" + kCornellBox.string() +
+                           "' --quality high --max-memory 100G -o '" + output.string() + "' 2> '" + err.string() +
+                           "' > /dev/null";
+  const int status = std::system(line.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1) << readBytes(err);
+  EXPECT_NE(readBytes(err).find("vlf: error: out of memory: this needs more memory"), std::string::npos)
+      << readBytes(err);
+  EXPECT_FALSE(fs::exists(output));
+  EXPECT_TRUE(temporariesOf(output).empty());
+}
+
 TEST_F(Cli, UnknownSubcommand) {
   const Outcome outcome = run({"frobnicate"});
   EXPECT_EQ(outcome.status, 2) << outcome;
