@@ -772,6 +772,38 @@ TEST_F(CornellBox, AFieldWhosePairGridsAreInconsistentIsRefusedByTheFilterThatRe
   }
 }
 
+// With nothing on its input (ParaView's File > Open), the reader reads the
+// scene itself: SceneFileName, else the .obj or .vtp of the field's name beside it.
+TEST_F(CornellBox, ReaderWithoutAnInputReadsTheSceneBesideTheFieldOrNamed)
+{
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "vlf_test_vtk_beside";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  const std::filesystem::path field = folder / "box.vdb";
+  vlf::saveLightField(this->field(), scene(), field);
+  vtkNew<vtkLightFieldReader> fieldReader;
+  fieldReader->SetFileName(field.c_str());
+  ErrorRecorder errors(fieldReader);
+  fieldReader->Update();
+  ASSERT_EQ(errors.Messages.size(), 1u);
+  EXPECT_NE(errors.Messages[0].find(field.string()), std::string::npos) << errors.Messages[0];
+  EXPECT_NE(errors.Messages[0].find("box.obj"), std::string::npos) << errors.Messages[0];
+  EXPECT_FALSE(fieldReader->GetField()->HasField());
+
+  fieldReader->SetSceneFileName(cornellBoxPath.c_str());
+  fieldReader->Update();
+  EXPECT_EQ(fieldReader->GetElementMesh()->GetNumberOfCells(), builder->GetElementMesh()->GetNumberOfCells());
+
+  fieldReader->SetSceneFileName("");
+  std::filesystem::copy_file(cornellBoxPath, folder / "box.obj");
+  std::filesystem::copy_file(VLF_DATA_DIR "/scenes/cornell-box.mtl", folder / "cornell-box.mtl");
+  fieldReader->Update();
+  std::filesystem::remove_all(folder);
+  EXPECT_EQ(errors.Messages.size(), 1u);
+  EXPECT_EQ(fieldReader->GetElementMesh()->GetNumberOfCells(), builder->GetElementMesh()->GetNumberOfCells());
+  EXPECT_TRUE(fieldReader->GetField()->HasField());
+}
+
 TEST_F(CornellBox, ReaderRejectsAFieldOfAnotherScene)
 {
   const std::filesystem::path file = savedField("vlf_test_vtk_foreign.vdb");

@@ -43,8 +43,7 @@ int vtkLightFieldProducer::RequestData(
     [&]
     {
       vlf::LoadReport report;
-      auto scene = std::make_shared<const vlf::Scene>(vlf::sceneFromPolyData(
-        input, std::string("the scene on the input of ") + this->GetClassName(), true, &report));
+      auto scene = std::make_shared<const vlf::Scene>(this->InputScene(input, &report));
       for (const std::string& warning : report.warnings)
       {
         vtkWarningMacro(<< warning);
@@ -53,6 +52,11 @@ int vtkLightFieldProducer::RequestData(
       mesh->ShallowCopy(vlf::elementMeshPolyData(*scene, *field));
       fieldOutput->SetField(std::move(field), std::move(scene));
     });
+}
+
+vlf::Scene vtkLightFieldProducer::InputScene(vtkPolyData* input, vlf::LoadReport* report)
+{
+  return vlf::sceneFromPolyData(input, std::string("the scene on the input of ") + this->GetClassName(), true, report);
 }
 
 void vtkLightFieldProducer::PrintSelf(ostream& os, vtkIndent indent)

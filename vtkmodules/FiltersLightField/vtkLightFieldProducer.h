@@ -28,6 +28,7 @@
 namespace vlf
 {
 struct LightField;
+struct LoadReport;
 struct Scene;
 }
 
@@ -46,6 +47,13 @@ protected:
 
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /**
+   * The scene on input port 0 (`input`, null when nothing is connected to an
+   * optional port), its load warnings in `report`; throws std::exception,
+   * which RequestData reports. The default converts `input`.
+   */
+  virtual vlf::Scene InputScene(vtkPolyData* input, vlf::LoadReport* report);
 
   /**
    * The field of `scene`; throws std::exception, which RequestData reports.
