@@ -52,3 +52,37 @@ set(VLF_PYTHON_PATH ${CMAKE_BINARY_DIR}/${VLF_PYTHON_MODULE_DIR} CACHE INTERNAL 
 set(VLF_PYTHON_INTERPRETER /usr/bin/python3 CACHE FILEPATH "The Python that has Debian's VTK modules")
 
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/vtk ${CMAKE_BINARY_DIR}/tests/vtk)
+
+# The ParaView plugin (paraview/, docs/ARCHITECTURE.md "ParaView"), when
+# Debian's paraview-dev is installed and python3-paraview is unpacked in
+# VLF_PARAVIEW_PYTHON_ROOT (the `vlf` script does both): a project of its own,
+# since ParaView carries another VTK than the one found above, configured and
+# built through ExternalProject into BUILD/paraview with this build's vlfcore.
+set(VLF_PARAVIEW_DIR /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11
+  CACHE PATH "ParaView's CMake package (paraview-dev)")
+set(VLF_PARAVIEW_PYTHON_ROOT ${CMAKE_BINARY_DIR}/paraview-python
+  CACHE PATH "Where python3-paraview is unpacked (it cannot be installed beside python3-vtk9)")
+set(paraview_python ${VLF_PARAVIEW_PYTHON_ROOT}/usr/lib/python3/dist-packages)
+if(EXISTS ${VLF_PARAVIEW_DIR}/paraview-config.cmake AND EXISTS ${paraview_python}/paraview/simple.py)
+  include(ExternalProject)
+  set(paraview_build ${CMAKE_BINARY_DIR}/paraview)
+  ExternalProject_Add(vlf-paraview
+    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/paraview
+    BINARY_DIR ${paraview_build}
+    CMAKE_GENERATOR ${CMAKE_GENERATOR}
+    CMAKE_ARGS -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DParaView_DIR=${VLF_PARAVIEW_DIR}
+      -DVLF_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DVLF_CORE_LIBRARY=$<TARGET_FILE:vlfcore>
+      -DVLF_READ_VTP=$<TARGET_FILE:vlf-read-vtp> -DVLF_PARAVIEW_PYTHON_ROOT=${VLF_PARAVIEW_PYTHON_ROOT}
+    # Its own build decides what is out of date (the shared sources, vlfcore).
+    BUILD_ALWAYS ON
+    INSTALL_COMMAND ""
+    DEPENDS vlfcore vlf-read-vtp)
+  set(VLF_PARAVIEW_PLUGIN ${paraview_build}/plugins/VLFLightField/VLFLightField.so
+    CACHE INTERNAL "The ParaView plugin, when it is built")
+  set(VLF_PARAVIEW_PYTHON_PATH ${paraview_python} CACHE INTERNAL "ParaView's Python modules")
+  set(VLF_PVPYTHON ${VLF_PARAVIEW_PYTHON_ROOT}/usr/bin/pvpython CACHE INTERNAL "pvpython, unpacked")
+else()
+  unset(VLF_PARAVIEW_PLUGIN CACHE)
+  message(STATUS "ParaView plugin: not built (needs paraview-dev and python3-paraview unpacked in "
+    "${VLF_PARAVIEW_PYTHON_ROOT}; ./vlf does both)")
+endif()
