@@ -11,7 +11,10 @@ target_compile_definitions(vlf PRIVATE VLF_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/
   VLF_DATA_FOLDER="${PROJECT_SOURCE_DIR}/data" VLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   # `vlf python`: the interpreter with Debian's VTK, and where `import vlfvtk` is found.
   VLF_PYTHON_INTERPRETER="${VLF_PYTHON_INTERPRETER}" VLF_PYTHON_PATH="${VLF_PYTHON_PATH}"
-  VLF_LIBRARY_PATH="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+  VLF_LIBRARY_PATH="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
+  # `vlf paraview|pvpython|pvbatch`: the plugin (empty when it is not built) and ParaView's Python.
+  VLF_PARAVIEW_PLUGIN="${VLF_PARAVIEW_PLUGIN}" VLF_PARAVIEW_PYTHON_PATH="${VLF_PARAVIEW_PYTHON_PATH}"
+  VLF_PVPYTHON="${VLF_PVPYTHON}" VLF_LIBRARY_ARCHITECTURE="${CMAKE_LIBRARY_ARCHITECTURE}")
 # Without the OpenGL, X interactor and font back ends registered, VTK's
 # windows are abstract and draw nothing.
 vtk_module_autoinit(TARGETS vlf MODULES

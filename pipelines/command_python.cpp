@@ -9,21 +9,39 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <system_error>
 #include <unistd.h>
 #include <vector>
 
 namespace vlf::cli {
 
-namespace {
-
-// Puts `first` in front of the search path in environment variable `name`.
 void prependPath(const char* name, const std::string& first) {
   const char* current = std::getenv(name);
   const std::string value = current && *current ? first + ":" + current : first;
   setenv(name, value.c_str(), 1);
 }
 
-} // namespace
+void setExecutableVariable() {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) setenv("VLF_EXECUTABLE", self.c_str(), 1);
+}
+
+void execProgram(std::vector<std::string> arguments) {
+  std::vector<char*> argv;
+  for (std::string& argument : arguments) argv.push_back(argument.data());
+  argv.push_back(nullptr);
+  execv(argv[0], argv.data());
+  throw InputError("cannot run " + arguments[0] + ": " + std::strerror(errno));
+}
+
+const std::string& scriptArgument(const std::vector<std::string>& arguments, const std::string& command) {
+  if (arguments.empty()) throw InputError(command + ": expected a script (vlf " + command + " SCRIPT [ARGS...])");
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(arguments.front(), error))
+    throw InputError(arguments.front() + ": no such script");
+  return arguments.front();
+}
 
 void addPythonCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
@@ -35,22 +53,12 @@ void addPythonCommand(CLI::App& app) {
   command->prefix_command();
   command->callback([command] {
     std::vector<std::string> arguments = command->remaining();
-    if (arguments.empty()) throw InputError("python: expected a script (vlf python SCRIPT [ARGS...])");
-    const std::string& script = arguments.front();
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(script, error)) throw InputError(script + ": no such script");
+    scriptArgument(arguments, "python");
     prependPath("PYTHONPATH", VLF_PYTHON_PATH);
     prependPath("LD_LIBRARY_PATH", VLF_LIBRARY_PATH);
-    // Scripts find this vlf (for its other commands) here.
-    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
-    if (!error) setenv("VLF_EXECUTABLE", self.c_str(), 1);
-
+    setExecutableVariable();
     arguments.insert(arguments.begin(), VLF_PYTHON_INTERPRETER);
-    std::vector<char*> argv;
-    for (std::string& argument : arguments) argv.push_back(argument.data());
-    argv.push_back(nullptr);
-    execv(VLF_PYTHON_INTERPRETER, argv.data());
-    throw InputError(std::string("cannot run ") + VLF_PYTHON_INTERPRETER + ": " + std::strerror(errno));
+    execProgram(arguments);
   });
 }
 

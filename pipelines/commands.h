@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace vlf::cli {
 
@@ -21,6 +22,8 @@ void addRenderCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
 void addInspectCommand(CLI::App& app);
 void addPythonCommand(CLI::App& app);
+// paraview, pvpython, pvbatch: ParaView with vlf's plugin (command_paraview.cpp).
+void addParaViewCommands(CLI::App& app);
 void addReferenceCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
 // test and fuzz: handed to the ./vlf script.
@@ -74,6 +77,17 @@ void createOutputFolder(const std::string& option, const std::filesystem::path& 
 // The flag that sets the core's parameter `parameter` (ParameterError):
 // "--resolution" for "resolution"; the parameter's own name when no flag sets it.
 std::string flagOf(const std::string& parameter);
+
+// For the commands that hand over to another program (python, pvpython, ...):
+// puts `first` in front of the search path in environment variable `name`;
+// sets VLF_EXECUTABLE to this vlf, for the scripts to run its commands; the
+// first argument, when it names a script file (InputError naming it, or
+// `command`'s usage when there is none); replaces this process with
+// arguments[0] (InputError when it cannot).
+void prependPath(const char* name, const std::string& first);
+void setExecutableVariable();
+const std::string& scriptArgument(const std::vector<std::string>& arguments, const std::string& command);
+[[noreturn]] void execProgram(std::vector<std::string> arguments);
 
 // Limits TBB to `threads` for the rest of the process (0: all cores).
 void limitThreads(int threads);

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   vlf::cli::addViewCommand(app);
   vlf::cli::addInspectCommand(app);
   vlf::cli::addPythonCommand(app);
+  vlf::cli::addParaViewCommands(app);
   vlf::cli::addReferenceCommand(app);
   vlf::cli::addBenchCommand(app);
   vlf::cli::addScriptCommands(app);
