@@ -12,10 +12,11 @@ import os
 from paraview import simple
 
 
-def show_lit(source, view, port=0, exposure=0.0):
-    """Shows output `port` of `source` (an element mesh with the point array
-    radiance) tone-mapped in `view`; returns the tone map and its display."""
-    tone = simple.VLFToneMap(Input=simple.OutputPort(source, port), Exposure=exposure)
+def show_lit(source, view, port=0, exposure=0.0, array="radiance"):
+    """Shows output `port` of `source` (an element mesh, or anything with a
+    radiance point `array`) tone-mapped in `view`; returns the tone map and
+    its display."""
+    tone = simple.VLFToneMap(Input=simple.OutputPort(source, port), Radiance=["POINTS", array], Exposure=exposure)
     display = simple.Show(tone, view)
     simple.ColorBy(display, ("POINTS", "srgb"))
     display.MapScalars = 0
