@@ -11,7 +11,8 @@
 if(TARGET vlf)
   add_executable(regression_compare regression_compare.cpp)
   target_link_libraries(regression_compare PRIVATE vlfcore PNG::PNG)
-  target_compile_definitions(regression_compare PRIVATE VLF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  target_compile_definitions(regression_compare PRIVATE VLF_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    VLF_PARAVIEW_GUI_SCRIPT="${PROJECT_SOURCE_DIR}/tests/paraview/gui_screenshot.py")
   add_dependencies(regression_compare vlf)
 
   set(out ${CMAKE_CURRENT_BINARY_DIR}/out)

@@ -16,7 +16,12 @@
 //       with an X display (label window): the Cornell box's `vlf view
 //       --offscreen` frame and `vlf inspect --energy` chart drawn in VTK's
 //       own X window and through EGL (DISPLAY removed) are the same pixels.
+//   regression_compare paraview --vlf VLF --out DIR
+//       with an X display (label window): ParaView's window opening the
+//       Cornell box's field (`vlf paraview FIELD`), its render view against
+//       the CPU render of the same view, as `vtk` compares the VTK window.
 //   regression_compare exr BASELINE.exr IMAGE.exr [--diff D.png]   compare two files
+//   regression_compare png BASELINE.png IMAGE.png --diff D.png      two 8-bit pictures, as `vtk` compares
 //   regression_compare list                                         the case names
 //
 // Metric (linear radiance, per channel): the image is cut into 8x8 blocks and
@@ -416,23 +421,61 @@ int runTruth(const Arguments& a) {
   return pass ? 0 : 1;
 }
 
+// The Cornell box's canonical view at 200x200, exposure 0: the pictures that
+// the VTK window and ParaView draw of a field, and the CPU render they are
+// compared with.
+const std::vector<std::string> pictureView = {"--eye", "278,273,-800", "--at", "278,273,0", "--up", "0,1,0",
+                                              "--fov", "39.3077", "--size", "200x200", "--exposure", "0"};
+
+// The Cornell box's draft field saved as `field`, and its CPU render in that
+// view with element shading (as the VTK window shades) as `png`.
+void renderCornellElements(const Arguments& a, const std::string& scene, const fs::path& field, const fs::path& png) {
+  mustRun({a.vlf, "build", scene, "--quality", "draft", "-o", field.string()});
+  std::vector<std::string> render = {a.vlf, "render", scene, "--field", field.string(), "--shading", "elements",
+                                     "--spp", "4", "-o", fs::path(png).replace_extension(".exr").string(),
+                                     "--png", png.string()};
+  render.insert(render.end(), pictureView.begin(), pictureView.end());
+  mustRun(render);
+}
+
 int runVtk(const Arguments& a) {
   requireRunOptions(a);
   const fs::path data = VLF_DATA_DIR, out = a.out;
   const std::string scene = (data / "scenes/cornell-box.obj").string(), field = (out / "cornell-draft.vdb").string();
-  const std::vector<std::string> view = {"--eye", "278,273,-800", "--at", "278,273,0", "--up", "0,1,0",
-                                         "--fov", "39.3077", "--size", "200x200", "--exposure", "0"};
-  std::vector<std::string> build = {a.vlf, "build", scene, "--quality", "draft", "-o", field};
-  mustRun(build);
-  std::vector<std::string> render = {a.vlf, "render", scene, "--field", field, "--shading", "elements", "--spp", "4",
-                                     "-o", (out / "vtk-cpu.exr").string(), "--png", (out / "vtk-cpu.png").string()};
-  render.insert(render.end(), view.begin(), view.end());
-  mustRun(render);
+  renderCornellElements(a, scene, field, out / "vtk-cpu.png");
   std::vector<std::string> window = {a.vlf, "view", scene, "--field", field, "--offscreen",
                                      "-o", (out / "vtk-window.png").string()};
-  window.insert(window.end(), view.begin(), view.end());
+  window.insert(window.end(), pictureView.begin(), pictureView.end());
   mustRun(window);
   return compareSrgb(out / "vtk-cpu.png", out / "vtk-window.png", out / "vtk-diff.png") ? 0 : 1;
+}
+
+// With an X display (label window): ParaView's window with the plugin,
+// `vlf paraview FIELD` opening the Cornell box's field from the command line
+// (its scene beside it), and its render view's screenshot in the canonical
+// view (VLF_PARAVIEW_GUI_SCRIPT) against the CPU render, as the VTK window.
+int runParaView(const Arguments& a) {
+  requireRunOptions(a);
+  if (const char* display = std::getenv("DISPLAY"); !display || !*display) {
+    std::cout << "SKIP: no X display for ParaView's window (ctest -L window under xvfb-run)\n";
+    return 77;
+  }
+  const fs::path data = VLF_DATA_DIR, out = fs::path(a.out) / "paraview-gui";
+  fs::create_directories(out);
+  for (const char* file : {"cornell-box.obj", "cornell-box.mtl"})
+    fs::copy_file(data / "scenes" / file, out / file, fs::copy_options::overwrite_existing);
+  const fs::path field = out / "cornell-box.vdb", screenshot = out / "paraview-window.png";
+  renderCornellElements(a, (out / "cornell-box.obj").string(), field, out / "paraview-cpu.png");
+  fs::remove(screenshot);
+  std::vector<std::string> environment;
+  for (char** v = environ; *v; ++v) environment.push_back(*v);
+  environment.push_back("VLF_SCREENSHOT=" + screenshot.string());
+  mustRun({a.vlf, "paraview", field.string(), "--dr", VLF_PARAVIEW_GUI_SCRIPT}, environment);
+  if (!fs::exists(screenshot)) {
+    std::cout << "FAIL: ParaView wrote no screenshot " << screenshot.string() << "\n";
+    return 1;
+  }
+  return compareSrgb(out / "paraview-cpu.png", screenshot, out / "paraview-diff.png") ? 0 : 1;
 }
 
 // This process's environment for a child drawing on Mesa's llvmpipe (so that
@@ -488,6 +531,7 @@ int main(int argc, char** argv) {
     if (command == "truth") return runTruth(a);
     if (command == "vtk") return runVtk(a);
     if (command == "window") return runWindow(a);
+    if (command == "paraview") return runParaView(a);
     if (command == "list") {
       for (const Case& c : cases()) std::cout << c.name << "\n";
       return 0;
@@ -499,14 +543,20 @@ int main(int argc, char** argv) {
                  ? 0
                  : 1;
     }
-    throw UsageError("expected a command: run CASE, truth CASE, vtk, window, exr, list");
+    if (command == "png") {
+      if (a.positional.size() != 2 || a.diff.empty()) throw UsageError("png BASELINE.png IMAGE.png --diff D.png");
+      return compareSrgb(a.positional[0], a.positional[1], a.diff) ? 0 : 1;
+    }
+    throw UsageError("expected a command: run CASE, truth CASE, vtk, window, paraview, exr, png, list");
   } catch (const UsageError& e) {
     std::cerr << "regression_compare: " << e.what() << "\n"
               << "usage: regression_compare run CASE --vlf VLF --out DIR [--update] [--threads N]\n"
                  "       regression_compare truth CASE --vlf VLF --out DIR [--threads N]\n"
                  "       regression_compare vtk --vlf VLF --out DIR\n"
                  "       regression_compare window --vlf VLF --out DIR\n"
+                 "       regression_compare paraview --vlf VLF --out DIR\n"
                  "       regression_compare exr BASELINE.exr IMAGE.exr [--diff D.png]\n"
+                 "       regression_compare png BASELINE.png IMAGE.png --diff D.png\n"
                  "       regression_compare list\n";
     return 2;
   } catch (const std::exception& e) {
