@@ -21,19 +21,8 @@ if(VLF_SANITIZE)
 endif()
 
 # Each dependency and why it is here: docs/ARCHITECTURE.md, "Dependencies".
-find_package(glm CONFIG REQUIRED)
-find_package(TBB CONFIG REQUIRED)
-find_package(embree 3 CONFIG REQUIRED)
-find_package(Imath CONFIG REQUIRED)
-find_package(OpenEXR CONFIG REQUIRED)
-find_package(tinyobjloader CONFIG REQUIRED)
+include(src/dependencies.cmake)
 find_package(CLI11 CONFIG REQUIRED)
-find_package(nlohmann_json CONFIG REQUIRED)
-find_package(PNG REQUIRED)
-# OpenVDB ships only a Find module whose folder also holds FindOpenEXR/FindTBB:
-# the CONFIG packages above are found first so that those do not shadow them.
-list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB)
-find_package(OpenVDB REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark CONFIG REQUIRED)
 

@@ -4,6 +4,4 @@ file(GLOB_RECURSE vlfcore_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(vlfcore STATIC ${vlfcore_sources})
 target_include_directories(vlfcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(vlfcore PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(vlfcore
-  PUBLIC glm::glm TBB::tbb nlohmann_json::nlohmann_json
-  PRIVATE embree tinyobjloader::tinyobjloader_double OpenEXR::OpenEXR Imath::Imath PNG::PNG OpenVDB::openvdb)
+target_link_libraries(vlfcore PUBLIC ${VLF_CORE_PUBLIC_LIBRARIES} PRIVATE ${VLF_CORE_PRIVATE_LIBRARIES})

@@ -45,23 +45,12 @@ foreach(target IN LISTS imported)
   endif()
 endforeach()
 
-# vlfcore's own dependencies, found as the main build finds them (its
-# CMakeLists.txt says why OpenVDB comes last).
-find_package(glm CONFIG REQUIRED)
-find_package(TBB CONFIG REQUIRED)
-find_package(embree 3 CONFIG REQUIRED)
-find_package(Imath CONFIG REQUIRED)
-find_package(OpenEXR CONFIG REQUIRED)
-find_package(tinyobjloader CONFIG REQUIRED)
-find_package(nlohmann_json CONFIG REQUIRED)
-find_package(PNG REQUIRED)
-list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB)
-find_package(OpenVDB REQUIRED)
+include(${VLF_SOURCE_DIR}/src/dependencies.cmake)
 add_library(vlfcore STATIC IMPORTED)
 set_target_properties(vlfcore PROPERTIES
   IMPORTED_LOCATION ${VLF_CORE_LIBRARY}
   INTERFACE_INCLUDE_DIRECTORIES ${VLF_SOURCE_DIR}/src
-  INTERFACE_LINK_LIBRARIES "glm::glm;TBB::tbb;nlohmann_json::nlohmann_json;embree;tinyobjloader::tinyobjloader_double;OpenEXR::OpenEXR;Imath::Imath;PNG::PNG;OpenVDB::openvdb")
+  INTERFACE_LINK_LIBRARIES "${VLF_CORE_PUBLIC_LIBRARIES};${VLF_CORE_PRIVATE_LIBRARIES}")
 
 paraview_plugin_scan(
   PLUGIN_FILES ${CMAKE_CURRENT_SOURCE_DIR}/plugin/paraview.plugin
