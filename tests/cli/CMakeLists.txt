@@ -17,8 +17,14 @@ if(TARGET vlf)
 
   # The commands through the ./vlf script, from a temporary folder with
   # relative paths: outputs there only, the source tree unchanged. Label cli.
+  # With the ParaView plugin built, `vlf pvpython|pvbatch|paraview` too.
+  if(VLF_PARAVIEW_PLUGIN)
+    set(with_paraview 1)
+  else()
+    set(with_paraview 0)
+  endif()
   vlf_command_test(test_working_folder VLF_SCRIPT="${PROJECT_SOURCE_DIR}/vlf"
-    VLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VLF_BUILD_DIR="${CMAKE_BINARY_DIR}")
+    VLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VLF_BUILD_DIR="${CMAKE_BINARY_DIR}" VLF_WITH_PARAVIEW=${with_paraview})
   gtest_discover_tests(test_working_folder PROPERTIES LABELS cli ${VLF_WITHOUT_X} DISCOVERY_TIMEOUT 60)
 
   # `vlf bench --quick` end to end (label bench), from a temporary folder with

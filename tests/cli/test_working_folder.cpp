@@ -197,12 +197,41 @@ TEST_F(WorkingFolder, PythonScriptGetsItsArguments) {
   expectFiles({"args.py"});
 }
 
+#if VLF_WITH_PARAVIEW
+// A script found in the caller's folder, its arguments its own, the plugin
+// loaded; outputs where it writes them (the caller's folder).
+TEST_F(WorkingFolder, ParaViewScriptsRunHereWithThePlugin) {
+  std::ofstream(folder_ / "plugin.py") << "import sys\nfrom paraview import simple\n"
+                                          "open(sys.argv[1], 'w').write(str(hasattr(simple, 'VLFFieldReader')))\n";
+  for (const std::string program : {"pvpython", "pvbatch"}) {
+    const Outcome outcome = run({program, "plugin.py", program + ".txt"});
+    ASSERT_EQ(outcome.status, 0) << outcome;
+    EXPECT_EQ(readText(folder_ / (program + ".txt")), "True") << program;
+  }
+  expectFiles({"plugin.py", "pvpython.txt", "pvbatch.txt"});
+}
+
+TEST_F(WorkingFolder, ParaViewCommandsNameWhatIsMissing) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"pvpython", "missing.py"}, "missing.py: no such script"},
+      {{"pvbatch"}, "pvbatch: expected a script"},
+      {{"paraview", "missing.vdb"}, "missing.vdb: no such file"}};
+  for (const auto& [args, message] : cases) {
+    const Outcome outcome = run(args);
+    EXPECT_EQ(outcome.status, 2) << outcome;
+    EXPECT_NE(outcome.err.find(message), std::string::npos) << outcome;
+  }
+  expectFiles({});
+}
+#endif
+
 TEST_F(WorkingFolder, HelpListsEverySubcommandAsVlf) {
   const Outcome outcome = run({"--help"});
   ASSERT_EQ(outcome.status, 0) << outcome;
   EXPECT_EQ(outcome.out.find("build/bin"), std::string::npos) << outcome;
   EXPECT_NE(outcome.out.find("Usage: vlf "), std::string::npos) << outcome;
-  for (const char* sub : {"build", "demo", "render", "view", "inspect", "python", "reference", "bench", "test", "fuzz"})
+  for (const char* sub : {"build", "demo", "render", "view", "inspect", "python", "paraview", "pvpython", "pvbatch",
+                          "reference", "bench", "test", "fuzz"})
     EXPECT_NE(outcome.out.find("\n  " + std::string(sub) + " "), std::string::npos) << sub << "\n" << outcome;
   // One --size syntax wherever there is a size.
   for (const char* sub : {"demo", "render", "view", "reference", "bench"}) {
