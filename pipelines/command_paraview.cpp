@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 #include <system_error>
+#include <unistd.h>
 #include <vector>
 
 namespace vlf::cli {
@@ -49,7 +50,12 @@ void addScriptCommand(CLI::App& app, const std::string& name, const std::string&
     scriptArgument(arguments, name);
     prepareParaView(name);
     arguments.insert(arguments.begin(), program);
-    if (!haveDisplay()) arguments.insert(arguments.begin(), {"/usr/bin/xvfb-run", "-a", "-s", "-screen 0 1280x1024x24"});
+    // xvfb-run -a takes the first free display from -n on; starting from one
+    // of this process's own keeps scripts started at once (ctest -j) from
+    // racing for the same display.
+    if (!haveDisplay())
+      arguments.insert(arguments.begin(), {"/usr/bin/xvfb-run", "-n", std::to_string(100 + getpid() % 800), "-a",
+                                           "-s", "-screen 0 1280x1024x24"});
     execProgram(arguments);
   });
 }
