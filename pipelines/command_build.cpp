@@ -50,9 +50,9 @@ void buildAndSave(const BuildCommandOptions& o, const Scene& scene, const FieldP
 
 void addBuildCommand(CLI::App& app) {
   auto o = std::make_shared<BuildCommandOptions>();
-  CLI::App* command = app.add_subcommand(
-      "build", "Build the light field of a static scene and store it in OpenVDB; under `mpirun -np K` the build is "
-               "split across the K ranks and rank 0 writes the same file as one process would");
+  CLI::App* command =
+      app.add_subcommand("build", "Build the light field of a static scene and store it in OpenVDB (under mpirun: "
+                                  "split across the ranks, the same file)");
   command->add_option("scene", o->scene, "Scene file (.obj with its .mtl, or .vtp)")->required();
   command->add_option("-o,--output", o->output, "Field file to write (.vdb)")->required();
   command->add_option("--report", o->report, "Also write the build statistics and energy ledger as JSON");

@@ -40,10 +40,8 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::bad_alloc&) {
     // Not bad input, so status 1; but the user can act on it.
-    std::cerr << "vlf: error: out of memory: this needs more memory than the process could get. A build can be "
-                 "split across processes (mpirun -np K vlf build; --max-memory checks its estimate per rank); "
-                 "rendering needs a field's element mesh and solution in one process, the object also its "
-                 "subfields and transport\n";
+    std::cerr << "vlf: error: out of memory. Only a build can be split across processes (mpirun -np K vlf build, "
+                 "--max-memory per rank); rendering and the object need the field in one process\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "vlf: internal error: " << e.what() << "\n";

@@ -351,7 +351,7 @@ TEST_F(Cli, RunningOutOfMemorySaysSoAndLeavesNoFile) {
   const int status = std::system(line.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1) << readBytes(err);
-  EXPECT_NE(readBytes(err).find("vlf: error: out of memory: this needs more memory"), std::string::npos)
+  EXPECT_NE(readBytes(err).find("vlf: error: out of memory. Only a build can be split"), std::string::npos)
       << readBytes(err);
   EXPECT_FALSE(fs::exists(output));
   EXPECT_TRUE(temporariesOf(output).empty());
