@@ -11,11 +11,13 @@
 #include "scene_vtk.h"
 #include "util/error.h"
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -37,14 +39,24 @@ struct ScalingRow {
   std::uint64_t peakMemoryBytes = 0, fileBytes = 0;
 };
 
-// make_building.py's building of `size`, written into `folder`.
+// make_building.py's building of `size`, written into `folder` (run without
+// a shell, so that any folder name is passed as it is).
 fs::path generateBuilding(const BuildingSize& size, const fs::path& folder) {
   const fs::path scene = folder / ("building-" + std::to_string(size.rooms) + "-" + std::to_string(size.level) + ".obj");
-  const std::string command = "python3 '" VLF_SOURCE_DIR "/pipelines/make_building.py' --rooms " +
-                              std::to_string(size.rooms) + " --level " + std::to_string(size.level) + " -o '" +
-                              scene.string() + "' > /dev/null";
-  const int status = std::system(command.c_str());
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  std::vector<std::string> arguments = {"python3", VLF_SOURCE_DIR "/pipelines/make_building.py", "--rooms",
+                                        std::to_string(size.rooms), "--level", std::to_string(size.level), "-o",
+                                        scene.string()};
+  std::vector<char*> argv;
+  for (std::string& argument : arguments) argv.push_back(argument.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  if (spawned != 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw InputError("bench --scaling: make_building.py failed for " + scene.string());
   return scene;
 }

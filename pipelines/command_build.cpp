@@ -80,7 +80,6 @@ void addBuildCommand(CLI::App& app) {
       parameters = o->field.resolve(scene);
       buildOptions = o->field.buildOptions();
       buildOptions.communicator = mpi.get();
-      buildOptions.quiet = buildOptions.quiet || rank != 0;
       checkBuild(scene, parameters, buildOptions);
     } catch (...) {
       if (!mpi) throw;

@@ -262,7 +262,7 @@ std::uint64_t estimateBuildMemory(const Scene& scene, const FieldParameters& par
   // ids (4 B) and, during assembly, a key per segment (8 B) and merged
   // couplings (16 B, twice); ray offsets (4 B a cell). Split across ranks,
   // the segments are also copied once more (12 B) to the ranks of their rows.
-  const double perCrossing = ranks == 1 ? 4.0 + 8.0 + 2.0 * 16.0 / 4.0 : 4.0 + 8.0 + 2.0 * 16.0 / 4.0 + 12.0;
+  const double perCrossing = 4.0 + 8.0 + 2.0 * 16.0 / 4.0 + (ranks > 1 ? 12.0 : 0.0);
   const double part = (crossings * perCrossing + cells * 8.0) / ranks;
   // Rank 0 collects every subfield for the file once the transport is gone.
   const double collected = ranks == 1 ? 0.0 : crossings * 4.0 + cells * 4.0;
@@ -361,12 +361,17 @@ void completeAtRoot(const Scene& scene, LightField& field, std::vector<Subfield>
     return;
   }
   gatherUncrossedElements(scene, field, directSampled, quiet);
-  const double flux = fluxPerRay(scene, field.directions, field.parameters.resolution);
-  field.transport = Deferred<TransportMatrix>::later([scene, elements = field.elements, subfields = field.subfields, flux] {
-    return assembleTransport(scene, elements, *subfields, flux);
-  });
+  field.transport = transportOnFirstUse(scene, field);
 }
 } // namespace
+
+Deferred<TransportMatrix> transportOnFirstUse(const Scene& scene, const LightField& field) {
+  return Deferred<TransportMatrix>::later(
+      [scene, elements = field.elements, subfields = field.subfields,
+       flux = fluxPerRay(scene, field.directions, field.parameters.resolution)] {
+        return assembleTransport(scene, elements, *subfields, flux);
+      });
+}
 
 void checkBuild(const Scene& scene, const FieldParameters& parameters, const BuildOptions& options) {
   parameters.validate();

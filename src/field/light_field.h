@@ -95,6 +95,11 @@ struct BuildOptions {
   Communicator* communicator = nullptr;
 };
 
+// The transport of the field's subfields, assembled on first use from copies
+// of the scene and the mesh: the field may outlive the caller's scene, and it
+// moves, so it cannot point at its own mesh.
+Deferred<TransportMatrix> transportOnFirstUse(const Scene& scene, const LightField& field);
+
 // What buildLightField refuses before any work: a ParameterError for a bad
 // parameter, or for a field estimated above the memory limit of a rank.
 void checkBuild(const Scene& scene, const FieldParameters& parameters, const BuildOptions& options);

@@ -939,13 +939,7 @@ LightField loadLightField(const fs::path& path, const Scene& scene) {
         [pinned = opened.pinned, pairs = info.pairs, elements = field.elements.size()] {
           return reporting(pinned->path(), [&] { return decodeSubfields(*pinned, pairs, elements); });
         });
-    // Copies of the scene and the mesh: the field may outlive the caller's
-    // scene, and it moves, so it cannot point at its own mesh.
-    field.transport = Deferred<TransportMatrix>::later(
-        [scene, elements = field.elements, subfields = field.subfields,
-         flux = fluxPerRay(scene, field.directions, info.parameters.resolution)] {
-          return assembleTransport(scene, elements, *subfields, flux);
-        });
+    field.transport = transportOnFirstUse(scene, field);
     return field;
   });
 }
