@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace vlf {
 
@@ -65,25 +64,17 @@ glm::dvec3 FieldGather::incoming(const glm::dvec3& x, std::size_t direction, con
 }
 
 glm::dvec3 FieldGather::irradiance(const glm::dvec3& x, const glm::dvec3& n, int stride) const {
-  return hemisphere(x, n, stride, {});
+  return hemisphereIrradiance(field_.directions, n, stride, [&](std::size_t i) { return incoming(x, i); });
 }
 
-glm::dvec3 FieldGather::surfaceIrradiance(const glm::dvec3& x, const glm::dvec3& n, bool withEmission) const {
-  return hemisphere(x, n, 1, {&n, withEmission});
-}
-
-glm::dvec3 FieldGather::hemisphere(const glm::dvec3& x, const glm::dvec3& n, int stride, const Reading& reading) const {
-  const DirectionSet& directions = field_.directions;
-  glm::dvec3 weighted(0.0);
-  double cosines = 0.0;
-  for (std::size_t i = 0; i < directions.size(); i += std::size_t(std::max(1, stride))) {
-    // Light travelling along d_i arrives from -d_i.
-    const double c = -glm::dot(directions.direction(i), n);
-    if (c <= 0.0) continue;
-    weighted += c * directions.solidAngle(i) * incoming(x, i, reading);
-    cosines += c * directions.solidAngle(i);
-  }
-  return cosines > 0.0 ? std::numbers::pi * weighted / cosines : glm::dvec3(0.0);
+std::vector<glm::dvec3> FieldGather::patchIncoming(const glm::dvec3& x, const glm::dvec3& n, double above,
+                                                   double below, bool withEmission) const {
+  const Reading reading{&n, withEmission};
+  const glm::dvec3 front = x + above * n, back = x - below * n;
+  std::vector<glm::dvec3> result(field_.directions.size());
+  for (std::size_t i = 0; i < result.size(); ++i)
+    result[i] = incoming(glm::dot(field_.directions.direction(i), n) <= 0.0 ? front : back, i, reading);
+  return result;
 }
 
 std::vector<glm::dvec3> FieldGather::incomingAll(const glm::dvec3& x) const {

@@ -7,6 +7,8 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
+#include <numbers>
 #include <vector>
 
 namespace vlf {
@@ -26,12 +28,16 @@ public:
   // for a uniform environment. `stride` 2 samples every other direction.
   glm::dvec3 irradiance(const glm::dvec3& x, const glm::dvec3& n, int stride = 1) const;
 
-  // The same on a surface through x with unit normal n, from what lies on n's
-  // side of its plane: each ray around x takes as its source the last crossing
-  // before the ray meets that plane, so a ray beside x does not take the
-  // surface itself for its source. Without emission: only what the sources
-  // reflect.
-  glm::dvec3 surfaceIrradiance(const glm::dvec3& x, const glm::dvec3& n, bool withEmission) const;
+  // Radiance arriving from every direction at a small patch of surface
+  // around x, of mean unit normal n, that reaches `above` beyond x along n
+  // and `below` beyond it along -n. Light arriving on n's side is read from
+  // what lies beyond the plane through x + above n (each ray around x takes as
+  // its source the last crossing before it meets that plane), light arriving
+  // on the other side from beyond x - below n: so no ray beside x takes the
+  // patch, or the surface it lies on, for its source. Without emission: only
+  // what the sources reflect.
+  std::vector<glm::dvec3> patchIncoming(const glm::dvec3& x, const glm::dvec3& n, double above, double below,
+                                        bool withEmission) const;
 
   // Incoming radiance from every direction, for the probe view.
   std::vector<glm::dvec3> incomingAll(const glm::dvec3& x) const;
@@ -49,11 +55,28 @@ private:
   bool upstream(std::size_t pair, std::size_t cell, const glm::dvec3& x, bool forward, const Reading& reading,
                 glm::dvec3& radiance) const;
   glm::dvec3 incoming(const glm::dvec3& x, std::size_t direction, const Reading& reading) const;
-  glm::dvec3 hemisphere(const glm::dvec3& x, const glm::dvec3& n, int stride, const Reading& reading) const;
 
   const Scene& scene_;
   const LightField& field_;
 };
+
+// Irradiance on the side of unit normal n from `incoming(i)`, the radiance
+// travelling along direction i: E = pi * sum L_i cos_i Omega_i / sum cos_i
+// Omega_i over that hemisphere's directions, exact for a uniform environment.
+// `stride` 2 takes every other direction.
+template <class Incoming>
+glm::dvec3 hemisphereIrradiance(const DirectionSet& directions, const glm::dvec3& n, int stride, Incoming&& incoming) {
+  glm::dvec3 weighted(0.0);
+  double cosines = 0.0;
+  for (std::size_t i = 0; i < directions.size(); i += std::size_t(std::max(1, stride))) {
+    // Light travelling along d_i arrives from -d_i.
+    const double c = -glm::dot(directions.direction(i), n);
+    if (c <= 0.0) continue;
+    weighted += c * directions.solidAngle(i) * incoming(i);
+    cosines += c * directions.solidAngle(i);
+  }
+  return cosines > 0.0 ? std::numbers::pi * weighted / cosines : glm::dvec3(0.0);
+}
 
 // Depth along +w, from the subfield's window plane, at which ray `cell` of
 // grid meets the plane of the element's parent triangle.

@@ -4,7 +4,7 @@
 #include "field/emitters.h"
 #include "util/error.h"
 #include "util/names.h"
-#include "field/gather.h"
+#include "field/final_gather.h"
 
 #include <tbb/parallel_for.h>
 #include <sys/resource.h>
@@ -42,6 +42,20 @@ std::uint64_t availableMemoryBytes() {
   return std::uint64_t(1) << 62;
 }
 
+// Shadow rays a side for each of an element's four quadrature points: the
+// preset's `samples` on a triangle of at least half an element's area,
+// fewer in proportion to the area on a smaller one (a facet of a finely
+// tessellated surface), at least one. The ratio estimator is exact wherever
+// a point sees its emitters whole, so a few rays lose little, and the cost
+// of the direct light follows the area, not the tessellation. The parts of a
+// larger triangle cut along a contact keep them all: they lie at the foot of
+// a shadow.
+int samplesPerPoint(const Scene& scene, const ElementMesh& elements, std::size_t e, int samples) {
+  const double fullArea = std::sqrt(3.0) / 4.0 * elements.elementSize() * elements.elementSize();
+  const double triangleArea = scene.area(elements.parent(e));
+  return std::max(1, int(std::lround(samples / 4.0 * std::min(1.0, 2.0 * triangleArea / fullArea))));
+}
+
 // Irradiance straight from the emitters on both sides of every element: the
 // emitter samples split over the element's four quadrature points, seeds
 // fixed per side so any thread count agrees. Across ranks, each samples its
@@ -52,12 +66,12 @@ DirectLight sampleDirectLight(const Scene& scene, const ElementMesh& elements, c
   DirectLight direct;
   direct.emittedPower = emitters.emittedPower();
   direct.irradiance.assign(2 * elements.size(), glm::dvec3(0.0));
-  const int perPoint = std::max(1, samples / 4);
   const std::vector<std::size_t> elementParts = parts(elements.size(), communicator.size());
   const std::size_t rank = std::size_t(communicator.rank());
   tbb::parallel_for(elementParts[rank], elementParts[rank + 1], [&](std::size_t e) {
     const auto points = elements.quadrature(scene, e);
     const glm::dvec3 n = scene.normal(elements.parent(e));
+    const int perPoint = samplesPerPoint(scene, elements, e, samples);
     for (std::uint32_t side = 0; side < 2; ++side) {
       const glm::dvec3 facing = side == Front ? n : -n;
       glm::dvec3 sum(0.0);
@@ -71,43 +85,6 @@ DirectLight sampleDirectLight(const Scene& scene, const ElementMesh& elements, c
   communicator.share(std::span(&direct.irradiance[0].x, 3 * direct.irradiance.size()),
                      parts(elements.size(), communicator.size(), 6));
   return direct;
-}
-
-// Elements that no ray crosses (smaller than the ray spacing, or behind a
-// coincident copy that takes every ray) have no couplings, so the solve gives
-// them no light from the field: they would render without their indirect
-// light. They take it instead from a gather at their centroid just off each
-// side. They neither send nor block light in the field, so the ledger is
-// unchanged.
-void gatherUncrossedElements(const Scene& scene, LightField& field, bool directSampled, bool quiet) {
-  const FieldGather gather(scene, field);
-  const auto& crossings = field.transport->crossings;
-  const auto uncrossed = std::size_t(std::count(crossings.begin(), crossings.end(), 0u));
-  Progress progress("gathering the light of uncrossed elements", uncrossed, "elements", quiet || uncrossed == 0);
-  const double offset = rayOffset * scene.bounds().radius(); // the tracer's step past a crossing
-  Radiosity& solution = field.solution;
-  // The gather reads only crossed elements, so the writes do not race with it.
-  tbb::parallel_for(std::size_t(0), field.elements.size(), [&](std::size_t e) {
-    if (crossings[e] > 0) return;
-    const glm::dvec3 centroid = field.elements.centroid(scene, e);
-    const glm::dvec3 n = scene.normal(field.elements.parent(e));
-    for (Side side : {Front, Back}) {
-      const std::size_t x = sideIndex(std::uint32_t(e), side);
-      const glm::dvec3 facing = side == Front ? n : -n, at = centroid + offset * facing;
-      // The field carries the light the surfaces reflect, and the emitters' too
-      // unless that is sampled apart.
-      const glm::dvec3 reflected = gather.surfaceIrradiance(at, facing, false);
-      if (directSampled) {
-        solution.irradiance[x] = solution.directIrradiance[x] + reflected;
-      } else {
-        solution.irradiance[x] = gather.surfaceIrradiance(at, facing, true);
-        solution.directIrradiance[x] = solution.irradiance[x] - reflected;
-      }
-      solution.radiance[x] = sideEmission(scene, field.elements, x) +
-                             sideReflectance(scene, field.elements, x) / std::numbers::pi * solution.irradiance[x];
-    }
-    progress.advance();
-  });
 }
 
 std::string formatBytes(double bytes) {
@@ -347,7 +324,7 @@ void completeAtRoot(const Scene& scene, LightField& field, std::vector<Subfield>
   if (communicator.size() == 1) {
     field.transport = std::move(transport);
     field.subfields = std::move(subfields);
-    gatherUncrossedElements(scene, field, directSampled, quiet);
+    finalGather(scene, field, directSampled, quiet);
     return;
   }
   // The gather needs only the crossing counts: the rows go before the subfields come.
@@ -360,7 +337,7 @@ void completeAtRoot(const Scene& scene, LightField& field, std::vector<Subfield>
     field.transport = TransportMatrix{};
     return;
   }
-  gatherUncrossedElements(scene, field, directSampled, quiet);
+  finalGather(scene, field, directSampled, quiet);
   field.transport = transportOnFirstUse(scene, field);
 }
 } // namespace
@@ -426,7 +403,8 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
   if (parameters.directSamples > 0) {
     start = Clock::now();
     direct = sampleDirectLight(scene, field.elements, embree, parameters.directSamples, communicator);
-    stats.directShadowRays = std::uint64_t(field.elements.size()) * 2 * 4 * std::max(1, parameters.directSamples / 4);
+    for (std::size_t e = 0; e < field.elements.size(); ++e)
+      stats.directShadowRays += 2 * 4 * std::uint64_t(samplesPerPoint(scene, field.elements, e, parameters.directSamples));
     stats.secondsDirect = since(start);
   }
 

@@ -31,7 +31,8 @@ struct FieldParameters {
   double elementSize = 0.0;     // scene units
   double tolerance = 1e-4;      // on the residual power, relative to the emitted power
   int maxIterations = 5000;
-  // Shadow rays per element side for the light straight from the emitters;
+  // Shadow rays per element side for the light straight from the emitters
+  // (on a triangle under half an element's area, fewer in proportion);
   // 0 lets the field carry it too, as the original method did.
   int directSamples = 64;
 
