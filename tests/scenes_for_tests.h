@@ -99,6 +99,19 @@ inline Scene squareEmitterOverFloor(double s, double h, double L, double floorHa
   return scene;
 }
 
+// squareEmitterOverFloor (the floor of half side 1) with a second, equal
+// lamp beyond a wall: at x = 5, the wall standing at x = 2.5 between it and
+// the origin, 3 high, black like the floor. At the origin the far lamp gives
+// about a thousandth of the near one's light unoccluded, and none through
+// the wall.
+inline Scene emitterBehindAWall(double s, double h, double L) {
+  Scene scene = squareEmitterOverFloor(s, h, L, 1.0);
+  const double x = 5.0;
+  addQuad(scene, {x - s, h, -s}, {x + s, h, -s}, {x + s, h, s}, {x - s, h, s}, 1); // normal -y
+  addQuad(scene, {2.5, 0, -3}, {2.5, 3, -3}, {2.5, 3, 3}, {2.5, 0, 3}, 0);
+  return scene;
+}
+
 // Irradiance at a point below the centre of a square emitter of half side s
 // at height h and radiance L: pi L F, F summed over the four corner form
 // factors of an s x s rectangle seen from its corner at distance h.

@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -25,8 +26,10 @@ public:
   // times the visible fraction of `samples` stratified shadow rays, weighted
   // by their contributions (Heitz et al. 2018's ratio estimator): exact where
   // nothing occludes, low-noise in penumbrae, and bounded next to an emitter
-  // where plain area sampling has unbounded variance. With many emitter
-  // triangles: the plain area-sampling estimate. Deterministic in (seed, samples).
+  // where plain area sampling has unbounded variance. Its rays go to the
+  // lamps in proportion to what each gives x unoccluded (seenFrom). With
+  // many emitter triangles: the plain area-sampling estimate. Deterministic
+  // in (seed, samples).
   glm::dvec3 irradiance(const EmbreeScene& embree, const glm::dvec3& x, const glm::dvec3& n, int samples,
                         std::uint64_t seed) const;
 
@@ -49,14 +52,46 @@ public:
   // unit area): zero unless t emits.
   double areaPdf(std::size_t sceneTriangle) const;
 
+  // The emitters as the ratio estimator sees them from x on the side of n:
+  // their unoccluded irradiance there, and the lamps (emitter triangles
+  // joined by shared vertices) picked in proportion to what each gives x.
+  // Picked by power, every ray of a few could land on a lamp x cannot see
+  // (another room's, behind a wall), and the ratio of such a set is 0 however
+  // bright the lamp in view: a dark speck in one pixel of several, and a
+  // direct light half as bright on average from one ray per point with two
+  // lamps. Within a lamp the triangles are still picked by power, so a scene
+  // with one lamp samples as before, stratified over it. Only with at most
+  // maxAnalyticTriangles triangles.
+  struct Seen {
+    glm::dvec3 exact{0.0};                          // unoccludedIrradiance(x, n)
+    std::array<double, maxAnalyticTriangles> cdf{}; // over lamps: cumulative selection probability
+  };
+  Seen seenFrom(const glm::dvec3& x, const glm::dvec3& n) const;
+  // A point on the emitters seen from there (exact not zero): the lamp by
+  // `seen` (a), its triangle by power (a rescaled), then uniformly on it (a
+  // rescaled again, and b).
+  PointSample samplePoint(const Seen& seen, double a, double b) const;
+
 private:
   struct Emitter {
     glm::dvec3 p0, e1, e2, normal, radiance;
     double area;
     std::size_t sceneTriangle;
   };
+  // Triangle e's unoccluded irradiance at x on the side of n.
+  static glm::dvec3 triangleIrradiance(const Emitter& e, const glm::dvec3& x, const glm::dvec3& n);
+  // Triangle t (of triangles_) at (u, b) of the unit square, picked with `probability`.
+  PointSample pointOn(std::size_t t, double u, double b, double probability) const;
+
+  void joinLamps(const Scene& scene);
+  // One lamp: its triangles, and their cumulative share of its power.
+  struct Lamp {
+    std::vector<std::size_t> triangles;
+    std::vector<double> cdf;
+  };
   std::vector<Emitter> triangles_;
   std::vector<double> cdf_; // cumulative selection probability, last = 1
+  std::vector<Lamp> lamps_; // with at most maxAnalyticTriangles triangles
   glm::dvec3 emittedPower_{0.0};
   double sceneRadius_ = 1.0;
 };

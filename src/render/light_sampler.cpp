@@ -23,16 +23,17 @@ LightSampler::Estimate LightSampler::irradiance(const EmbreeScene& occluders, co
                                               const LightPattern& pattern, int rays) const {
   Estimate result;
   if (emitters_.empty() || rays <= 0) return result;
-  glm::dvec3 exact(0.0);
+  Emitters::Seen seen;
   if (analytic_) {
-    exact = emitters_.unoccludedIrradiance(x, n);
-    if (exact == glm::dvec3(0.0)) return result;
+    seen = emitters_.seenFrom(x, n);
+    if (seen.exact == glm::dvec3(0.0)) return result;
   }
   glm::dvec3 visibleSum(0.0), total(0.0);
   int visible = 0, hidden = 0;
   for (int k = 0; k < rays; ++k) {
     const glm::dvec2 u = pattern.point(std::uint32_t(k));
-    const Emitters::PointSample light = emitters_.samplePoint(u.x, u.y);
+    const Emitters::PointSample light =
+        analytic_ ? emitters_.samplePoint(seen, u.x, u.y) : emitters_.samplePoint(u.x, u.y);
     glm::dvec3 toLight = light.position - x;
     const double r2 = glm::dot(toLight, toLight);
     if (r2 <= 0.0) continue;
@@ -68,7 +69,7 @@ LightSampler::Estimate LightSampler::irradiance(const EmbreeScene& occluders, co
   for (int c = 0; c < 3; ++c)
     // No ray landed where the emitters are seen: the visible part is a
     // sliver too thin to sample, take it as unoccluded.
-    result.irradiance[c] = total[c] > 0.0 ? exact[c] * visibleSum[c] / total[c] : exact[c];
+    result.irradiance[c] = total[c] > 0.0 ? seen.exact[c] * visibleSum[c] / total[c] : seen.exact[c];
   return result;
 }
 

@@ -22,7 +22,8 @@ public:
   };
   // Irradiance at x on the side of unit normal n from `rays` shadow rays
   // through points 0..rays-1 of `pattern`, each mapped onto the emitters by
-  // Emitters::samplePoint. With few emitter triangles (as
+  // Emitters::samplePoint (with few triangles, the lamps in proportion to
+  // what each gives x unoccluded: Emitters::seenFrom). With few emitter triangles (as
   // Emitters::irradiance): Lambert's exact unoccluded irradiance times the
   // visible fraction of the rays' contributions (exact where nothing
   // occludes, 0 where everything does); with many, the plain area-sampling

@@ -142,3 +142,29 @@ TEST(Emitters, SmallEmittersTendToAPointSourceWithoutRoundingLoss) {
     EXPECT_NEAR(ratio, 1.0, 4.0 * s * s / r2 + 1e-9) << "half side " << s;
   }
 }
+
+// Rays picked by power would go to the lamp behind the wall half the time,
+// and a set that lands only there sees nothing: one estimate in two would be
+// 0. Picked by what each lamp gives the point unoccluded, a ray goes there
+// about once in a thousand.
+TEST(Emitters, ALampBehindAWallTakesFewOfTheRays) {
+  const Scene scene = scenes::emitterBehindAWall(s, h, L);
+  const double expected = scenes::squareEmitterIrradiance(s, h, L);
+  double sum = 0.0;
+  const int seeds = 400;
+  for (int seed = 0; seed < seeds; ++seed) sum += irradianceAt(scene, {0, 0, 0}, up, 1, std::uint64_t(seed));
+  EXPECT_NEAR(sum / seeds, expected, 0.01 * expected);
+}
+
+// With one lamp the rays are shared among its triangles by power, as
+// samplePoint(a, b) shares them: the same points.
+TEST(Emitters, OneLampIsSampledAsByPower) {
+  const Scene scene = scenes::squareEmitterOverFloor(s, h, L, 1.0);
+  const Emitters emitters(scene);
+  const Emitters::Seen seen = emitters.seenFrom({0.1, 0, 0.2}, up);
+  for (double a : {0.0, 0.1, 0.49, 0.5, 0.77, 0.999}) {
+    const Emitters::PointSample byPower = emitters.samplePoint(a, 0.3), bySight = emitters.samplePoint(seen, a, 0.3);
+    EXPECT_EQ(bySight.position, byPower.position) << a;
+    EXPECT_EQ(bySight.areaPdf, byPower.areaPdf) << a;
+  }
+}

@@ -140,3 +140,13 @@ TEST(LightSampler, AStratifiedPixelIsLessNoisyThanIndependentSamples) {
   };
   EXPECT_LT(variance(joint), variance(apart) / 1.7); // measured: 2.1 times lower
 }
+
+// As Emitters.ALampBehindAWallTakesFewOfTheRays: pixels of one ray each,
+// which would go to the lamp behind the wall half the time if picked by power.
+TEST(LightSampler, ALampBehindAWallTakesFewOfTheRays) {
+  const Scene scene = scenes::emitterBehindAWall(s, h, Le);
+  const EmbreeScene embree(scene);
+  const LightSampler light(scene);
+  const double expected = scenes::squareEmitterIrradiance(s, h, Le);
+  EXPECT_NEAR(meanOverPixels(light, embree, {0, 0, 0}, 1, 400).value, expected, 0.01 * expected);
+}
