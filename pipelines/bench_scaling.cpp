@@ -9,12 +9,8 @@
 #include "render/framing.h"
 #include "render_view.h"
 #include "scene_vtk.h"
+#include "util/child_process.h"
 #include "util/error.h"
-
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -43,21 +39,12 @@ struct ScalingRow {
 // a shell, so that any folder name is passed as it is).
 fs::path generateBuilding(const BuildingSize& size, const fs::path& folder) {
   const fs::path scene = folder / ("building-" + std::to_string(size.rooms) + "-" + std::to_string(size.level) + ".obj");
-  std::vector<std::string> arguments = {"python3", VLF_SOURCE_DIR "/pipelines/make_building.py", "--rooms",
-                                        std::to_string(size.rooms), "--level", std::to_string(size.level), "-o",
-                                        scene.string()};
-  std::vector<char*> argv;
-  for (std::string& argument : arguments) argv.push_back(argument.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  int status = 0;
-  if (spawned != 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw InputError("bench --scaling: make_building.py failed for " + scene.string());
+  const ChildExit exit = runChild({"python3", VLF_SOURCE_DIR "/pipelines/make_building.py", "--rooms",
+                                   std::to_string(size.rooms), "--level", std::to_string(size.level), "-o",
+                                   scene.string()},
+                                  {.out = "/dev/null"});
+  if (!exit.succeeded())
+    throw InputError("bench --scaling: make_building.py failed for " + scene.string() + " (" + exit.describe() + ")");
   return scene;
 }
 

@@ -52,6 +52,15 @@ public:
       fail("descriptor " + std::to_string(from) + " for its " + streamName(target), error);
   }
 
+  // The child's working folder: opened here too, for the same reason.
+  void changeFolder(const std::filesystem::path& folder) {
+    const int fd = open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) fail("cannot open its working folder " + folder.string(), errno);
+    opened_.push_back(fd);
+    if (const int error = posix_spawn_file_actions_addfchdir_np(&actions, fd))
+      fail("working folder " + folder.string(), error);
+  }
+
   void setDefaultSignals() {
     sigset_t all, none;
     sigfillset(&all);
@@ -95,6 +104,7 @@ pid_t startChild(const std::vector<std::string>& argv, const ChildOptions& optio
   settings.redirect(STDOUT_FILENO, options.out);
   settings.redirect(STDERR_FILENO, options.err);
   if (options.defaultSignals) settings.setDefaultSignals();
+  if (!options.workingFolder.empty()) settings.changeFolder(options.workingFolder);
   const std::vector<char*> arguments = pointersTo(argv);
   const std::vector<char*> environment = options.environment ? pointersTo(*options.environment) : std::vector<char*>{};
   pid_t pid = -1;

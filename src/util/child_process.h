@@ -24,6 +24,9 @@ struct ChildOptions {
   ChildStream in{}, out{}, err{};
   // The child's whole environment, NAME=VALUE entries; this process's when unset.
   std::optional<std::vector<std::string>> environment{};
+  // The child's working folder; this process's when empty. (The files of
+  // in, out and err are opened before the child moves there.)
+  std::filesystem::path workingFolder{};
   // Every signal at its default action and none blocked in the child, rather
   // than what this process ignores and the calling thread blocks: for a child
   // that must end on SIGINT or SIGTERM, or that must not inherit a mask set
@@ -34,7 +37,7 @@ struct ChildOptions {
 // Starts argv[0] (looked up in PATH when it has no slash) with the arguments
 // argv; its process id, for waitForChild. std::runtime_error "cannot run
 // PROGRAM: REASON" when it does not start (no such program, not executable,
-// a redirection's file that cannot be opened).
+// a redirection's file that cannot be opened, no such working folder).
 pid_t startChild(const std::vector<std::string>& argv, const ChildOptions& options = {});
 
 // How a child ended.

@@ -7,6 +7,7 @@
 #include "field/light_field.h"
 #include "geometry/obj_loader.h"
 #include "io/field_file.h"
+#include "util/child_process.h"
 
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
@@ -19,9 +20,6 @@
 #include <string>
 #include <vector>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 using namespace vlf;
@@ -110,22 +108,10 @@ struct ProcessRun {
 ProcessRun runProcess(const std::vector<std::string>& command, const fs::path& peakFile) {
   std::vector<std::string> args = {"/usr/bin/time", "-f", "%M", "-o", peakFile.string()};
   args.insert(args.end(), command.begin(), command.end());
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
   const auto start = Clock::now();
-  pid_t child = 0;
-  const int spawned = posix_spawn(&child, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) throw std::runtime_error("cannot run " + args[0]);
-  int status = 0;
-  waitpid(child, &status, 0);
+  const ChildExit exit = runChild(args, {.out = "/dev/null", .err = "/dev/null"});
   const double seconds = since(start);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error(command[0] + " failed");
+  if (!exit.succeeded()) throw std::runtime_error(command[0] + " failed (" + exit.describe() + ")");
   double kilobytes = 0.0;
   std::ifstream(peakFile) >> kilobytes;
   return {seconds, kilobytes * 1024.0 / 1e6};

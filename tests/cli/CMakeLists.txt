@@ -3,7 +3,7 @@
 # arguments as its compile definitions.
 function(vlf_command_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(${name} PRIVATE vlfcore GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE ${ARGN})
   add_dependencies(${name} vlf)
 endfunction()

@@ -3,6 +3,8 @@
 // status 2, a message naming the input and the problem, and the output left
 // alone: no file where there was none, the same bytes where there was one, no
 // temporary beside it. SIGTERM during a build must leave the same state.
+#include "util/child_process.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -22,12 +24,9 @@
 #include <vector>
 
 #include <fcntl.h>
-#include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-extern char** environ;
 
 namespace {
 
@@ -50,18 +49,14 @@ void writeBytes(const fs::path& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
 }
 
-struct Outcome {
-  bool exited = false;   // else killed by `signal`
-  int status = -1;       // exit status when exited
-  int signal = 0;
-  std::string out, err;  // what it printed
-  double seconds = 0.0;  // wall time
+// How vlf ended, and what it printed.
+struct Outcome : vlf::ChildExit {
+  std::string out, err;
+  double seconds = 0.0; // wall time
 };
 
 std::ostream& operator<<(std::ostream& s, const Outcome& o) {
-  if (o.exited) s << "exit status " << o.status;
-  else s << "killed by signal " << o.signal << " (" << strsignal(o.signal) << ")";
-  return s << " after " << o.seconds << " s; stderr:\n" << o.err << "stdout:\n" << o.out;
+  return s << o.describe() << " after " << o.seconds << " s; stderr:\n" << o.err << "stdout:\n" << o.out;
 }
 
 // When to send SIGTERM to the child: as soon as `reached` holds of it (polled
@@ -138,44 +133,22 @@ protected:
   }
 
   // vlf ARGS, its output captured in files (no pipes to keep drained, except
-  // an interrupt's standard error), with SIGINT and SIGTERM at their default
-  // action whatever ours are.
+  // an interrupt's standard error), with every signal at its default action
+  // (SIGINT and SIGTERM among them) whatever ours are.
   Outcome run(const std::vector<std::string>& args, const std::optional<Interrupt>& interrupt = {}) const {
     const fs::path out = file(".stdout"), err = file(".stderr");
     std::vector<std::string> argv{kVlf.string()};
     argv.insert(argv.end(), args.begin(), args.end());
-    std::vector<char*> argp;
-    for (std::string& a : argv) argp.push_back(a.data());
-    argp.push_back(nullptr);
+    vlf::ChildOptions options{.in = "/dev/null", .out = out, .err = err, .defaultSignals = true};
+    if (interrupt && interrupt->errorFd >= 0) options.err = interrupt->errorFd;
 
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (interrupt && interrupt->errorFd >= 0)
-      posix_spawn_file_actions_adddup2(&actions, interrupt->errorFd, STDERR_FILENO);
-    else
-      posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawnattr_t attributes;
-    posix_spawnattr_init(&attributes);
-    sigset_t defaults, none;
-    sigemptyset(&defaults);
-    sigaddset(&defaults, SIGINT);
-    sigaddset(&defaults, SIGTERM);
-    sigemptyset(&none);
-    posix_spawnattr_setsigdefault(&attributes, &defaults);
-    posix_spawnattr_setsigmask(&attributes, &none);
-    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
-
-    Outcome outcome;
     const auto start = Clock::now();
     pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, argp[0], &actions, &attributes, argp.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    posix_spawnattr_destroy(&attributes);
-    if (spawned != 0) {
-      ADD_FAILURE() << "cannot run " << kVlf << ": " << std::strerror(spawned);
-      return outcome;
+    try {
+      pid = vlf::startChild(argv, options);
+    } catch (const std::runtime_error& error) {
+      ADD_FAILURE() << error.what();
+      return {};
     }
     const auto elapsed = [&] { return duration<double>(Clock::now() - start).count(); };
     bool interrupted = false, timedOut = false;
@@ -185,7 +158,7 @@ protected:
       if (done == pid) break;
       if (done < 0) {
         ADD_FAILURE() << "waitpid: " << std::strerror(errno);
-        return outcome;
+        return {};
       }
       if (interrupt && !interrupted && interrupt->reached(pid)) {
         kill(pid, SIGTERM);
@@ -197,12 +170,7 @@ protected:
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
-    outcome.seconds = elapsed();
-    outcome.exited = WIFEXITED(wstatus);
-    outcome.status = outcome.exited ? WEXITSTATUS(wstatus) : -1;
-    outcome.signal = WIFSIGNALED(wstatus) ? WTERMSIG(wstatus) : 0;
-    outcome.out = readBytes(out);
-    outcome.err = readBytes(err);
+    const Outcome outcome{vlf::ChildExit::fromWaitStatus(wstatus), readBytes(out), readBytes(err), elapsed()};
     fs::remove(out);
     fs::remove(err);
     EXPECT_FALSE(timedOut) << "vlf ran over " << kChildTimeLimit << " s and was killed";

@@ -3,6 +3,7 @@
 // outputs written there and nowhere else, and the source tree is left as it
 // was (source_listing.h).
 #include "source_listing.h"
+#include "util/child_process.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -15,10 +16,9 @@
 #include <map>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace {
@@ -68,27 +68,14 @@ protected:
   // ./vlf ARGS run from the test's folder; output captured in files outside it.
   Outcome run(const std::vector<std::string>& args) const {
     const fs::path out = fs::path(folder_.string() + ".stdout"), err = fs::path(folder_.string() + ".stderr");
-    const pid_t pid = fork();
-    if (pid == 0) {
-      if (chdir(folder_.c_str()) != 0) _exit(126);
-      const int in = open("/dev/null", O_RDONLY), o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644),
-                e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(in, STDIN_FILENO);
-      dup2(o, STDOUT_FILENO);
-      dup2(e, STDERR_FILENO);
-      setenv("VLF_BUILD_DIR", kBuild.c_str(), 1);
-      std::vector<std::string> argv{kScript.string()};
-      argv.insert(argv.end(), args.begin(), args.end());
-      std::vector<char*> argp;
-      for (std::string& a : argv) argp.push_back(a.data());
-      argp.push_back(nullptr);
-      execv(argp[0], argp.data());
-      _exit(127);
-    }
-    int wstatus = 0;
-    waitpid(pid, &wstatus, 0);
+    std::vector<std::string> argv{kScript.string()}, environment{"VLF_BUILD_DIR=" + kBuild.string()};
+    argv.insert(argv.end(), args.begin(), args.end());
+    for (char** v = environ; *v; ++v)
+      if (!std::string_view(*v).starts_with("VLF_BUILD_DIR=")) environment.push_back(*v);
+    const vlf::ChildExit exit = vlf::runChild(
+        argv, {.in = "/dev/null", .out = out, .err = err, .environment = environment, .workingFolder = folder_});
     Outcome outcome;
-    outcome.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
+    outcome.status = exit.exited ? exit.status : -1;
     outcome.out = readText(out);
     outcome.err = readText(err);
     fs::remove(out);

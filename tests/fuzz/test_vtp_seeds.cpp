@@ -120,7 +120,7 @@ TEST(VtpReader, AbsentHelperIsAnErrorNamingIt) {
   fs::copy_file(VLF_READ_SCENE_FILE, copy);
   const Outcome copied = run(copy.string() + " " + seed.string());
   EXPECT_EQ(copied.status, 1) << copied.output;
-  EXPECT_EQ(copied.output, seed.string() + ": cannot read .vtp scenes: cannot run vlf's reader " +
+  EXPECT_EQ(copied.output, seed.string() + ": cannot read .vtp scenes: cannot run " +
                                (fs::canonical(folder) / "libexec" / "vlf-read-vtp").string() +
                                ": No such file or directory\n");
   fs::remove_all(folder);

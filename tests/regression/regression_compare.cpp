@@ -36,13 +36,12 @@
 // On failure the difference image DIR/CASE-diff.png is written (white: 10%
 // of the baseline mean) and the metric printed. Exit status 0 pass, 1 fail,
 // 2 usage or I/O error.
+#include "util/child_process.h"
 #include "util/error.h"
 #include "io/image.h"
 #include "render/image_metrics.h"
 
 #include <png.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
@@ -108,27 +107,17 @@ struct UsageError : std::runtime_error {
 };
 
 // Runs argv[0] with argv, inheriting stdout and stderr, in `environment`
-// (NAME=VALUE entries; this process's own when empty); its exit status.
-int runProgram(const std::vector<std::string>& argv, const std::vector<std::string>& environment = {}) {
+// (NAME=VALUE entries; this process's own when unset); its exit status, or
+// 128 + the signal that killed it, as a shell reports it.
+int runProgram(const std::vector<std::string>& argv, const std::optional<std::vector<std::string>>& environment = {}) {
   std::cout << "$";
   for (const std::string& a : argv) std::cout << " " << a;
   std::cout << std::endl;
-  std::vector<char*> pointers;
-  for (const std::string& a : argv) pointers.push_back(const_cast<char*>(a.c_str()));
-  pointers.push_back(nullptr);
-  std::vector<char*> variables;
-  for (const std::string& v : environment) variables.push_back(const_cast<char*>(v.c_str()));
-  variables.push_back(nullptr);
-  pid_t pid = 0;
-  if (const int error = posix_spawn(&pid, pointers[0], nullptr, nullptr, pointers.data(),
-                                    environment.empty() ? environ : variables.data()))
-    throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(error));
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) throw std::runtime_error("waitpid: " + std::string(std::strerror(errno)));
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  const vlf::ChildExit exit = vlf::runChild(argv, {.environment = environment});
+  return exit.exited ? exit.status : 128 + exit.signal;
 }
 
-void mustRun(const std::vector<std::string>& argv, const std::vector<std::string>& environment = {}) {
+void mustRun(const std::vector<std::string>& argv, const std::optional<std::vector<std::string>>& environment = {}) {
   const int status = runProgram(argv, environment);
   if (status != 0) throw std::runtime_error(argv[0] + " " + argv[1] + " failed with status " + std::to_string(status));
 }

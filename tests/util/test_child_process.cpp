@@ -99,6 +99,15 @@ TEST_F(ChildProcess, TheEnvironmentIsReplacedWhenGiven) {
   EXPECT_EQ(readText(out), "yes/unset\n");
 }
 
+TEST_F(ChildProcess, RunsInTheWorkingFolderGiven) {
+  const fs::path out = folder / "out.txt";
+  ASSERT_TRUE(runChild({"/bin/sh", "-c", "pwd"}, {.out = out, .workingFolder = folder}).succeeded());
+  EXPECT_EQ(readText(out), fs::canonical(folder).string() + "\n");
+  EXPECT_EQ(startError({"/bin/sh", "-c", "exit 0"}, {.workingFolder = folder / "missing"}),
+            "cannot run /bin/sh: cannot open its working folder " + (folder / "missing").string() +
+                ": No such file or directory");
+}
+
 // What this process ignores and this thread blocks is the child's too,
 // unless defaultSignals.
 TEST_F(ChildProcess, DefaultSignalsUndoWhatThisProcessIgnoresAndBlocks) {

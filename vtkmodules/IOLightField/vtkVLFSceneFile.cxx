@@ -1,25 +1,21 @@
 #include "vtkVLFSceneFile.h"
 
 #include "io/scene_bytes.h"
+#include "util/child_process.h"
 #include "util/error.h"
 
 #include <dlfcn.h>
 #include <fcntl.h>
 #include <link.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <csignal>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-extern char** environ;
 
 namespace vlf
 {
@@ -53,40 +49,6 @@ std::filesystem::path readerHelperPath()
   return std::filesystem::canonical(file).parent_path().parent_path() / "libexec" / "vlf-read-vtp";
 }
 
-// The helper with `out` as its standard output, every signal at its default
-// and none blocked, whatever the calling thread had.
-pid_t spawnReader(const std::filesystem::path& helper, const std::filesystem::path& scene, bool requireEmitter, int out)
-{
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, out, STDOUT_FILENO);
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  sigset_t all, none;
-  sigfillset(&all);
-  sigemptyset(&none);
-  posix_spawnattr_setsigdefault(&attributes, &all);
-  posix_spawnattr_setsigmask(&attributes, &none);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
-  std::string helperName = helper.string(), sceneName = scene.string(), flag = "--require-emitter";
-  std::vector<char*> arguments = { helperName.data(), sceneName.data() };
-  if (requireEmitter)
-  {
-    arguments.push_back(flag.data());
-  }
-  arguments.push_back(nullptr);
-  pid_t child = -1;
-  const int error = posix_spawn(&child, helperName.c_str(), &actions, &attributes, arguments.data(), environ);
-  posix_spawnattr_destroy(&attributes);
-  posix_spawn_file_actions_destroy(&actions);
-  if (error != 0)
-  {
-    throw std::runtime_error(sceneName + ": cannot read .vtp scenes: cannot run vlf's reader " + helperName + ": " +
-      std::strerror(error));
-  }
-  return child;
-}
-
 std::string readAll(int in)
 {
   std::string message;
@@ -106,15 +68,6 @@ std::string readAll(int in)
   return message;
 }
 
-int waitFor(pid_t child)
-{
-  int status = 0;
-  while (waitpid(child, &status, 0) < 0 && errno == EINTR)
-  {
-  }
-  return status;
-}
-
 // Debian's VTK 9.1 XML reader overruns buffers and allocates without bound
 // on crafted files (tests/fuzz/README.md), which vlf cannot fix: a process of
 // its own (vlf-read-vtp) reads the file with its memory capped and sends the
@@ -130,28 +83,35 @@ Scene readVtpIsolated(const std::filesystem::path& path, bool requireEmitter, Lo
   {
     throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   }
+  const std::string name = path.string();
+  std::vector<std::string> arguments = { helper.string(), name };
+  if (requireEmitter)
+  {
+    arguments.push_back("--require-emitter");
+  }
   pid_t child = -1;
   try
   {
-    child = spawnReader(helper, path, requireEmitter, channel[1]);
+    // Every signal at its default and none blocked, whatever the calling
+    // thread had.
+    child = startChild(arguments, { .out = channel[1], .defaultSignals = true });
   }
-  catch (...)
+  catch (const std::runtime_error& error)
   {
     close(channel[0]);
     close(channel[1]);
-    throw;
+    throw std::runtime_error(name + ": cannot read .vtp scenes: " + error.what());
   }
   close(channel[1]);
   const std::string message = readAll(channel[0]);
   close(channel[0]);
-  const int status = waitFor(child);
-  const std::string name = path.string();
-  if (WIFSIGNALED(status))
+  const ChildExit exit = waitForChild(child);
+  if (!exit.exited)
   {
-    throw InputError(name + ": VTK's XML reader crashed on it (" + strsignal(WTERMSIG(status)) +
+    throw InputError(name + ": VTK's XML reader crashed on it (" + strsignal(exit.signal) +
       "): the file is damaged or not VTK PolyData");
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || message.empty() || (message[0] != 'E' && message[0] != 'S'))
+  if (exit.status != 0 || message.empty() || (message[0] != 'E' && message[0] != 'S'))
   {
     throw InputError(name + ": VTK's XML reader failed on it: the file is damaged or not VTK PolyData");
   }
