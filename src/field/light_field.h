@@ -40,6 +40,8 @@ struct FieldParameters {
   // InputError naming the option for any value that is not positive and finite.
   void validate() const;
   nlohmann::json toJson() const;
+  // Member by member, so that a member added later is compared too.
+  bool operator==(const FieldParameters&) const = default;
 };
 
 struct BuildStats {

@@ -43,6 +43,8 @@ struct LedgerEntry {
   double residual = 0.0;    // max over channels of sum |residual power| / emitted
   // emitted - absorbed - escaped - unshot - quadrature, relative to emitted (max over channels)
   double imbalance() const;
+  // Member by member, so that a member added later is compared too.
+  bool operator==(const LedgerEntry&) const = default;
 };
 
 struct PropagationOptions {

@@ -31,6 +31,12 @@
 using namespace vlf;
 namespace fs = std::filesystem;
 
+// How gtest shows the values compared below (found by argument-dependent lookup).
+namespace vlf {
+void PrintTo(const FieldParameters& parameters, std::ostream* out) { *out << parameters.toJson().dump(); }
+void PrintTo(const LedgerEntry& entry, std::ostream* out) { *out << ledgerJson({entry})[0].dump(); }
+} // namespace vlf
+
 namespace {
 
 // The Cornell box rather than a furnace: a furnace's radiance is the same
@@ -148,26 +154,15 @@ void expectSameImage(const Image& a, const Image& b) {
   for (std::size_t p = 0; p < a.pixels.size(); ++p) ASSERT_EQ(a.pixels[p], b.pixels[p]) << "pixel " << p;
 }
 
-void expectSameLedger(const std::vector<LedgerEntry>& a, const std::vector<LedgerEntry>& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].iteration, b[i].iteration);
-    EXPECT_EQ(a[i].emitted, b[i].emitted);
-    EXPECT_EQ(a[i].absorbed, b[i].absorbed);
-    EXPECT_EQ(a[i].escaped, b[i].escaped);
-    EXPECT_EQ(a[i].unshot, b[i].unshot);
-    EXPECT_EQ(a[i].quadrature, b[i].quadrature);
-    EXPECT_EQ(a[i].residual, b[i].residual);
-  }
-}
-
-void expectSameParameters(const FieldParameters& a, const FieldParameters& b) {
-  EXPECT_EQ(a.directions, b.directions);
-  EXPECT_EQ(a.resolution, b.resolution);
-  EXPECT_EQ(a.elementSize, b.elementSize);
-  EXPECT_EQ(a.tolerance, b.tolerance);
-  EXPECT_EQ(a.maxIterations, b.maxIterations);
-  EXPECT_EQ(a.directSamples, b.directSamples);
+// a and b element for element; a failure names the first element that differs.
+template <typename T>
+::testing::AssertionResult sameElements(const std::vector<T>& a, const std::vector<T>& b) {
+  if (a.size() != b.size()) return ::testing::AssertionFailure() << a.size() << " elements against " << b.size();
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!(a[i] == b[i]))
+      return ::testing::AssertionFailure() << "element " << i << ": " << ::testing::PrintToString(a[i]) << " against "
+                                           << ::testing::PrintToString(b[i]);
+  return ::testing::AssertionSuccess();
 }
 
 // Within half a half-precision step: 11 significant bits, or 2^-25 absolute
@@ -185,13 +180,13 @@ TEST_F(FieldFile, RoundTripRestoresTheFieldWithoutRebuildingIt) {
   const LightField& field = builtField();
   const LightField loaded = loadLightField(saved("field.vdb"), cornellBox());
 
-  expectSameParameters(loaded.parameters, field.parameters);
+  EXPECT_EQ(loaded.parameters, field.parameters);
   EXPECT_EQ(loaded.sceneHash, field.sceneHash);
   EXPECT_EQ(loaded.directions.size(), field.directions.size());
   EXPECT_EQ(loaded.elements.size(), field.elements.size());
   expectSameSubfields(loaded, field);
   expectSameTransport(*loaded.transport, *field.transport);
-  expectSameLedger(loaded.solution.ledger, field.solution.ledger);
+  EXPECT_TRUE(sameElements(loaded.solution.ledger, field.solution.ledger));
   EXPECT_EQ(loaded.solution.iterations, field.solution.iterations);
   EXPECT_EQ(loaded.solution.converged, field.solution.converged);
   EXPECT_EQ(loaded.stats.toJson(), field.stats.toJson());
@@ -213,7 +208,7 @@ TEST_F(FieldFile, KeepsWhetherTheDirectLightWasSampledApart) {
   const fs::path path = file("carried.vdb");
   saveLightField(carried, cornellBox(), path);
   EXPECT_EQ(readFieldFileInfo(path).parameters.directSamples, 0);
-  expectSameParameters(loadLightField(path, cornellBox()).parameters, p);
+  EXPECT_EQ(loadLightField(path, cornellBox()).parameters, p);
 }
 
 TEST_F(FieldFile, HalfFloatsKeepTheSolutionToHalfPrecisionInASmallerFile) {
@@ -258,12 +253,12 @@ TEST_F(FieldFile, InfoDescribesEveryGridWithoutReadingVoxels) {
   const FieldFileInfo info = readFieldFileInfo(saved("field.vdb"));
   EXPECT_EQ(info.formatVersion, 3);
   EXPECT_EQ(info.sceneHash, cornellBox().hash());
-  expectSameParameters(info.parameters, field.parameters);
+  EXPECT_EQ(info.parameters, field.parameters);
   EXPECT_EQ(info.elements, field.elements.size());
   EXPECT_EQ(info.iterations, field.solution.iterations);
   EXPECT_EQ(info.converged, field.solution.converged);
   EXPECT_EQ(info.stats.toJson(), field.stats.toJson());
-  expectSameLedger(info.ledger, field.solution.ledger);
+  EXPECT_TRUE(sameElements(info.ledger, field.solution.ledger));
   EXPECT_FALSE(info.compression.empty());
 
   const std::size_t pairs = field.directions.pairCount();
