@@ -16,6 +16,16 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 const std::vector<int> kNsides = {1, 2, 3, 8, 29};
 
+// `check` of the direction set of each of `nsides`, with its nside in the
+// trace; stops at the first fatal failure, as an ASSERT in a loop would.
+template <typename Check> void forEachNside(const std::vector<int>& nsides, Check check) {
+  for (int nside : nsides) {
+    SCOPED_TRACE("nside " + std::to_string(nside));
+    check(DirectionSet(nside));
+    if (::testing::Test::HasFatalFailure()) return;
+  }
+}
+
 double angleBetween(const glm::dvec3& a, const glm::dvec3& b) {
   return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
@@ -72,11 +82,10 @@ double interpolate(const DirectionSet& set, const std::vector<double>& values, c
 }
 
 TEST(DirectionSet, CountsAndRingLayout) {
-  for (int nside : kNsides) {
-    SCOPED_TRACE(nside);
-    const DirectionSet set(nside);
+  for (int nside : kNsides) EXPECT_EQ(DirectionSet(nside).nside(), nside);
+  forEachNside(kNsides, [&](const DirectionSet& set) {
+    const int nside = set.nside();
     const std::size_t n = 12 * static_cast<std::size_t>(nside) * nside;
-    EXPECT_EQ(set.nside(), nside);
     ASSERT_EQ(set.size(), n);
     EXPECT_EQ(set.pairCount(), n / 2);
     // Ring by ring from north to south: ring r has 4 min(r, Ns, 4 Ns - r)
@@ -98,7 +107,7 @@ TEST(DirectionSet, CountsAndRingLayout) {
       }
     }
     EXPECT_EQ(i, n);
-  }
+  });
   // The HEALPix software numbering: base pixel 4 (nside 1) is centred on +x.
   EXPECT_LT(glm::length(DirectionSet(1).direction(4) - glm::dvec3(1.0, 0.0, 0.0)), 1e-15);
   EXPECT_LT(glm::length(DirectionSet(1).direction(0) - fromAngles(std::acos(2.0 / 3.0), kPi / 4)),
@@ -106,9 +115,7 @@ TEST(DirectionSet, CountsAndRingLayout) {
 }
 
 TEST(DirectionSet, UnitDirectionsOfEqualSolidAngle) {
-  for (int nside : kNsides) {
-    SCOPED_TRACE(nside);
-    const DirectionSet set(nside);
+  forEachNside(kNsides, [&](const DirectionSet& set) {
     long double total = 0.0L; // extended precision: the test is of the angles, not the sum
     for (std::size_t i = 0; i < set.size(); ++i) {
       EXPECT_NEAR(glm::length(set.direction(i)), 1.0, 1e-14);
@@ -116,7 +123,7 @@ TEST(DirectionSet, UnitDirectionsOfEqualSolidAngle) {
       total += set.solidAngle(i);
     }
     EXPECT_NEAR(static_cast<double>(total), 4.0 * kPi, 1e-12);
-  }
+  });
 }
 
 TEST(DirectionSet, RejectsNsideOutOfRange) {
@@ -126,9 +133,7 @@ TEST(DirectionSet, RejectsNsideOutOfRange) {
 }
 
 TEST(DirectionSet, AntipodesAreExact) {
-  for (int nside : kNsides) {
-    SCOPED_TRACE(nside);
-    const DirectionSet set(nside);
+  forEachNside(kNsides, [&](const DirectionSet& set) {
     for (std::size_t i = 0; i < set.size(); ++i) {
       const std::size_t j = set.antipode(i);
       ASSERT_LT(j, set.size());
@@ -136,13 +141,11 @@ TEST(DirectionSet, AntipodesAreExact) {
       ASSERT_LT(glm::length(set.direction(j) + set.direction(i)), 1e-12) << i;
       ASSERT_EQ(set.antipode(j), i);
     }
-  }
+  });
 }
 
 TEST(DirectionSet, PairsCoverEveryDirectionOnce) {
-  for (int nside : kNsides) {
-    SCOPED_TRACE(nside);
-    const DirectionSet set(nside);
+  forEachNside(kNsides, [&](const DirectionSet& set) {
     std::vector<int> seen(set.size(), 0);
     for (std::size_t p = 0; p < set.pairCount(); ++p) {
       const std::size_t i = set.pairDirection(p);
@@ -161,7 +164,7 @@ TEST(DirectionSet, PairsCoverEveryDirectionOnce) {
       EXPECT_FALSE(set.isForward(j));
     }
     EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int s) { return s == 1; }));
-  }
+  });
 }
 
 TEST(DirectionSet, WithCountPicksTheNearestCount) {
@@ -185,9 +188,7 @@ TEST(DirectionSet, WithCountPicksTheNearestCount) {
 
 TEST(DirectionSet, NearestOfACentreIsThatCentre) {
   std::mt19937_64 rng(1);
-  for (int nside : kNsides) {
-    SCOPED_TRACE(nside);
-    const DirectionSet set(nside);
+  forEachNside(kNsides, [&](const DirectionSet& set) {
     for (std::size_t i = 0; i < set.size(); ++i) {
       const glm::dvec3& d = set.direction(i);
       ASSERT_EQ(set.nearest(d), i);
@@ -199,7 +200,7 @@ TEST(DirectionSet, NearestOfACentreIsThatCentre) {
       // 1 / nside rad, far beyond 1e-6).
       ASSERT_EQ(set.nearest(nudge(d, 1e-6, rng)), i);
     }
-  }
+  });
 }
 
 // A cell of ring i lies between the latitudes of the continuous rings i - 1
@@ -221,9 +222,8 @@ double cellRadiusBound(int nside) {
 
 TEST(DirectionSet, NearestLiesWithinTheCellRadius) {
   std::mt19937_64 rng(2);
-  for (int nside : {1, 4, 29}) {
-    SCOPED_TRACE(nside);
-    const DirectionSet set(nside);
+  forEachNside({1, 4, 29}, [&](const DirectionSet& set) {
+    const int nside = set.nside();
     const double bound = cellRadiusBound(nside);
     // The bound is of the pixel size: between half and twice sqrt(4 pi / N).
     EXPECT_GT(bound, 0.5 * std::sqrt(set.solidAngle(0)));
@@ -234,16 +234,14 @@ TEST(DirectionSet, NearestLiesWithinTheCellRadius) {
       ASSERT_LT(i, set.size());
       ASSERT_LE(angleBetween(d, set.direction(i)), bound + 1e-12) << n;
     }
-  }
+  });
 }
 
 // Cells of equal area receive equal shares of uniformly random directions: a
 // chi-squared test of the counts, at about 5 sigma (fixed seed, deterministic).
 TEST(DirectionSet, NearestCellsAreEqualArea) {
   std::mt19937_64 rng(3);
-  for (int nside : {1, 2, 5}) {
-    SCOPED_TRACE(nside);
-    const DirectionSet set(nside);
+  forEachNside({1, 2, 5}, [&](const DirectionSet& set) {
     const double expected = 400.0;
     std::vector<double> counts(set.size(), 0.0);
     for (std::size_t n = 0; n < 400 * set.size(); ++n)
@@ -253,7 +251,7 @@ TEST(DirectionSet, NearestCellsAreEqualArea) {
       chi2 += (c - expected) * (c - expected) / expected;
     const double dof = static_cast<double>(set.size() - 1);
     EXPECT_LT(chi2, dof + 5.0 * std::sqrt(2.0 * dof));
-  }
+  });
 }
 
 // Whether d lies in the cell of direction i, by the edge equations of Gorski
@@ -300,9 +298,7 @@ bool inCell(const DirectionSet& set, std::size_t i, const glm::dvec3& d, double 
 // sphere and nearest() finds the right one.
 TEST(DirectionSet, NearestAgreesWithTheCellEdges) {
   std::mt19937_64 rng(10);
-  for (int nside : {1, 2, 3, 4}) {
-    SCOPED_TRACE(nside);
-    const DirectionSet set(nside);
+  forEachNside({1, 2, 3, 4}, [&](const DirectionSet& set) {
     for (int n = 0; n < 10000; ++n) {
       const glm::dvec3 d = randomDirection(rng);
       const std::size_t found = set.nearest(d);
@@ -312,28 +308,25 @@ TEST(DirectionSet, NearestAgreesWithTheCellEdges) {
           ASSERT_FALSE(inCell(set, i, d, -1e-9)) << n << " also in " << i;
         }
     }
-  }
+  });
 }
 
 TEST(DirectionSet, NearestIsAntipodallySymmetric) {
   std::mt19937_64 rng(4);
-  for (int nside : kNsides) {
-    SCOPED_TRACE(nside);
-    const DirectionSet set(nside);
+  forEachNside(kNsides, [&](const DirectionSet& set) {
     for (int n = 0; n < 20000; ++n) {
       const glm::dvec3 d = randomDirection(rng);
       ASSERT_EQ(set.nearest(-d), set.antipode(set.nearest(d))) << n;
     }
-  }
+  });
 }
 
 // The polar-cap and belt formulas meet at |z| = 2/3, inside the cells of
 // rings Ns and 3 Ns; cells with a centre on phi = 0 straddle phi = 2 pi.
 TEST(DirectionSet, NearestIsConsistentAcrossItsSeams) {
   std::mt19937_64 rng(5);
-  for (int nside : kNsides) {
-    SCOPED_TRACE(nside);
-    const DirectionSet set(nside);
+  forEachNside(kNsides, [&](const DirectionSet& set) {
+    const int nside = set.nside();
     for (int n = 0; n < 2000; ++n) {
       const double p = randomPhi(rng);
       for (double z : {2.0 / 3.0, -2.0 / 3.0}) {
@@ -371,15 +364,13 @@ TEST(DirectionSet, NearestIsConsistentAcrossItsSeams) {
         ASSERT_EQ(set.nearest(d - glm::dvec3(0.0, 1e-12, 0.0)), i);
       }
     }
-  }
+  });
 }
 
 TEST(DirectionSet, NearestOfExtremeInputs) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  for (int nside : kNsides) {
-    SCOPED_TRACE(nside);
-    const DirectionSet set(nside);
+  forEachNside(kNsides, [&](const DirectionSet& set) {
     const std::size_t last = set.size() - 1;
     // Poles: ring 1 (indices 0 .. 3) and ring 4 Ns - 1 (the last 4).
     EXPECT_EQ(set.nearest({0.0, 0.0, 1.0}), 0u);
@@ -396,15 +387,13 @@ TEST(DirectionSet, NearestOfExtremeInputs) {
     EXPECT_EQ(set.nearest({0.0, 0.0, 0.0}), 0u);
     EXPECT_EQ(set.nearest({nan, 1.0, 0.0}), 0u);
     EXPECT_EQ(set.nearest({inf, 0.0, 0.0}), 0u);
-  }
+  });
 }
 
 // Brute force: the angle from each centre to its nearest other centre varies
 // by less than a factor 2 over the sphere.
 TEST(DirectionSet, CentresAreNearlyUniform) {
-  for (int nside : {2, 8, 16}) {
-    SCOPED_TRACE(nside);
-    const DirectionSet set(nside);
+  forEachNside({2, 8, 16}, [&](const DirectionSet& set) {
     double smallest = kPi, largest = 0.0;
     for (std::size_t i = 0; i < set.size(); ++i) {
       double maxDot = -1.0;
@@ -416,14 +405,12 @@ TEST(DirectionSet, CentresAreNearlyUniform) {
       largest = std::max(largest, spacing);
     }
     EXPECT_LT(largest / smallest, 2.0);
-  }
+  });
 }
 
 TEST(DirectionSet, InterpolationWeightsArePartitionOfUnity) {
   std::mt19937_64 rng(6);
-  for (int nside : kNsides) {
-    SCOPED_TRACE(nside);
-    const DirectionSet set(nside);
+  forEachNside(kNsides, [&](const DirectionSet& set) {
     std::vector<glm::dvec3> points = {
         {0, 0, 1},  {0, 0, -1}, {0, 0, 0},        {1, 0, 0},  {1, -1e-300, 0.5}, {1e-300, 1e-300, 1},
         {1, 1, -1}, {1, 0, 2.0 / 3.0}, {0.3, -0.2, -2.0 / 3.0}};
@@ -441,14 +428,12 @@ TEST(DirectionSet, InterpolationWeightsArePartitionOfUnity) {
       }
       ASSERT_NEAR(sum, 1.0, 1e-12);
     }
-  }
+  });
 }
 
 TEST(DirectionSet, InterpolationReproducesCentres) {
   std::mt19937_64 rng(7);
-  for (int nside : kNsides) {
-    SCOPED_TRACE(nside);
-    const DirectionSet set(nside);
+  forEachNside(kNsides, [&](const DirectionSet& set) {
     const std::vector<double> values = randomValues(set, rng);
     for (std::size_t i = 0; i < set.size(); ++i) {
       double own = 0.0;
@@ -458,7 +443,7 @@ TEST(DirectionSet, InterpolationReproducesCentres) {
       ASSERT_GT(own, 1.0 - 1e-9) << i;
       ASSERT_NEAR(interpolate(set, values, set.direction(i)), values[i], 1e-9) << i;
     }
-  }
+  });
 }
 
 // Interpolation of a smooth function: the error falls as the pixels shrink.
@@ -501,9 +486,8 @@ TEST(DirectionSet, InterpolationConvergesForSmoothFunctions) {
 TEST(DirectionSet, InterpolationIsContinuous) {
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> value(0.0, 1.0);
-  for (int nside : kNsides) {
-    SCOPED_TRACE(nside);
-    const DirectionSet set(nside);
+  forEachNside(kNsides, [&](const DirectionSet& set) {
+    const int nside = set.nside();
     const std::vector<double> values = randomValues(set, rng);
     std::vector<glm::dvec3> points;
     for (int n = 0; n < 20000; ++n)
@@ -524,7 +508,7 @@ TEST(DirectionSet, InterpolationIsContinuous) {
       ASSERT_NEAR(interpolate(set, values, d), interpolate(set, values, e), 1e-6)
           << "theta " << std::acos(std::clamp(d.z, -1.0, 1.0)) << " phi " << std::atan2(d.y, d.x);
     }
-  }
+  });
 }
 
 // Over uniformly distributed d, the mean weight of a direction is its share
@@ -537,9 +521,8 @@ TEST(DirectionSet, InterpolationIsContinuous) {
 // / Ns makes 7/6. The mean is taken by the midpoint rule on an equal-area grid
 // in z and phi, fine enough that its error is well below the tolerance.
 TEST(DirectionSet, InterpolationMeanWeightsFollowTheRingSpacing) {
-  for (int nside : {4, 6}) {
-    SCOPED_TRACE(nside);
-    const DirectionSet set(nside);
+  forEachNside({4, 6}, [&](const DirectionSet& set) {
+    const int nside = set.nside();
     const int zCells = 1200, phiCells = 600;
     std::vector<double> total(set.size(), 0.0);
     for (int iz = 0; iz < zCells; ++iz)
@@ -559,7 +542,7 @@ TEST(DirectionSet, InterpolationMeanWeightsFollowTheRingSpacing) {
             << "ring " << r << " k " << k;
       }
     }
-  }
+  });
 }
 } // namespace
 } // namespace vlf
