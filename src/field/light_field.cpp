@@ -315,8 +315,8 @@ std::vector<Subfield> collectSubfields(std::vector<Subfield> mine, const Scene& 
   return subfields;
 }
 
-// After the solve: the subfields to rank 0, which gathers the uncrossed
-// elements' light, and the transport the field keeps. One process keeps the
+// After the solve: the subfields to rank 0, which runs the final gather, and
+// the transport the field keeps. One process keeps the
 // matrix it built; across ranks each one's rows are its own, so rank 0
 // assembles the whole again from the subfields if asked, the others none.
 void completeAtRoot(const Scene& scene, LightField& field, std::vector<Subfield> subfields, TransportMatrix transport,
