@@ -14,7 +14,6 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <numbers>
 #include <sstream>
 #include <type_traits>
 #include <utility>
@@ -51,9 +50,8 @@ std::uint64_t availableMemoryBytes() {
 // larger triangle cut along a contact keep them all: they lie at the foot of
 // a shadow.
 int samplesPerPoint(const Scene& scene, const ElementMesh& elements, std::size_t e, int samples) {
-  const double fullArea = std::sqrt(3.0) / 4.0 * elements.elementSize() * elements.elementSize();
-  const double triangleArea = scene.area(elements.parent(e));
-  return std::max(1, int(std::lround(samples / 4.0 * std::min(1.0, 2.0 * triangleArea / fullArea))));
+  const double share = std::min(1.0, 2.0 * scene.area(elements.parent(e)) / elementArea(elements.elementSize()));
+  return std::max(1, int(std::lround(samples / 4.0 * share)));
 }
 
 // Irradiance straight from the emitters on both sides of every element: the
@@ -233,7 +231,7 @@ std::uint64_t estimateBuildMemory(const Scene& scene, const FieldParameters& par
   // averages 1/2 over the sphere.
   const double crossings = pairs * area / (2.0 * spacing * spacing);
   const double cells = pairs * double(parameters.resolution) * parameters.resolution;
-  const double elements = area / (std::sqrt(3.0) / 4.0 * parameters.elementSize * parameters.elementSize) + scene.triangleCount();
+  const double elements = area / elementArea(parameters.elementSize) + scene.triangleCount();
   // Replicated at every rank: the scene, the elements and per-element arrays.
   const double replicated = elements * 400.0 + 64e6;
   // ids (4 B) and, during assembly, a key per segment (8 B) and merged

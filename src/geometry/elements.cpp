@@ -87,7 +87,7 @@ struct CellContact {
 ElementMesh::ElementMesh(const Scene& scene, double elementSize, ContactCuts cuts) : elementSize_(elementSize) {
   if (!(elementSize > 0.0) || !std::isfinite(elementSize))
     throw ParameterError("elementSize", std::to_string(elementSize) + ": must be a positive length");
-  const double targetArea = std::sqrt(3.0) / 4.0 * elementSize * elementSize;
+  const double targetArea = elementArea(elementSize);
   subdivision_.resize(scene.triangleCount());
   firstElement_.resize(scene.triangleCount());
   std::uint64_t total = 0;

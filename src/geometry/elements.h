@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -47,6 +48,10 @@ struct QuadraturePoint {
   glm::dvec3 position;
   double weight;
 };
+
+// The area an element of size elementSize aims at: an equilateral triangle
+// of that side.
+inline double elementArea(double elementSize) { return std::sqrt(3.0) / 4.0 * elementSize * elementSize; }
 
 class ElementMesh {
 public:
