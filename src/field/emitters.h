@@ -34,7 +34,10 @@ public:
                         std::uint64_t seed) const;
 
   // Lambert's formula over every emitter front that faces x, clipped to the
-  // hemisphere of n: E = sum Le/2 |sum_k theta_k n . g_k|.
+  // hemisphere of n: E = sum Le/2 |sum_k theta_k n . g_k|. A lamp that is one
+  // flat convex polygon takes its outline's edges once: the edges its
+  // triangles share cancel in the sum, so they are left out, which makes a
+  // quad lamp's 6 edge terms 4.
   glm::dvec3 unoccludedIrradiance(const glm::dvec3& x, const glm::dvec3& n) const;
 
   // Above this many emitter triangles the analytic term costs more than it saves.
@@ -54,7 +57,7 @@ public:
 
   // The emitters as the ratio estimator sees them from x on the side of n:
   // their unoccluded irradiance there, and the lamps (emitter triangles
-  // joined by shared vertices) picked in proportion to what each gives x.
+  // joined as joinLamps does) picked in proportion to what each gives x.
   // Picked by power, every ray of a few could land on a lamp x cannot see
   // (another room's, behind a wall), and the ratio of such a set is 0 however
   // bright the lamp in view: a dark speck in one pixel of several, and a
@@ -83,18 +86,31 @@ private:
   // Triangle t (of triangles_) at (u, b) of the unit square, picked with `probability`.
   PointSample pointOn(std::size_t t, double u, double b, double probability) const;
 
-  void joinLamps(const Scene& scene);
-  // One lamp: its triangles, and their cumulative share of its power.
+  // One lamp: its triangles, their cumulative share of its power, and its
+  // outline when it is one flat convex polygon (else empty).
   struct Lamp {
     std::vector<std::size_t> triangles;
     std::vector<double> cdf;
+    std::vector<glm::dvec3> outline; // counter-clockwise seen from the front
+    glm::dvec3 normal{0.0}, radiance{0.0}, centroid{0.0};
+    double area = 0.0, diameter2 = 0.0; // diameter2: the longest distance between corners, squared
   };
+  void addLamps(const Scene& scene);
+  glm::dvec3 lampIrradiance(const Lamp& lamp, const glm::dvec3& x, const glm::dvec3& n) const;
   std::vector<Emitter> triangles_;
   std::vector<double> cdf_; // cumulative selection probability, last = 1
   std::vector<Lamp> lamps_; // with at most maxAnalyticTriangles triangles
   glm::dvec3 emittedPower_{0.0};
   double sceneRadius_ = 1.0;
 };
+
+// The scene's emitting triangles joined into lamps: those that share a vertex
+// position, a material and a plane, each lamp in the order of its first
+// triangle. A quad lamp is one lamp, not two triangles.
+std::vector<std::vector<std::size_t>> joinLamps(const Scene& scene);
+
+// The longest outline a lamp is taken whole with; longer ones go by triangle.
+inline constexpr std::size_t maxLampOutline = 16;
 
 // A 64-bit mix of its inputs (PCG-style), for deterministic sample patterns.
 std::uint64_t hashMix(std::uint64_t a, std::uint64_t b);

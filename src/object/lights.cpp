@@ -2,23 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <numeric>
-#include <tuple>
 
 namespace vlf {
-
-namespace {
-
-// Emitting triangles are one light when their normals agree this closely.
-constexpr double coplanarCosine = 1.0 - 1e-9;
-
-std::size_t findRoot(std::vector<std::size_t>& parent, std::size_t i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
-} // namespace
 
 bool segmentMeetsSphere(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& centre, double radius) {
   const glm::dvec3 ab = b - a;
@@ -29,37 +14,7 @@ bool segmentMeetsSphere(const glm::dvec3& a, const glm::dvec3& b, const glm::dve
 }
 
 EmitterLights::EmitterLights(const Scene& scene) : sceneRadius_(std::max(scene.bounds().radius(), 1e-300)) {
-  std::vector<std::size_t> emitting;
-  for (std::size_t t = 0; t < scene.triangleCount(); ++t)
-    if (scene.material(t).emits()) emitting.push_back(t);
-
-  // Join emitting triangles that share a vertex position, a material and a plane.
-  std::vector<std::size_t> parent(emitting.size());
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  std::map<std::tuple<double, double, double>, std::vector<std::size_t>> byVertex;
-  for (std::size_t i = 0; i < emitting.size(); ++i)
-    for (int c = 0; c < 3; ++c) {
-      const glm::dvec3 p = scene.vertex(emitting[i], c);
-      byVertex[{p.x, p.y, p.z}].push_back(i);
-    }
-  for (const auto& [position, sharing] : byVertex)
-    for (std::size_t k = 1; k < sharing.size(); ++k)
-      for (std::size_t j = 0; j < k; ++j) {
-        const std::size_t a = emitting[sharing[j]], b = emitting[sharing[k]];
-        if (scene.triangleMaterial[a] == scene.triangleMaterial[b] &&
-            glm::dot(scene.normal(a), scene.normal(b)) > coplanarCosine)
-          parent[findRoot(parent, sharing[k])] = findRoot(parent, sharing[j]);
-      }
-
-  // One light per root, in the order of their first triangle.
-  std::map<std::size_t, std::size_t> lightOfRoot;
-  std::vector<std::vector<std::size_t>> members;
-  for (std::size_t i = 0; i < emitting.size(); ++i) {
-    const auto [entry, added] = lightOfRoot.try_emplace(findRoot(parent, i), members.size());
-    if (added) members.emplace_back();
-    members[entry->second].push_back(emitting[i]);
-  }
-  for (const std::vector<std::size_t>& triangles : members) {
+  for (const std::vector<std::size_t>& triangles : joinLamps(scene)) {
     const Material& material = scene.material(triangles.front());
     Scene alone;
     alone.materials.push_back(material);

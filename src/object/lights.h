@@ -1,7 +1,6 @@
 #pragma once
-// The static scene's emitters as lights for the dynamic object: emitting
-// triangles joined into lights where they share a vertex, an emission and a
-// plane (a quad lamp is one light with one centre, not two triangles), and
+// The static scene's emitters as lights for the dynamic object: its lamps
+// (joinLamps: a quad lamp is one light with one centre, not two triangles), and
 // their direct light with the static scene and, optionally, the object as
 // occluders, estimated with the same shadow rays so that the object's part
 // (the difference) carries little noise.
