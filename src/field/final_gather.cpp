@@ -128,7 +128,7 @@ GatherPatches gatherPatches(const Scene& scene, const ElementMesh& elements, std
 
 void finalGather(const Scene& scene, LightField& field, bool directSampled, bool quiet) {
   const auto& crossings = field.transport->crossings;
-  const double cellSize = subfieldGrid(scene, field.directions, 0, field.parameters.resolution).spacing() / 2;
+  const double cellSize = subfieldGrid(scene.bounds(), field.directions, 0, field.parameters.resolution).spacing() / 2;
   const GatherPatches patches = gatherPatches(scene, field.elements, crossings, cellSize);
   Progress progress("gathering the light of thinly crossed elements", patches.members.size(), "elements",
                     quiet || patches.members.empty());

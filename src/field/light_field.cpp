@@ -212,9 +212,9 @@ nlohmann::json ledgerJson(const std::vector<LedgerEntry>& ledger) {
   return rows;
 }
 
-SubfieldGrid subfieldGrid(const Scene& scene, const DirectionSet& directions, std::size_t pair, int resolution) {
-  const Bounds bounds = scene.bounds();
-  return SubfieldGrid(directions.direction(directions.pairDirection(pair)), bounds.centre(), bounds.radius(), resolution);
+SubfieldGrid subfieldGrid(const Bounds& sceneBounds, const DirectionSet& directions, std::size_t pair, int resolution) {
+  return SubfieldGrid(directions.direction(directions.pairDirection(pair)), sceneBounds.centre(), sceneBounds.radius(),
+                      resolution);
 }
 
 double fluxPerRay(const Scene& scene, const DirectionSet& directions, int resolution) {
@@ -267,10 +267,11 @@ std::vector<Subfield> traceSubfields(const EmbreeScene& embree, const Scene& sce
                                      std::size_t first, std::size_t last, const BuildOptions& options, bool quiet) {
   const int n = field.parameters.resolution;
   std::vector<Subfield> subfields(last - first);
+  const Bounds bounds = scene.bounds();
   Progress progress("tracing subfields", subfields.size() * std::size_t(n) * std::size_t(n), "rays", quiet,
                     options.observer);
   tbb::parallel_for(first, last, [&](std::size_t p) {
-    subfields[p - first] = traceSubfield(embree, scene, field.elements, subfieldGrid(scene, field.directions, p, n));
+    subfields[p - first] = traceSubfield(embree, scene, field.elements, subfieldGrid(bounds, field.directions, p, n));
     progress.advance(subfields[p - first].grid.cellCount());
   });
   return subfields;
@@ -286,6 +287,7 @@ std::vector<Subfield> collectSubfields(std::vector<Subfield> mine, const Scene& 
   const std::vector<std::size_t> pairParts = parts(pairs, communicator.size());
   const std::size_t first = pairParts[std::size_t(communicator.rank())];
   std::vector<Subfield> subfields(communicator.rank() == 0 ? pairs : 0);
+  const Bounds bounds = scene.bounds();
   communicator.gatherAtRoot(
       pairParts,
       [&](std::size_t pair) {
@@ -301,7 +303,7 @@ std::vector<Subfield> collectSubfields(std::vector<Subfield> mine, const Scene& 
       },
       [&](std::size_t pair, std::vector<std::uint32_t> words) {
         Subfield& s = subfields[pair];
-        s.grid = subfieldGrid(scene, field.directions, pair, field.parameters.resolution);
+        s.grid = subfieldGrid(bounds, field.directions, pair, field.parameters.resolution);
         const std::uint32_t* in = words.data();
         s.tracedRays = in[0] | std::uint64_t(in[1]) << 32;
         s.skippedCells = in[2] | std::uint64_t(in[3]) << 32;

@@ -114,8 +114,10 @@ void checkBuild(const Scene& scene, const FieldParameters& parameters, const Bui
 // "Distributed build"). Only rank 0 shows progress.
 LightField buildLightField(const Scene& scene, const FieldParameters& parameters, const BuildOptions& options = {});
 
-// The grid of the subfield of pair p: its direction, the scene's bounding sphere, n.
-SubfieldGrid subfieldGrid(const Scene& scene, const DirectionSet& directions, std::size_t pair, int resolution);
+// The grid of the subfield of pair p: its direction, the scene's bounding
+// sphere (of sceneBounds, computed once by the caller: it is a pass over the
+// scene), n.
+SubfieldGrid subfieldGrid(const Bounds& sceneBounds, const DirectionSet& directions, std::size_t pair, int resolution);
 // a * Omega: every ray tube of the field has this measure.
 double fluxPerRay(const Scene& scene, const DirectionSet& directions, int resolution);
 

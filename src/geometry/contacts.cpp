@@ -1,10 +1,12 @@
 #include "geometry/contacts.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numeric>
 #include <tuple>
 #include <optional>
 
@@ -45,15 +47,15 @@ EdgeSharing shareEdges(const Scene& scene, const std::vector<std::uint32_t>& sur
     int corner;
     bool operator<(const Use& o) const { return std::tie(a, b, triangle, corner) < std::tie(o.a, o.b, o.triangle, o.corner); }
   };
-  std::vector<Use> uses;
-  uses.reserve(3 * scene.triangleCount());
-  for (std::uint32_t t = 0; t < scene.triangleCount(); ++t)
+  std::vector<Use> uses(3 * scene.triangleCount());
+  tbb::parallel_for(std::uint32_t(0), std::uint32_t(scene.triangleCount()), [&](std::uint32_t t) {
     for (int k = 0; k < 3; ++k) {
       Point a = quantise(scene.vertex(t, k)), b = quantise(scene.vertex(t, (k + 1) % 3));
       if (b < a) std::swap(a, b);
-      uses.push_back({a, b, t, k});
+      uses[3 * std::size_t(t) + k] = {a, b, t, k};
     }
-  std::sort(uses.begin(), uses.end());
+  });
+  tbb::parallel_sort(uses.begin(), uses.end()); // the uses are distinct: one order for any thread count
 
   EdgeSharing sharing{std::vector<std::array<bool, 3>>(scene.triangleCount(), {true, true, true}),
                       std::vector<std::uint32_t>(scene.triangleCount())};
@@ -97,14 +99,28 @@ public:
   // over its own group's in one step.
   void build(const std::vector<Box>& boxes, const std::vector<std::uint32_t>& triangles,
              const std::vector<std::uint32_t>& group) {
-    std::vector<std::tuple<std::uint64_t, std::uint32_t, std::uint32_t>> entries;
-    for (const std::uint32_t t : triangles) {
+    // Every (cell, group, triangle), written in parallel at offsets counted
+    // first and sorted in parallel: a million triangles' entries took seconds
+    // in one thread. The entries are distinct, so the order is the same for
+    // any thread count.
+    std::vector<std::uint64_t> offset(triangles.size() + 1, 0);
+    tbb::parallel_for(std::size_t(0), triangles.size(), [&](std::size_t i) {
+      const glm::u64vec3 span = cellOf(boxes[triangles[i]].hi) - cellOf(boxes[triangles[i]].lo) + std::uint64_t(1);
+      offset[i + 1] = span.x * span.y * span.z;
+    });
+    std::partial_sum(offset.begin(), offset.end(), offset.begin());
+    std::vector<std::tuple<std::uint64_t, std::uint32_t, std::uint32_t>> entries(offset.back());
+    tbb::parallel_for(std::size_t(0), triangles.size(), [&](std::size_t i) {
+      const std::uint32_t t = triangles[i];
       const glm::u64vec3 a = cellOf(boxes[t].lo), b = cellOf(boxes[t].hi);
+      std::uint64_t k = offset[i];
       for (std::uint64_t z = a.z; z <= b.z; ++z)
         for (std::uint64_t y = a.y; y <= b.y; ++y)
-          for (std::uint64_t x = a.x; x <= b.x; ++x) entries.emplace_back(key({x, y, z}), group[t], t);
-    }
-    std::sort(entries.begin(), entries.end());
+          for (std::uint64_t x = a.x; x <= b.x; ++x) entries[k++] = {key({x, y, z}), group[t], t};
+    });
+    tbb::parallel_sort(entries.begin(), entries.end());
+    groups_.reserve(entries.size());
+    members_.reserve(entries.size());
     for (std::size_t k = 0; k < entries.size(); ++k) {
       if (k == 0 || std::get<0>(entries[k]) != std::get<0>(entries[k - 1])) {
         keys_.push_back(std::get<0>(entries[k]));
@@ -170,10 +186,11 @@ private:
 };
 
 // Triangles binned by their bounding boxes (grown by the tolerance), so that
-// each triangle meets only its neighbours. Two grids: a fine one, cells half
-// the median grown box, for the triangles that span a few of its cells
-// (a finely tessellated sphere would put thousands of triangles in one cell
-// of a grid sized by the scene, and their pairs grow as their square), and a
+// each triangle meets only its neighbours. Two grids: a fine one, cells the
+// size of the median grown box, for the triangles that span a few of its
+// cells (a finely tessellated sphere would put thousands of triangles in one
+// cell of a grid sized by the scene, and their pairs grow as their square;
+// cells half as large made 3-4 times the entries to sort), and a
 // coarse one, sized by the scene, for the large ones (floors, walls), which
 // would cover too many fine cells.
 class TriangleGrid {
@@ -224,7 +241,7 @@ private:
     std::vector<double> sizes(boxes.size());
     for (std::size_t t = 0; t < sizes.size(); ++t) sizes[t] = longest(boxes[t]);
     std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
-    return std::max(0.5 * sizes[sizes.size() / 2], longest(all) * 0x1p-20);
+    return std::max(sizes[sizes.size() / 2], longest(all) * 0x1p-20);
   }
 
   std::vector<std::uint32_t> group_;

@@ -2,12 +2,16 @@
 
 #include "util/error.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <stdexcept>
 #include <tuple>
 
@@ -173,14 +177,37 @@ std::vector<std::uint32_t> planarSurfaces(const Scene& scene) {
   const Bounds bounds = scene.bounds();
   const double scale = std::max(bounds.radius(), 1e-300);
   const auto quantise = [](double v) { return std::int64_t(std::llround(v * 1e6)); };
-  std::map<std::tuple<std::uint32_t, std::int64_t, std::int64_t, std::int64_t, std::int64_t>, std::uint32_t> ids;
-  std::vector<std::uint32_t> surface(scene.triangleCount());
-  for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
+  // Each triangle's plane and material as a key, then the triangles sorted
+  // by it: O(n log n) in parallel, where a map of a million planes took a
+  // second of a render.
+  using Key = std::tuple<std::uint32_t, std::int64_t, std::int64_t, std::int64_t, std::int64_t>;
+  const std::size_t count = scene.triangleCount();
+  std::vector<Key> keys(count);
+  tbb::parallel_for(std::size_t(0), count, [&](std::size_t t) {
     const glm::dvec3 n = scene.normal(t);
     const double offset = glm::dot(n, scene.vertex(t, 0) - bounds.centre()) / scale;
-    const auto key =
-        std::make_tuple(scene.triangleMaterial[t], quantise(n.x), quantise(n.y), quantise(n.z), quantise(offset));
-    surface[t] = ids.try_emplace(key, std::uint32_t(ids.size())).first->second;
+    keys[t] = {scene.triangleMaterial[t], quantise(n.x), quantise(n.y), quantise(n.z), quantise(offset)};
+  });
+  std::vector<std::uint32_t> order(count);
+  std::iota(order.begin(), order.end(), std::uint32_t(0));
+  tbb::parallel_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return keys[a] != keys[b] ? keys[a] < keys[b] : a < b;
+  });
+  // A provisional id per run of equal keys, then ids renumbered in the order
+  // of each surface's first triangle.
+  std::vector<std::uint32_t> run(count);
+  std::uint32_t runs = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (k > 0 && keys[order[k]] != keys[order[k - 1]]) ++runs;
+    run[order[k]] = runs;
+  }
+  std::vector<std::uint32_t> renumbered(count == 0 ? 0 : runs + 1, std::numeric_limits<std::uint32_t>::max()),
+      surface(count);
+  std::uint32_t next = 0;
+  for (std::size_t t = 0; t < count; ++t) {
+    std::uint32_t& id = renumbered[run[t]];
+    if (id == std::numeric_limits<std::uint32_t>::max()) id = next++;
+    surface[t] = id;
   }
   return surface;
 }

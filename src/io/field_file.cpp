@@ -922,8 +922,9 @@ LightField loadLightField(const fs::path& path, const Scene& scene) {
           "its " + std::to_string(info.elements) + " elements are not the " + std::to_string(field.elements.size()) +
               " this vlf cuts the scene into (written by a vlf that subdivides differently?): build the field again");
     const std::size_t pairs = field.directions.pairCount();
+    const Bounds bounds = scene.bounds();
     for (std::size_t pair = 0; pair < pairs; ++pair)
-      checkWindow(info.pairs[pair], subfieldGrid(scene, field.directions, pair, info.parameters.resolution), path);
+      checkWindow(info.pairs[pair], subfieldGrid(bounds, field.directions, pair, info.parameters.resolution), path);
 
     Radiosity& solution = field.solution;
     std::vector<glm::dvec3>* values[3] = {&solution.radiance, &solution.irradiance, &solution.directIrradiance};

@@ -4,6 +4,8 @@
 #include "field/gather.h"
 #include "field/transport.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -254,41 +256,54 @@ void FieldShading::reconstructionTerms(std::size_t vertexCount) {
   // least squares, to the elements around the ring's vertices (on the same
   // side of every contact, since split vertices are not shared). Inside a
   // surface the ring's centroid is the vertex and nothing moves.
+  // In blocks of vertices in parallel, each block's terms then joined in
+  // vertex order: the same terms for any thread count.
+  constexpr std::uint32_t block = 4096;
+  const std::uint32_t blocks = std::uint32_t((vertexCount + block - 1) / block);
+  std::vector<std::vector<Term>> blockTerms(blocks);
   termStart_.assign(vertexCount + 1, 0);
-  terms_.clear();
-  std::vector<Term> vertexTerms;
-  std::vector<std::uint32_t> wide;
-  for (std::uint32_t v = 0; v < vertexCount; ++v) {
-    vertexTerms.clear();
-    wide.clear();
-    double area = 0.0;
-    glm::dvec3 mean(0.0);
-    for (const std::uint32_t e : around(v)) {
-      area += mesh.area(e);
-      mean += mesh.area(e) * centroid[e];
-    }
-    if (area > 0.0) {
-      mean /= area;
-      for (const std::uint32_t e : around(v)) vertexTerms.push_back({e, mesh.area(e) / area});
-      // Inside a surface the ring's centroid is the vertex, up to rounding.
-      if (glm::length(position[v] - mean) > centredTolerance * mesh.elementSize()) {
-        for (const std::uint32_t e : around(v))
-          for (const std::uint32_t w : elementVertices_[e])
-            for (const std::uint32_t f : around(w)) wide.push_back(f);
-        std::sort(wide.begin(), wide.end());
-        wide.erase(std::unique(wide.begin(), wide.end()), wide.end());
-        addGradientTerms(wide, centroid, position[v] - mean, vertexTerms);
+  tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t b) {
+    std::vector<Term>& out = blockTerms[b];
+    std::vector<Term> vertexTerms;
+    std::vector<std::uint32_t> wide;
+    const auto last = std::uint32_t(std::min<std::size_t>(vertexCount, std::size_t(b + 1) * block));
+    for (std::uint32_t v = b * block; v < last; ++v) {
+      vertexTerms.clear();
+      wide.clear();
+      double area = 0.0;
+      glm::dvec3 mean(0.0);
+      for (const std::uint32_t e : around(v)) {
+        area += mesh.area(e);
+        mean += mesh.area(e) * centroid[e];
       }
+      if (area > 0.0) {
+        mean /= area;
+        for (const std::uint32_t e : around(v)) vertexTerms.push_back({e, mesh.area(e) / area});
+        // Inside a surface the ring's centroid is the vertex, up to rounding.
+        if (glm::length(position[v] - mean) > centredTolerance * mesh.elementSize()) {
+          for (const std::uint32_t e : around(v))
+            for (const std::uint32_t w : elementVertices_[e])
+              for (const std::uint32_t f : around(w)) wide.push_back(f);
+          std::sort(wide.begin(), wide.end());
+          wide.erase(std::unique(wide.begin(), wide.end()), wide.end());
+          addGradientTerms(wide, centroid, position[v] - mean, vertexTerms);
+        }
+      }
+      std::sort(vertexTerms.begin(), vertexTerms.end(),
+                [](const Term& x, const Term& y) { return x.element < y.element; });
+      const std::size_t first = out.size();
+      for (const Term& term : vertexTerms) {
+        if (out.size() > first && out.back().element == term.element)
+          out.back().weight += term.weight;
+        else
+          out.push_back(term);
+      }
+      termStart_[v + 1] = std::uint32_t(out.size() - first); // a count until joined
     }
-    std::sort(vertexTerms.begin(), vertexTerms.end(), [](const Term& a, const Term& b) { return a.element < b.element; });
-    for (const Term& term : vertexTerms) {
-      if (terms_.size() > termStart_[v] && terms_.back().element == term.element)
-        terms_.back().weight += term.weight;
-      else
-        terms_.push_back(term);
-    }
-    termStart_[v + 1] = std::uint32_t(terms_.size());
-  }
+  });
+  terms_.clear();
+  for (const std::vector<Term>& part : blockTerms) terms_.insert(terms_.end(), part.begin(), part.end());
+  for (std::size_t v = 0; v < vertexCount; ++v) termStart_[v + 1] += termStart_[v];
 }
 
 void FieldShading::addGradientTerms(std::span<const std::uint32_t> elements, const std::vector<glm::dvec3>& centroid,
