@@ -90,6 +90,8 @@ namespace {
 // The boundary of a lamp's triangles (wound counter-clockwise about normal)
 // as one convex loop without collinear corners, or empty when it is not one
 // (a hole, two pieces, a notch) or has more than maxLampOutline corners.
+// Convex, a horizon clips it to at most one corner more, which bounds
+// unitIrradiance's buffer.
 std::vector<glm::dvec3> convexOutline(const Scene& scene, const std::vector<std::size_t>& triangles,
                                       const glm::dvec3& normal) {
   std::map<std::tuple<double, double, double>, std::size_t> idOf;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 using namespace vlf;
@@ -167,4 +168,66 @@ TEST(Emitters, OneLampIsSampledAsByPower) {
     EXPECT_EQ(bySight.position, byPower.position) << a;
     EXPECT_EQ(bySight.areaPdf, byPower.areaPdf) << a;
   }
+}
+
+namespace {
+
+// A lamp at height h facing down: the cells (i, j) of a grid of unit cells
+// whose `cell` is true, two triangles each with shared vertices. With
+// `split`, every other triangle takes a second material of the same
+// emission, so that no two triangles join into one lamp: the sum over
+// triangles that the outline must reproduce.
+Scene gridLamp(int cellsX, int cellsZ, const std::function<bool(int, int)>& cell, double h, double L, bool split) {
+  Scene scene;
+  scene.materials.push_back({"light", glm::dvec3(0.0), glm::dvec3(L)});
+  scene.materials.push_back({"twin", glm::dvec3(0.0), glm::dvec3(L)});
+  const auto vertex = [&](int i, int j) { return std::uint32_t(j * (cellsX + 1) + i); };
+  for (int j = 0; j <= cellsZ; ++j)
+    for (int i = 0; i <= cellsX; ++i) scene.positions.push_back({0.25 * i - 0.4, h, 0.25 * j - 0.3});
+  for (int j = 0; j < cellsZ; ++j)
+    for (int i = 0; i < cellsX; ++i) {
+      if (!cell(i, j)) continue;
+      // Counter-clockwise seen from below: the front faces -y.
+      scene.triangles.emplace_back(vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1));
+      scene.triangles.emplace_back(vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1));
+      scene.triangleMaterial.push_back(0);
+      scene.triangleMaterial.push_back(split ? 1 : 0);
+    }
+  return scene;
+}
+
+// Receivers below, beside and tilted towards or away from the lamp, so that
+// its outline is clipped by their horizons too.
+void expectOutlineMatchesTriangles(const Scene& lamp, const Scene& triangles) {
+  const Emitters whole(lamp), apart(triangles);
+  for (const glm::dvec3& x : {glm::dvec3(0.0, 0.0, 0.0), glm::dvec3(0.7, 0.2, -0.4), glm::dvec3(0.1, 0.45, 0.2)})
+    for (const glm::dvec3& n : {glm::dvec3(0, 1, 0), glm::normalize(glm::dvec3(1, 0.3, 0)),
+                                glm::normalize(glm::dvec3(-0.2, 0.1, 1)), glm::normalize(glm::dvec3(0.3, -1, 0.2))}) {
+      const double expected = apart.unoccludedIrradiance(x, n).x;
+      EXPECT_NEAR(whole.unoccludedIrradiance(x, n).x, expected, 1e-12 * std::max(expected, 1.0))
+          << "at " << x.x << "," << x.y << "," << x.z << " facing " << n.x << "," << n.y << "," << n.z;
+    }
+}
+
+} // namespace
+
+// A rectangular lamp cut into 4 x 3 cells (24 triangles, straight sides
+// with corners along them) is one polygon of 4 corners to Lambert's formula.
+TEST(Emitters, ALampCutIntoCellsIsItsOutline) {
+  const auto all = [](int, int) { return true; };
+  const double height = 0.5, L = 2.0;
+  expectOutlineMatchesTriangles(gridLamp(4, 3, all, height, L, false), gridLamp(4, 3, all, height, L, true));
+  // Below its corner (-0.4, -0.3), parallel: the form factor of a 1 x 0.75 rectangle.
+  const Emitters lamp(gridLamp(4, 3, all, height, L, false));
+  const double expected = std::numbers::pi * L * cornerFormFactor(1.0, 0.75, height);
+  EXPECT_NEAR(lamp.unoccludedIrradiance({-0.4, 0.0, -0.3}, up).x, expected, 1e-12 * expected);
+}
+
+// A notched lamp (an L) and one with a hole are not one convex polygon: the
+// hole's edges are a second loop, which the outer loop alone would miss.
+TEST(Emitters, NotchedAndHoledLampsGiveWhatTheirTrianglesGive) {
+  const auto notched = [](int i, int j) { return i < 1 || j < 1; };
+  const auto holed = [](int i, int j) { return i != 1 || j != 1; };
+  expectOutlineMatchesTriangles(gridLamp(3, 3, notched, 0.5, 2.0, false), gridLamp(3, 3, notched, 0.5, 2.0, true));
+  expectOutlineMatchesTriangles(gridLamp(3, 3, holed, 0.5, 2.0, false), gridLamp(3, 3, holed, 0.5, 2.0, true));
 }
