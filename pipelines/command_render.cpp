@@ -109,7 +109,7 @@ void addRenderCommand(CLI::App& app) {
     const auto loading = std::chrono::steady_clock::now();
     const LightField field = o->field.empty()
                                  ? buildLightField(scene, o->build.resolve(scene), o->build.buildOptions())
-                                 : loadLightField(o->field, scene);
+                                 : loadLightField(o->field, scene, false);
     const double loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loading).count();
     if (o->field.empty()) printFieldSummary(field, std::cout);
 

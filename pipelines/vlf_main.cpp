@@ -2,12 +2,14 @@
 // status 2 and a message that names the input and the problem.
 #include "io/atomic_file.h"
 #include "commands.h"
+#include "huge_pages.h"
 #include "util/error.h"
 
 #include <iostream>
 #include <new>
 
 int main(int argc, char** argv) {
+  vlf::cli::reexecWithHugePages(argv);
   vlf::installInterruptCleanup();
   CLI::App app{"vlf: a virtual light field with dynamic objects. Paths are taken from the current folder; "
                "`vlf SUBCOMMAND --help` shows a subcommand's options.",

@@ -59,13 +59,14 @@ int samplesPerPoint(const Scene& scene, const ElementMesh& elements, std::size_t
 // fixed per side so any thread count agrees. Across ranks, each samples its
 // part of the elements and the parts are then shared.
 DirectLight sampleDirectLight(const Scene& scene, const ElementMesh& elements, const EmbreeScene& embree, int samples,
-                              Communicator& communicator) {
+                              Communicator& communicator, bool quiet, const Progress::Observer& observer) {
   const Emitters emitters(scene);
   DirectLight direct;
   direct.emittedPower = emitters.emittedPower();
   direct.irradiance.assign(2 * elements.size(), glm::dvec3(0.0));
   const std::vector<std::size_t> elementParts = parts(elements.size(), communicator.size());
   const std::size_t rank = std::size_t(communicator.rank());
+  Progress progress("direct light", elementParts[rank + 1] - elementParts[rank], "elements", quiet, observer);
   tbb::parallel_for(elementParts[rank], elementParts[rank + 1], [&](std::size_t e) {
     const auto points = elements.quadrature(scene, e);
     const glm::dvec3 n = scene.normal(elements.parent(e));
@@ -78,7 +79,9 @@ DirectLight sampleDirectLight(const Scene& scene, const ElementMesh& elements, c
                emitters.irradiance(embree, points[k].position, facing, perPoint, hashMix(2 * e + side, std::uint64_t(k)));
       direct.irradiance[2 * e + side] = sum;
     }
+    progress.advance();
   });
+  progress.finish();
   // Two sides of three doubles per element.
   communicator.share(std::span(&direct.irradiance[0].x, 3 * direct.irradiance.size()),
                      parts(elements.size(), communicator.size(), 6));
@@ -367,7 +370,11 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
   BuildStats& stats = field.stats;
 
   auto start = Clock::now();
-  field.elements = ElementMesh(scene, parameters.elementSize);
+  const bool quiet = options.quiet || rank != 0;
+  Progress elementProgress("cutting the scene into elements", scene.triangleCount(), "triangles", quiet,
+                           options.observer);
+  field.elements = ElementMesh(scene, parameters.elementSize, ContactCuts::Cut, &elementProgress);
+  elementProgress.finish();
   stats.elements = field.elements.size();
   stats.unsubdividedTriangles = field.elements.unsubdividedTriangles();
   stats.secondsElements = since(start);
@@ -379,7 +386,7 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
   start = Clock::now();
   const std::vector<std::size_t> pairParts = parts(field.directions.pairCount(), ranks);
   std::vector<Subfield> subfields = traceSubfields(embree, scene, field, pairParts[std::size_t(rank)],
-                                                   pairParts[std::size_t(rank) + 1], options, options.quiet || rank != 0);
+                                                   pairParts[std::size_t(rank) + 1], options, quiet);
   std::uint64_t counts[4] = {0, 0, 0, 0}; // rays, skipped cells, crossings, couplings
   for (const Subfield& s : subfields) {
     counts[0] += s.tracedRays;
@@ -402,14 +409,16 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
   std::optional<DirectLight> direct;
   if (parameters.directSamples > 0) {
     start = Clock::now();
-    direct = sampleDirectLight(scene, field.elements, embree, parameters.directSamples, communicator);
+    direct = sampleDirectLight(scene, field.elements, embree, parameters.directSamples, communicator, quiet,
+                               options.observer);
     for (std::size_t e = 0; e < field.elements.size(); ++e)
       stats.directShadowRays += 2 * 4 * std::uint64_t(samplesPerPoint(scene, field.elements, e, parameters.directSamples));
     stats.secondsDirect = since(start);
   }
 
   start = Clock::now();
-  field.solution = propagate(scene, field.elements, transport, {parameters.tolerance, parameters.maxIterations},
+  field.solution = propagate(scene, field.elements, transport,
+                             {parameters.tolerance, parameters.maxIterations, quiet, options.observer},
                              direct ? &*direct : nullptr, communicator);
   completeAtRoot(scene, field, std::move(subfields), std::move(transport), direct.has_value(), options.quiet,
                  communicator);

@@ -154,6 +154,15 @@ void conjugateGradients(const TransportMatrix& T, const Product& multiply, const
                                       : 0.0;
   result.ledger.push_back(account(0, T, s, U, GU, direct));
 
+  // The residual falls about geometrically: its decades down to the
+  // tolerance measure the way to go.
+  const auto decadesLeft = [&] {
+    const double residual = result.ledger.back().residual;
+    return residual > options.tolerance ? std::size_t(std::ceil(std::log10(residual / options.tolerance))) : 0;
+  };
+  const std::size_t decades = decadesLeft();
+  Progress progress("propagating", std::max<std::size_t>(decades, 1), "decades of residual", options.quiet,
+                    options.observer);
   glm::dvec3 rz(0.0), rzPrevious(0.0);
   int iteration = 0;
   while (result.ledger.back().residual > options.tolerance && iteration < options.maxIterations) {
@@ -177,8 +186,11 @@ void conjugateGradients(const TransportMatrix& T, const Product& multiply, const
       GU[x] += alpha * Gp[x];
     }
     rzPrevious = rz;
+    const std::size_t before = decadesLeft();
     result.ledger.push_back(account(iteration, T, s, U, GU, direct));
+    if (const std::size_t after = decadesLeft(); after < before) progress.advance(before - after);
   }
+  progress.finish();
   result.iterations = iteration;
 }
 

@@ -50,6 +50,9 @@ struct LedgerEntry {
 struct PropagationOptions {
   double tolerance = 1e-4; // stop when the residual power is below this fraction of the emitted power
   int maxIterations = 5000;
+  // Progress by decades of the residual's fall to the tolerance.
+  bool quiet = true;
+  Progress::Observer observer = {};
 };
 
 // The first bounce computed apart from the field (light_field.cpp samples it

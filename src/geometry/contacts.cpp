@@ -317,7 +317,7 @@ std::optional<std::array<glm::dvec3, 2>> crossingSegment(const Scene& scene, std
 
 } // namespace
 
-std::vector<Contact> findContacts(const Scene& scene, double tolerance) {
+std::vector<Contact> findContacts(const Scene& scene, double tolerance, Progress* progress) {
   const std::vector<std::uint32_t> surface = planarSurfaces(scene);
   const EdgeSharing sharing = shareEdges(scene, surface);
   const std::vector<std::array<bool, 3>>& boundary = sharing.boundary;
@@ -348,6 +348,7 @@ std::vector<Contact> findContacts(const Scene& scene, double tolerance) {
       }
       if (const auto crossing = crossingSegment(scene, w, frame, tolerance)) add((*crossing)[0], (*crossing)[1]);
     }
+    if (progress) progress->advance();
   });
   std::vector<Contact> contacts;
   for (const auto& list : perTriangle) contacts.insert(contacts.end(), list.begin(), list.end());

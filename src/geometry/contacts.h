@@ -4,6 +4,7 @@
 // emitter a hair below the ceiling). Light changes abruptly across such a
 // line, so the elements are cut along it (geometry/elements).
 #include "geometry/scene.h"
+#include "util/progress.h"
 
 #include <glm/glm.hpp>
 
@@ -28,6 +29,7 @@ struct Contact {
 // A segment along the triangle's own edge is left out unless that edge is
 // inside the triangle's planar surface (a seam under a wall), since nothing
 // straddles it. Triangles of the triangle's own surface make no contacts.
-std::vector<Contact> findContacts(const Scene& scene, double tolerance);
+// `progress`, if given, advances once per triangle searched.
+std::vector<Contact> findContacts(const Scene& scene, double tolerance, Progress* progress = nullptr);
 
 } // namespace vlf

@@ -84,7 +84,8 @@ struct CellContact {
 };
 } // namespace
 
-ElementMesh::ElementMesh(const Scene& scene, double elementSize, ContactCuts cuts) : elementSize_(elementSize) {
+ElementMesh::ElementMesh(const Scene& scene, double elementSize, ContactCuts cuts, Progress* progress)
+    : elementSize_(elementSize) {
   if (!(elementSize > 0.0) || !std::isfinite(elementSize))
     throw ParameterError("elementSize", std::to_string(elementSize) + ": must be a positive length");
   const double targetArea = elementArea(elementSize);
@@ -110,7 +111,7 @@ ElementMesh::ElementMesh(const Scene& scene, double elementSize, ContactCuts cut
     std::fill_n(area_.begin() + firstElement_[t], std::size_t(m) * m, a);
   }
   latticeCells_ = parent_.size();
-  if (cuts == ContactCuts::Cut) cutAlongContacts(scene);
+  if (cuts == ContactCuts::Cut) cutAlongContacts(scene, progress);
 }
 
 namespace {
@@ -149,8 +150,8 @@ std::map<std::uint32_t, std::vector<CellContact>> touchedCells(const ElementMesh
 }
 } // namespace
 
-void ElementMesh::cutAlongContacts(const Scene& scene) {
-  const std::vector<Contact> contacts = findContacts(scene, contactTolerance * elementSize_);
+void ElementMesh::cutAlongContacts(const Scene& scene, Progress* progress) {
+  const std::vector<Contact> contacts = findContacts(scene, contactTolerance * elementSize_, progress);
   cutOf_.assign(latticeCells_, none);
   for (auto& [cell, list] : touchedCells(*this, contacts)) {
     // The longest first; ties (and the order of equal lines) by contact number.

@@ -7,6 +7,7 @@
 // from both sides of a contact. The diffuse radiance of each element side is
 // the solution.
 #include "geometry/scene.h"
+#include "util/progress.h"
 
 #include <glm/glm.hpp>
 
@@ -63,7 +64,9 @@ public:
   // equilateral triangle of side elementSize (by area rather than edge length,
   // so slivers are not cut into thousands of slivers), then cuts the cells
   // along contacts found within elementSize / 8 of each triangle.
-  ElementMesh(const Scene& scene, double elementSize, ContactCuts cuts = ContactCuts::Cut);
+  // `progress`, if given, advances once per triangle searched for contacts
+  // (most of the time on a large scene).
+  ElementMesh(const Scene& scene, double elementSize, ContactCuts cuts = ContactCuts::Cut, Progress* progress = nullptr);
 
   std::size_t size() const { return parent_.size(); }
   double elementSize() const { return elementSize_; }
@@ -107,7 +110,7 @@ private:
     std::array<ContactPlane, maxCuts> planes;
     std::array<std::uint32_t, 1 << maxCuts> elementOf;
   };
-  void cutAlongContacts(const Scene& scene);
+  void cutAlongContacts(const Scene& scene, Progress* progress);
   // The lines of the first contacts (up to maxCuts, collinear ones once).
   Cut linesThrough(const Scene& scene, std::uint32_t cell, const std::vector<const Contact*>& longestFirst) const;
   // The cell's parts: new elements for all but the first, their areas and outlines.

@@ -902,7 +902,7 @@ FieldFileInfo readFieldFileInfo(const fs::path& path) {
   return reporting(path, [&] { return openField(path).info; });
 }
 
-LightField loadLightField(const fs::path& path, const Scene& scene) {
+LightField loadLightField(const fs::path& path, const Scene& scene, bool quiet) {
   return reporting(path, [&] {
     OpenedField opened = openField(path);
     const FieldFileInfo& info = opened.info;
@@ -914,7 +914,9 @@ LightField loadLightField(const fs::path& path, const Scene& scene) {
     field.parameters = info.parameters;
     field.sceneHash = info.sceneHash;
     field.directions = DirectionSet::withCount(info.parameters.directions);
-    field.elements = ElementMesh(scene, info.parameters.elementSize);
+    Progress progress("cutting the scene into elements", scene.triangleCount(), "triangles", quiet);
+    field.elements = ElementMesh(scene, info.parameters.elementSize, ContactCuts::Cut, &progress);
+    progress.finish();
     if (field.elements.size() != info.elements ||
         elementMeshChecksum(scene, field.elements) != info.elementMeshChecksum)
       refuse(

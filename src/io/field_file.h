@@ -72,7 +72,9 @@ void saveLightField(const LightField& field, const Scene& scene, const std::file
 // foreign, out-of-version, damaged or inconsistent file (the checksum and the
 // structure walk cover every byte at once; the pair grids' own consistency is
 // checked when they are decoded) or when it was built for another scene.
-LightField loadLightField(const std::filesystem::path& path, const Scene& scene);
+// Unless quiet, rebuilding the element mesh (seconds at a million
+// triangles) shows progress.
+LightField loadLightField(const std::filesystem::path& path, const Scene& scene, bool quiet = true);
 
 struct PairGridInfo {
   std::string name; // pair_00042

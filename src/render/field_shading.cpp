@@ -301,8 +301,14 @@ void FieldShading::reconstructionTerms(std::size_t vertexCount) {
       termStart_[v + 1] = std::uint32_t(out.size() - first); // a count until joined
     }
   });
+  std::size_t total = 0;
+  for (const std::vector<Term>& part : blockTerms) total += part.size();
   terms_.clear();
-  for (const std::vector<Term>& part : blockTerms) terms_.insert(terms_.end(), part.begin(), part.end());
+  terms_.reserve(total);
+  for (std::vector<Term>& part : blockTerms) {
+    terms_.insert(terms_.end(), part.begin(), part.end());
+    part = {}; // freed as it goes: a million triangles make 16 M terms
+  }
   for (std::size_t v = 0; v < vertexCount; ++v) termStart_[v + 1] += termStart_[v];
 }
 
