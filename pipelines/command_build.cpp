@@ -1,5 +1,6 @@
 // vlf build SCENE -o FIELD.vdb: construct the light field of a static scene,
-// in this process or, under mpirun, split across the ranks of the job.
+// in this process or, under mpirun (or with --ranks K, which runs it),
+// split across the ranks of the job.
 #include "io/atomic_file.h"
 #include "commands.h"
 #include "mpi_communicator.h"
@@ -8,11 +9,20 @@
 #include "summary.h"
 #include "io/text_file.h"
 
+#include "util/child_process.h"
+#include "util/error.h"
+
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace vlf::cli {
 
@@ -21,8 +31,49 @@ struct BuildCommandOptions {
   std::string scene, output, report;
   FieldOptions field;
   bool half = false, uncompressed = false, reproducible = false;
-  int threads = 0;
+  int threads = 0, ranks = 0;
 };
+
+// This command line (from /proc/self/cmdline) without argv[0] and without
+// its --ranks option.
+std::vector<std::string> argumentsWithoutRanks() {
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);
+  std::vector<std::string> arguments;
+  for (std::string argument; std::getline(in, argument, '\0');) arguments.push_back(argument);
+  std::vector<std::string> kept;
+  for (std::size_t k = 1; k < arguments.size(); ++k) {
+    if (arguments[k] == "--ranks") ++k; // and its value
+    else if (!arguments[k].starts_with("--ranks=")) kept.push_back(arguments[k]);
+  }
+  return kept;
+}
+
+// vlf build --ranks K: this command again under `mpirun -np K` on this
+// machine. mpirun ends the job when a rank fails; a rank that exits with 2
+// has said why, and anything else (a rank killed, mpirun's own failure) is
+// said here, with status 2 as for any failed build. Rank 0 writes the file
+// only once every rank has finished its part, so a failed job leaves none.
+void buildAcrossRanks(int ranks) {
+  if (MpiCommunicator::launched()) {
+    const char* rank = std::getenv("OMPI_COMM_WORLD_RANK");
+    if (rank && std::string(rank) != "0") std::exit(2); // rank 0 says why, once
+    throw InputError("--ranks cannot be given under mpirun, which sets the ranks");
+  }
+  std::vector<std::string> command = {"mpirun", "-np", std::to_string(ranks), "--oversubscribe"};
+  if (geteuid() == 0) command.push_back("--allow-run-as-root"); // the user asked for the ranks
+  command.push_back(std::filesystem::read_symlink("/proc/self/exe").string());
+  for (std::string& argument : argumentsWithoutRanks()) command.push_back(std::move(argument));
+  ChildExit end;
+  try {
+    end = runChild(command);
+  } catch (const std::runtime_error& e) {
+    throw InputError(std::string(e.what()) + " (Debian's openmpi-bin provides mpirun)");
+  }
+  if (end.succeeded()) return;
+  if (end.exited && end.status == 2) std::exit(2); // a rank has said why
+  throw InputError("the build across " + std::to_string(ranks) + " ranks failed (mpirun: " + end.describe() +
+                   (end.exited && end.status > 128 ? ", a rank was killed" : "") + "); nothing was written");
+}
 
 // Builds the field (rank 0 of a job gets it whole) and, at rank 0, writes the
 // file, the summary and the report.
@@ -62,8 +113,16 @@ void addBuildCommand(CLI::App& app) {
                     "Store the times and the peak memory as 0, so that the same scene and parameters give the same "
                     "bytes whatever the thread or rank count");
   command->add_option("--threads", o->threads, "Worker threads (0: all cores); results do not depend on it");
+  command->add_option("--ranks", o->ranks,
+                      "Split the build across this many processes on this machine (runs mpirun; 0: one process); "
+                      "the same file")
+      ->check(CLI::Range(0, 4096));
   o->field.add(*command);
   command->callback([o] {
+    if (o->ranks > 0) {
+      buildAcrossRanks(o->ranks);
+      return;
+    }
     const std::unique_ptr<MpiCommunicator> mpi = MpiCommunicator::fromLauncher();
     const int rank = mpi ? mpi->rank() : 0;
     // Bad input first, at every rank, and agreed on before any rank waits

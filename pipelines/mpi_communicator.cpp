@@ -29,9 +29,13 @@ void sumInPlace(void* data, std::size_t count, std::size_t bytesPerValue, MPI_Da
 }
 } // namespace
 
-std::unique_ptr<MpiCommunicator> MpiCommunicator::fromLauncher() {
+bool MpiCommunicator::launched() {
   // Open MPI's and MPICH's launchers say so in the environment.
-  if (!std::getenv("OMPI_COMM_WORLD_SIZE") && !std::getenv("PMI_SIZE")) return nullptr;
+  return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE");
+}
+
+std::unique_ptr<MpiCommunicator> MpiCommunicator::fromLauncher() {
+  if (!launched()) return nullptr;
   return std::unique_ptr<MpiCommunicator>(new MpiCommunicator());
 }
 

@@ -14,6 +14,8 @@ public:
   // MPI initialised when mpirun (or another MPI launcher) started this
   // process; nullptr otherwise.
   static std::unique_ptr<MpiCommunicator> fromLauncher();
+  // Whether an MPI launcher started this process.
+  static bool launched();
   ~MpiCommunicator() override; // MPI_Finalize
   MpiCommunicator(const MpiCommunicator&) = delete;
   MpiCommunicator& operator=(const MpiCommunicator&) = delete;

@@ -162,3 +162,32 @@ TEST_F(MpiBuild, AKilledRankEndsTheJobAndWritesNothing) {
     EXPECT_EQ(strayFiles({"field.vdb"}), std::vector<std::string>());
   }
 }
+
+// vlf build --ranks K runs mpirun itself: the same file as one process, and
+// a killed rank is a failed build like any other, with status 2, its reason
+// and nothing written, where mpirun alone exits with 137.
+TEST_F(MpiBuild, RanksRunsTheJobAndAKilledRankIsStatus2) {
+  const std::string scene = (kScenes / "cornell-box.obj").string();
+  const std::string args = "'" + scene + "' --reproducible --quality draft";
+  ASSERT_EQ(build(0, args + " -o one.vdb"), 0) << output;
+  ASSERT_EQ(build(0, args + " --ranks 3 -o three.vdb"), 0) << output;
+  EXPECT_TRUE(readText(folder / "three.vdb") == readText(folder / "one.vdb"));
+
+  std::ofstream(folder / "field.vdb") << "an older field\n";
+  EXPECT_EQ(build(0, args + " --ranks 3 -o field.vdb", "VLF_TEST_RANK_FAILURE=1:3:kill"), 2) << output;
+  EXPECT_NE(output.find("vlf: error: the build across 3 ranks failed (mpirun: exit status 137, a rank was killed); "
+                        "nothing was written"),
+            std::string::npos)
+      << output;
+  EXPECT_EQ(readText(folder / "field.vdb"), "an older field\n");
+
+  // A rank's own error is told once, by that rank.
+  EXPECT_EQ(build(0, args + " --ranks 3 -o field.vdb", "VLF_TEST_RANK_FAILURE=2:6:error"), 2) << output;
+  EXPECT_EQ(occurrences(output, "vlf: error:"), 1u) << output;
+  EXPECT_EQ(readText(folder / "field.vdb"), "an older field\n");
+  EXPECT_EQ(strayFiles({"one.vdb", "three.vdb", "field.vdb"}), std::vector<std::string>());
+
+  // Under mpirun the ranks are mpirun's.
+  EXPECT_EQ(build(2, args + " --ranks 3 -o other.vdb"), 2) << output;
+  EXPECT_NE(output.find("--ranks cannot be given under mpirun"), std::string::npos) << output;
+}
