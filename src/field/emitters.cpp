@@ -5,6 +5,7 @@
 #include <map>
 #include <numbers>
 #include <numeric>
+#include <span>
 #include <tuple>
 
 namespace vlf {
@@ -207,70 +208,47 @@ void Emitters::addLamps(const Scene& scene) {
 
 glm::dvec3 Emitters::irradiance(const EmbreeScene& embree, const glm::dvec3& x, const glm::dvec3& n, int samples,
                                 std::uint64_t seed) const {
-  if (triangles_.empty() || samples <= 0) return glm::dvec3(0.0);
   // A Hammersley set shifted by a per-seed random offset (Cranley-Patterson
   // rotation): stratified for any count and unbiased. The first coordinate
   // picks the emitter through the CDF and, rescaled, serves on it as well.
-  const double epsilon = rayOffset * sceneRadius_;
   const double shiftA = unitFromHash(hashMix(seed, 0x51)), shiftB = unitFromHash(hashMix(seed, 0x52));
-  const bool analytic = triangles_.size() <= maxAnalyticTriangles;
-  Seen seen;
-  if (analytic) {
-    seen = seenFrom(x, n);
-    if (seen.exact == glm::dvec3(0.0)) return seen.exact;
-  }
-  glm::dvec3 sum(0.0), unoccludedSum(0.0);
-  for (int k = 0; k < samples; ++k) {
-    const double a = std::fmod((k + 0.5) / samples + shiftA, 1.0);
-    const double b = std::fmod(radicalInverse2(std::uint32_t(k)) + shiftB, 1.0);
-    const PointSample light = analytic ? samplePoint(seen, a, b) : samplePoint(a, b);
-    const glm::dvec3& y = light.position;
-    glm::dvec3 toLight = y - x;
-    const double r2 = glm::dot(toLight, toLight);
-    if (r2 <= 0.0) continue;
-    const double r = std::sqrt(r2);
-    toLight /= r;
-    const double cosReceiver = glm::dot(n, toLight);
-    const double cosEmitter = -glm::dot(light.normal, toLight); // one-sided: the front must face x
-    if (cosReceiver <= 0.0 || cosEmitter <= 0.0) continue;
-    // E = integral Le cos_x cos_y / r^2 dA
-    const glm::dvec3 contribution = light.radiance * (cosReceiver * cosEmitter / (r2 * light.areaPdf));
-    unoccludedSum += contribution;
-    // Both ends leave their surfaces along the normals: a ray grazing either
-    // surface would otherwise meet it within float rounding over a long stretch.
-    const glm::dvec3 origin = x + epsilon * n, toSample = y + epsilon * light.normal - origin;
-    const double distance = glm::length(toSample);
-    if (!embree.occluded(origin, toSample / distance, 0.0, distance)) sum += contribution;
-  }
-  if (!analytic) return sum / double(samples);
-  glm::dvec3 result;
-  for (int c = 0; c < 3; ++c)
-    // No sample landed where the emitters are seen: the visible part is a
-    // sliver too thin to sample, take it as unoccluded.
-    result[c] = unoccludedSum[c] > 0.0 ? seen.exact[c] * sum[c] / unoccludedSum[c] : seen.exact[c];
-  return result;
+  return shadowRays(embree, x, n, samples, [&](int k) {
+           return glm::dvec2(std::fmod((k + 0.5) / samples + shiftA, 1.0),
+                             std::fmod(radicalInverse2(std::uint32_t(k)) + shiftB, 1.0));
+         })
+      .irradiance;
 }
 
+namespace {
+
+// Where u falls in a cumulative distribution (non-decreasing, last 1): the
+// entry, its share, and u rescaled to [0, 1] within it. With skipEmpty the
+// first entry above u, so that one of share 0 is never picked; otherwise
+// the first not below it.
+struct Pick {
+  std::size_t index;
+  double share, within;
+};
+Pick pick(std::span<const double> cdf, double u, bool skipEmpty) {
+  const auto found =
+      skipEmpty ? std::upper_bound(cdf.begin(), cdf.end(), u) : std::lower_bound(cdf.begin(), cdf.end(), u);
+  const std::size_t k = std::min(std::size_t(found - cdf.begin()), cdf.size() - 1);
+  const double lo = k == 0 ? 0.0 : cdf[k - 1], share = cdf[k] - lo;
+  return {k, share, std::clamp((u - lo) / share, 0.0, 1.0)};
+}
+
+} // namespace
+
 Emitters::PointSample Emitters::samplePoint(double a, double b) const {
-  const auto pick = std::size_t(std::lower_bound(cdf_.begin(), cdf_.end(), a) - cdf_.begin());
-  const std::size_t t = std::min(pick, triangles_.size() - 1);
-  const double lo = t == 0 ? 0.0 : cdf_[t - 1];
-  return pointOn(t, (a - lo) / (cdf_[t] - lo), b, cdf_[t] - lo);
+  const Pick triangle = pick(cdf_, a, false);
+  return pointOn(triangle.index, triangle.within, b, triangle.share);
 }
 
 Emitters::PointSample Emitters::samplePoint(const Seen& seen, double a, double b) const {
-  const auto last = seen.cdf.begin() + std::ptrdiff_t(lamps_.size());
-  // The first lamp whose cumulative share passes a: never one of share 0.
-  const std::size_t l =
-      std::min(std::size_t(std::upper_bound(seen.cdf.begin(), last, a) - seen.cdf.begin()), lamps_.size() - 1);
-  const double lo = l == 0 ? 0.0 : seen.cdf[l - 1], share = seen.cdf[l] - lo;
-  const Lamp& lamp = lamps_[l];
-  const double within = std::clamp((a - lo) / share, 0.0, 1.0);
-  const std::size_t k =
-      std::min(std::size_t(std::lower_bound(lamp.cdf.begin(), lamp.cdf.end(), within) - lamp.cdf.begin()),
-               lamp.triangles.size() - 1);
-  const double below = k == 0 ? 0.0 : lamp.cdf[k - 1], part = lamp.cdf[k] - below;
-  return pointOn(lamp.triangles[k], (within - below) / part, b, share * part);
+  const Pick lamp = pick(std::span(seen.cdf.data(), lamps_.size()), a, true);
+  const Lamp& picked = lamps_[lamp.index];
+  const Pick triangle = pick(picked.cdf, lamp.within, false);
+  return pointOn(picked.triangles[triangle.index], triangle.within, b, lamp.share * triangle.share);
 }
 
 Emitters::PointSample Emitters::pointOn(std::size_t t, double u, double b, double probability) const {

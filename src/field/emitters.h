@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +33,21 @@ public:
   // in (seed, samples).
   glm::dvec3 irradiance(const EmbreeScene& embree, const glm::dvec3& x, const glm::dvec3& n, int samples,
                         std::uint64_t seed) const;
+
+  // The estimate irradiance() makes, from `rays` shadow rays through points
+  // pointOnSquare(k), k = 0..rays-1, of the unit square (mapped onto the
+  // emitters by samplePoint), and what they saw: how many reached an emitter
+  // and how many were stopped (a ray that meets an emitter's back or x's
+  // horizon counts for neither). exactSeen: the analytic term is used and
+  // is not zero, so that a set in which no ray counted still saw a sliver.
+  struct ShadowRays {
+    glm::dvec3 irradiance{0.0};
+    int visible = 0, hidden = 0;
+    bool exactSeen = false;
+  };
+  template <class PointOnSquare>
+  ShadowRays shadowRays(const EmbreeScene& occluders, const glm::dvec3& x, const glm::dvec3& n, int rays,
+                        PointOnSquare&& pointOnSquare) const;
 
   // Lambert's formula over every emitter front that faces x, clipped to the
   // hemisphere of n: E = sum Le/2 |sum_k theta_k n . g_k|. A lamp that is one
@@ -103,6 +119,55 @@ private:
   glm::dvec3 emittedPower_{0.0};
   double sceneRadius_ = 1.0;
 };
+
+template <class PointOnSquare>
+Emitters::ShadowRays Emitters::shadowRays(const EmbreeScene& occluders, const glm::dvec3& x, const glm::dvec3& n,
+                                          int rays, PointOnSquare&& pointOnSquare) const {
+  ShadowRays result;
+  if (triangles_.empty() || rays <= 0) return result;
+  const bool analytic = !lamps_.empty();
+  Seen seen;
+  if (analytic) {
+    seen = seenFrom(x, n);
+    if (seen.exact == glm::dvec3(0.0)) return result;
+    result.exactSeen = true;
+  }
+  const double epsilon = rayOffset * sceneRadius_;
+  glm::dvec3 visibleSum(0.0), total(0.0);
+  for (int k = 0; k < rays; ++k) {
+    const glm::dvec2 u = pointOnSquare(k);
+    const PointSample light = analytic ? samplePoint(seen, u.x, u.y) : samplePoint(u.x, u.y);
+    glm::dvec3 toLight = light.position - x;
+    const double r2 = glm::dot(toLight, toLight);
+    if (r2 <= 0.0) continue;
+    toLight /= std::sqrt(r2);
+    const double cosReceiver = glm::dot(n, toLight);
+    const double cosEmitter = -glm::dot(light.normal, toLight); // one-sided: the front must face x
+    if (cosReceiver <= 0.0 || cosEmitter <= 0.0) continue;
+    // E = integral Le cos_x cos_y / r^2 dA
+    const glm::dvec3 contribution = light.radiance * (cosReceiver * cosEmitter / (r2 * light.areaPdf));
+    total += contribution;
+    // Both ends leave their surfaces along the normals: a ray grazing either
+    // surface would otherwise meet it within float rounding over a long stretch.
+    const glm::dvec3 origin = x + epsilon * n, toSample = light.position + epsilon * light.normal - origin;
+    const double distance = glm::length(toSample);
+    if (occluders.occluded(origin, toSample / distance, 0.0, distance)) {
+      ++result.hidden;
+    } else {
+      ++result.visible;
+      visibleSum += contribution;
+    }
+  }
+  if (!analytic) {
+    result.irradiance = visibleSum / double(rays);
+    return result;
+  }
+  for (int c = 0; c < 3; ++c)
+    // No ray landed where the emitters are seen: the visible part is a
+    // sliver too thin to sample, take it as unoccluded.
+    result.irradiance[c] = total[c] > 0.0 ? seen.exact[c] * visibleSum[c] / total[c] : seen.exact[c];
+  return result;
+}
 
 // The scene's emitting triangles joined into lamps: those that share a vertex
 // position, a material and a plane, each lamp in the order of its first

@@ -34,8 +34,6 @@ public:
 
 private:
   Emitters emitters_;
-  bool analytic_;
-  double epsilon_; // the ray offset at the scene's scale
 };
 
 } // namespace vlf
