@@ -226,36 +226,67 @@ glm::dvec3 FieldShading::smoothIndirectIrradiance(const SurfacePoint& point, Sid
   return glm::max(interpolate(indirectIrradiance_, point, side), glm::dvec3(0.0));
 }
 
-void FieldShading::reconstructionTerms(std::size_t vertexCount) {
+FieldShading::VertexRings FieldShading::vertexRings(std::size_t vertexCount) const {
   const ElementMesh& mesh = field_.elements;
-  std::vector<std::uint32_t> ringStart(vertexCount + 1, 0), ring(3 * mesh.size());
+  VertexRings rings;
+  rings.start.assign(vertexCount + 1, 0);
+  rings.ring.resize(3 * mesh.size());
   for (const auto& corners : elementVertices_)
-    for (const std::uint32_t v : corners) ++ringStart[v + 1];
-  for (std::size_t v = 0; v < vertexCount; ++v) ringStart[v + 1] += ringStart[v];
-  std::vector<std::uint32_t> filled(ringStart.begin(), ringStart.end() - 1);
-  std::vector<glm::dvec3> centroid(mesh.size()), position(vertexCount);
+    for (const std::uint32_t v : corners) ++rings.start[v + 1];
+  for (std::size_t v = 0; v < vertexCount; ++v) rings.start[v + 1] += rings.start[v];
+  std::vector<std::uint32_t> filled(rings.start.begin(), rings.start.end() - 1);
+  rings.centroid.resize(mesh.size());
+  rings.position.resize(vertexCount);
   for (std::uint32_t e = 0; e < mesh.size(); ++e) {
-    centroid[e] = mesh.centroid(scene_, e);
+    rings.centroid[e] = mesh.centroid(scene_, e);
     const std::uint32_t t = mesh.parent(e);
     const glm::dvec3 p0 = scene_.vertex(t, 0), e1 = scene_.vertex(t, 1) - p0, e2 = scene_.vertex(t, 2) - p0;
     const auto corners = mesh.latticeCorners(e);
     for (int c = 0; c < 3; ++c) {
       const std::uint32_t v = elementVertices_[e][c];
-      ring[filled[v]++] = e;
-      position[v] = p0 + corners[c].x * e1 + corners[c].y * e2;
+      rings.ring[filled[v]++] = e;
+      rings.position[v] = p0 + corners[c].x * e1 + corners[c].y * e2;
     }
   }
-  const auto around = [&](std::uint32_t v) {
-    return std::span<const std::uint32_t>(ring.data() + ringStart[v], ring.data() + ringStart[v + 1]);
-  };
+  return rings;
+}
 
-  // A vertex on a surface's edge or on a contact has its elements on one side:
-  // their mean is the light a little inside, too flat where the light falls
-  // towards the edge (the floor at a block's foot, a room's corners). So the
-  // mean is moved to the vertex along the gradient fitted, by area-weighted
-  // least squares, to the elements around the ring's vertices (on the same
-  // side of every contact, since split vertices are not shared). Inside a
-  // surface the ring's centroid is the vertex and nothing moves.
+// A vertex on a surface's edge or on a contact has its elements on one side:
+// their mean is the light a little inside, too flat where the light falls
+// towards the edge (the floor at a block's foot, a room's corners). So the
+// mean is moved to the vertex along the gradient fitted, by area-weighted
+// least squares, to the elements around the ring's vertices (on the same
+// side of every contact, since split vertices are not shared). Inside a
+// surface the ring's centroid is the vertex and nothing moves.
+void FieldShading::vertexTerms(std::uint32_t v, const VertexRings& rings, std::vector<Term>& terms,
+                               std::vector<std::uint32_t>& wide) const {
+  const ElementMesh& mesh = field_.elements;
+  terms.clear();
+  wide.clear();
+  double area = 0.0;
+  glm::dvec3 mean(0.0);
+  for (const std::uint32_t e : rings.around(v)) {
+    area += mesh.area(e);
+    mean += mesh.area(e) * rings.centroid[e];
+  }
+  if (area > 0.0) {
+    mean /= area;
+    for (const std::uint32_t e : rings.around(v)) terms.push_back({e, mesh.area(e) / area});
+    // Inside a surface the ring's centroid is the vertex, up to rounding.
+    if (glm::length(rings.position[v] - mean) > centredTolerance * mesh.elementSize()) {
+      for (const std::uint32_t e : rings.around(v))
+        for (const std::uint32_t w : elementVertices_[e])
+          for (const std::uint32_t f : rings.around(w)) wide.push_back(f);
+      std::sort(wide.begin(), wide.end());
+      wide.erase(std::unique(wide.begin(), wide.end()), wide.end());
+      addGradientTerms(wide, rings.centroid, rings.position[v] - mean, terms);
+    }
+  }
+  std::sort(terms.begin(), terms.end(), [](const Term& x, const Term& y) { return x.element < y.element; });
+}
+
+void FieldShading::reconstructionTerms(std::size_t vertexCount) {
+  const VertexRings rings = vertexRings(vertexCount);
   // In blocks of vertices in parallel, each block's terms then joined in
   // vertex order: the same terms for any thread count.
   constexpr std::uint32_t block = 4096;
@@ -264,35 +295,13 @@ void FieldShading::reconstructionTerms(std::size_t vertexCount) {
   termStart_.assign(vertexCount + 1, 0);
   tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t b) {
     std::vector<Term>& out = blockTerms[b];
-    std::vector<Term> vertexTerms;
+    std::vector<Term> terms;
     std::vector<std::uint32_t> wide;
     const auto last = std::uint32_t(std::min<std::size_t>(vertexCount, std::size_t(b + 1) * block));
     for (std::uint32_t v = b * block; v < last; ++v) {
-      vertexTerms.clear();
-      wide.clear();
-      double area = 0.0;
-      glm::dvec3 mean(0.0);
-      for (const std::uint32_t e : around(v)) {
-        area += mesh.area(e);
-        mean += mesh.area(e) * centroid[e];
-      }
-      if (area > 0.0) {
-        mean /= area;
-        for (const std::uint32_t e : around(v)) vertexTerms.push_back({e, mesh.area(e) / area});
-        // Inside a surface the ring's centroid is the vertex, up to rounding.
-        if (glm::length(position[v] - mean) > centredTolerance * mesh.elementSize()) {
-          for (const std::uint32_t e : around(v))
-            for (const std::uint32_t w : elementVertices_[e])
-              for (const std::uint32_t f : around(w)) wide.push_back(f);
-          std::sort(wide.begin(), wide.end());
-          wide.erase(std::unique(wide.begin(), wide.end()), wide.end());
-          addGradientTerms(wide, centroid, position[v] - mean, vertexTerms);
-        }
-      }
-      std::sort(vertexTerms.begin(), vertexTerms.end(),
-                [](const Term& x, const Term& y) { return x.element < y.element; });
+      vertexTerms(v, rings, terms, wide);
       const std::size_t first = out.size();
-      for (const Term& term : vertexTerms) {
+      for (const Term& term : terms) { // the terms of one element summed
         if (out.size() > first && out.back().element == term.element)
           out.back().weight += term.weight;
         else

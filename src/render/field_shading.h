@@ -114,6 +114,19 @@ private:
   // vertices they share; returns the new vertex count.
   std::size_t splitVerticesAtContacts(std::size_t vertexCount);
   void reconstructionTerms(std::size_t vertexCount);
+  // The elements around each vertex, each element's centroid and each vertex's position.
+  struct VertexRings {
+    std::vector<std::uint32_t> start, ring; // per vertex, into ring; one more at the end
+    std::vector<glm::dvec3> centroid, position;
+    std::span<const std::uint32_t> around(std::uint32_t v) const {
+      return {ring.data() + start[v], ring.data() + start[v + 1]};
+    }
+  };
+  VertexRings vertexRings(std::size_t vertexCount) const;
+  // Vertex v's terms before those of one element are summed, in element
+  // order; `wide` is scratch space.
+  void vertexTerms(std::uint32_t v, const VertexRings& rings, std::vector<Term>& terms,
+                   std::vector<std::uint32_t>& wide) const;
   // Appends the terms that move a vertex's ring mean by `offset` along the
   // gradient that `elements` fit.
   void addGradientTerms(std::span<const std::uint32_t> elements, const std::vector<glm::dvec3>& centroid,
