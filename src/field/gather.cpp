@@ -1,14 +1,15 @@
 #include "field/gather.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 
 namespace vlf {
 
 double crossingDepth(const Scene& scene, const ElementMesh& elements, const SubfieldGrid& grid, std::size_t cell,
-                     std::uint32_t element) {
+                     std::uint32_t element, const glm::dvec3& n) {
   const std::uint32_t t = elements.parent(element);
-  const glm::dvec3 n = scene.normal(t);
   const int n_ = grid.resolution;
   const glm::dvec3 origin = grid.rayOrigin(int(cell % n_), int(cell / n_));
   const double facing = glm::dot(grid.w, n);
@@ -17,7 +18,9 @@ double crossingDepth(const Scene& scene, const ElementMesh& elements, const Subf
 }
 
 FieldGather::FieldGather(const Scene& scene, const LightField& field)
-    : scene_(scene), field_(field) {}
+    : scene_(scene), field_(field), normals_(scene.triangleCount()) {
+  tbb::parallel_for(std::size_t(0), normals_.size(), [&](std::size_t t) { normals_[t] = scene.normal(t); });
+}
 
 bool FieldGather::upstream(std::size_t pair, std::size_t cell, const glm::dvec3& x, bool forward,
                            const Reading& reading, glm::dvec3& radiance) const {
@@ -31,14 +34,16 @@ bool FieldGather::upstream(std::size_t pair, std::size_t cell, const glm::dvec3&
   // before x; travelling -w, the first one after it. A ray through a deep
   // scene crosses hundreds of surfaces, so the search halves.
   const auto first = s.crossings.begin() + s.rayStart[cell], last = s.crossings.begin() + s.rayStart[cell + 1];
-  const auto depthOf = [&](std::uint32_t element) { return crossingDepth(scene_, field_.elements, g, cell, element); };
+  const auto depthOf = [&](std::uint32_t element) {
+    return crossingDepth(scene_, field_.elements, g, cell, element, normals_[field_.elements.parent(element)]);
+  };
   const auto beyond = forward ? std::partition_point(first, last, [&](std::uint32_t e) { return depthOf(e) < depth; })
                               : std::partition_point(first, last, [&](std::uint32_t e) { return depthOf(e) <= depth; });
   if (forward ? beyond == first : beyond == last) return false;
   const std::uint32_t element = forward ? *(beyond - 1) : *beyond;
   const glm::dvec3 travel = forward ? g.w : -g.w;
   // The source sends light along `travel` from its side facing that way.
-  const Side side = glm::dot(scene_.normal(field_.elements.parent(element)), travel) >= 0.0 ? Front : Back;
+  const Side side = glm::dot(normals_[field_.elements.parent(element)], travel) >= 0.0 ? Front : Back;
   radiance = field_.radiance(element, side);
   if (!reading.withEmission) radiance -= sideEmission(scene_, field_.elements, sideIndex(element, side));
   return true;

@@ -58,6 +58,7 @@ private:
 
   const Scene& scene_;
   const LightField& field_;
+  std::vector<glm::dvec3> normals_; // per triangle
 };
 
 // Irradiance on the side of unit normal n from `incoming(i)`, the radiance
@@ -79,8 +80,10 @@ glm::dvec3 hemisphereIrradiance(const DirectionSet& directions, const glm::dvec3
 }
 
 // Depth along +w, from the subfield's window plane, at which ray `cell` of
-// grid meets the plane of the element's parent triangle.
+// grid meets the plane of the element's parent triangle, whose unit normal
+// (Scene::normal, kept by the caller: a gather asks for it several times a
+// ray, and it was a fifth of a build) is `normal`.
 double crossingDepth(const Scene& scene, const ElementMesh& elements, const SubfieldGrid& grid, std::size_t cell,
-                     std::uint32_t element);
+                     std::uint32_t element, const glm::dvec3& normal);
 
 } // namespace vlf

@@ -49,7 +49,7 @@ bool ObjectGather::upstream(std::size_t pair, std::size_t cell, const glm::dvec3
     const Plane& plane = planes_[field_.elements.parent(element)];
     const double facing = glm::dot(plane.normal, g.w);
     const double d = facing != 0.0 ? (plane.offset - glm::dot(plane.normal, origin)) / facing
-                                   : crossingDepth(scene_, field_.elements, g, cell, element);
+                                   : crossingDepth(scene_, field_.elements, g, cell, element, plane.normal);
     if (forward && d >= depth) break; // this and all after are downstream
     if (!forward && d <= depth) continue;
     found = k;

@@ -417,7 +417,8 @@ glm::dvec3 FieldShading::lookupRadiance(const SurfacePoint& point, const glm::dv
       double nearest = tolerance;
       std::int64_t found = -1;
       for (std::uint32_t k = subfield.rayStart[ray]; k < subfield.rayStart[ray + 1]; ++k) {
-        const double offset = crossingDepth(scene_, mesh, grid, ray, subfield.crossings[k]) - depth;
+        const std::uint32_t element = subfield.crossings[k];
+        const double offset = crossingDepth(scene_, mesh, grid, ray, element, normals_[mesh.parent(element)]) - depth;
         if (std::abs(offset) <= nearest) {
           nearest = std::abs(offset);
           found = k;

@@ -193,7 +193,8 @@ void vtkLightFieldSlice::FillCrossings(vtkImageData* image, const vlf::Scene& sc
       continue;
     }
     const std::uint32_t e = subfield.crossings[forward ? begin + k : end - 1 - k];
-    const double alongW = vlf::crossingDepth(scene, field.elements, grid, cell, e);
+    const double alongW =
+      vlf::crossingDepth(scene, field.elements, grid, cell, e, scene.normal(field.elements.parent(e)));
     // The side facing d sends light along d.
     const vlf::Side ahead = vlf::sideFacing(scene, field.elements, e, d);
     const vlf::Side behind = ahead == vlf::Front ? vlf::Back : vlf::Front;
