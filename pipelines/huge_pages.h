@@ -5,7 +5,9 @@
 // glibc.malloc.hugetlb=1, and tunables are read only when a process starts,
 // so vlf re-executes itself once with it. On a virtual machine, where a page
 // fault is costly, vlf render of the 1.3 M-triangle building's stored field
-// went from 12.2 s to 8.1 s (docs/BENCHMARKS.md).
+// went from 12.2 s to 8.1 s (docs/BENCHMARKS.md). Starting twice costs about
+// 0.1 s (loading VTK's libraries again), so the ./vlf script sets the
+// tunable before the first start.
 
 namespace vlf::cli {
 
