@@ -231,6 +231,8 @@ TEST(Scene, PlanarSurfacesJoinOneMaterialInOnePlaneWhereverTheSceneIs) {
   EXPECT_NE(surface[4], surface[0]); // a parallel plane a little above
   EXPECT_NE(surface[5], surface[3]); // the same triangle in another material
   EXPECT_NE(surface[6], surface[0]); // a wall
+  // Numbered from 0 in the order of each surface's first triangle.
+  EXPECT_EQ(surface, (std::vector<std::uint32_t>{0, 0, 0, 0, 1, 2, 3}));
   // The grouping follows the geometry, not its unit or position.
   Scene moved = scene;
   for (glm::dvec3& p : moved.positions) p = 1000.0 * p + glm::dvec3(-3e4, 5e5, 7.0);
