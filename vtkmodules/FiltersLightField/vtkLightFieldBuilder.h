@@ -32,12 +32,7 @@ public:
   /**
    * The preset the parameters start from (default: DEFAULT).
    */
-  enum QualityPreset
-  {
-    DRAFT = 0,
-    DEFAULT = 1,
-    HIGH = 2
-  };
+  enum QualityPreset { DRAFT = 0, DEFAULT = 1, HIGH = 2 };
   vtkSetClampMacro(Quality, int, DRAFT, HIGH);
   vtkGetMacro(Quality, int);
   void SetQualityToDraft() { this->SetQuality(DRAFT); }

@@ -69,12 +69,12 @@ protected:
   vtkLightFieldProbe();
   ~vtkLightFieldProbe() override = default;
 
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
   double Point[3] = { 0.0, 0.0, 0.0 };
   double Radius = 1.0;
   int ImageHeight = 64;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 };
 
 #endif

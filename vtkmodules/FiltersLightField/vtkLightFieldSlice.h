@@ -73,12 +73,12 @@ protected:
   vtkLightFieldSlice();
   ~vtkLightFieldSlice() override = default;
 
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
   int Direction = -1;
   double DirectionNear[3] = { 0.0, 0.0, 1.0 };
   int CrossingIndex = 0;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
   // The point arrays of the image: at each ray, its CrossingIndex-th crossing.

@@ -53,6 +53,12 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
+   * The main window and its renderer.
+   */
+  vtkGetSmartPointerMacro(RenderWindow, vtkRenderWindow);
+  vtkGetNewMacro(Renderer, vtkRenderer);
+
+  /**
    * The element mesh to show, with its point array `radiance`.
    */
   void SetMeshConnection(vtkAlgorithmOutput* mesh);
@@ -78,9 +84,6 @@ public:
   void SetShowStatus(bool show);
   bool GetShowStatus() const { return this->ShowStatus; }
   ///@}
-
-  vtkGetSmartPointerMacro(RenderWindow, vtkRenderWindow);
-  vtkGetNewMacro(Renderer, vtkRenderer);
 
   /**
    * Drives the main window with `interactor` and the view's keys.
