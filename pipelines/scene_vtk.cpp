@@ -87,7 +87,11 @@ void writeAtomically(const std::filesystem::path& path, VtkMessages& messages,
 Scene loadSceneFile(const std::string& path) {
   VtkMessages messages;
   LoadReport report;
-  Scene scene = readSceneFile(path, true, &report);
+  // Files that read in well under a second show no progress.
+  constexpr std::uintmax_t progressFrom = 16 << 20;
+  std::error_code unknown;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, unknown);
+  Scene scene = readSceneFile(path, true, &report, unknown || bytes < progressFrom);
   for (const std::string& warning : report.warnings) std::cerr << "vlf: warning: " << warning << "\n";
   return scene;
 }

@@ -14,7 +14,8 @@ class vtkAlgorithm;
 namespace vlf::cli {
 
 // The static scene in `path`: .vtp through VTK, anything else as OBJ (+MTL).
-// InputError naming the file and the problem; warnings go to stderr.
+// InputError naming the file and the problem; warnings go to stderr, and
+// progress for an OBJ of 16 MB or more.
 Scene loadSceneFile(const std::string& path);
 
 // While it lives, VTK's errors and warnings come here instead of being

@@ -1,5 +1,7 @@
 #include "geometry/obj_loader.h"
 
+#include "util/progress.h"
+
 #include "util/error.h"
 
 #include <tiny_obj_loader.h>
@@ -144,6 +146,29 @@ std::string readTextFile(const fs::path& path, const std::string& kind) {
   return text;
 }
 
+// The scanned text, handed to tinyobjloader a megabyte at a time: it reads
+// the file in one call, and each chunk it takes advances `progress`.
+class ChunkedText final : public std::streambuf {
+public:
+  ChunkedText(std::string_view text, Progress& progress) : text_(text), progress_(progress) {}
+
+private:
+  int_type underflow() override {
+    if (position_ >= text_.size()) return traits_type::eof();
+    const std::size_t size = std::min(chunk, text_.size() - position_);
+    char* begin = const_cast<char*>(text_.data()) + position_; // the get area is only read
+    setg(begin, begin, begin + size);
+    position_ += size;
+    progress_.advance(size);
+    return traits_type::to_int_type(*begin);
+  }
+
+  static constexpr std::size_t chunk = std::size_t(1) << 20;
+  std::string_view text_;
+  Progress& progress_;
+  std::size_t position_ = 0;
+};
+
 // Opens a file for tinyobjloader, past a byte-order mark.
 std::ifstream openForTinyObj(const fs::path& path) {
   std::ifstream stream(path, std::ios::binary);
@@ -231,18 +256,25 @@ class ObjScanner {
 public:
   ObjScanner(fs::path path, bool requireMaterial) : path_(std::move(path)), requireMaterial_(requireMaterial) {}
 
-  ObjStructure scan(std::string_view text) {
+  // `progress` advances by the bytes scanned.
+  ObjStructure scan(std::string_view text, Progress& progress) {
     if (text.empty()) throw InputError(path_.string() + ": empty file (no faces)");
     Lines lines(text);
     std::string_view line;
+    std::size_t reported = 0;
     while (lines.next(line)) {
       lineNumber_ = lines.number();
+      if (lineNumber_ % 4096 == 0) {
+        progress.advance(lines.position() - reported);
+        reported = lines.position();
+      }
       Words words(line);
       const std::optional<std::string_view> keyword = words.next();
       if (!keyword || keyword->front() == '#') continue;
       ++statementCount_;
       statement(*keyword, words, line);
     }
+    progress.advance(text.size() - reported);
     finish();
     return std::move(structure_);
   }
@@ -545,7 +577,7 @@ private:
 
   [[noreturn]] void inconsistent(const std::string& what) const {
     throw InputError(file_ + ": tinyobjloader read the " + what +
-                     " differently from the validation pass (was the file changed while loading?)");
+                     " differently from the validation pass, from the same bytes");
   }
 
   std::string file_;
@@ -555,25 +587,30 @@ private:
 
 } // namespace
 
-Scene loadObj(const std::filesystem::path& path, bool requireEmitter, LoadReport* report) {
+Scene loadObj(const std::filesystem::path& path, bool requireEmitter, LoadReport* report, bool quiet) {
   const std::string file = path.string();
-  const ObjStructure structure = ObjScanner(path, requireEmitter).scan(readTextFile(path, "OBJ file"));
+  const std::string text = readTextFile(path, "OBJ file");
+  // Two passes over the bytes: the validation, then tinyobjloader's.
+  Progress progress("reading " + path.filename().string(), 2 * text.size(), "bytes", quiet);
+  const ObjStructure structure = ObjScanner(path, requireEmitter).scan(text, progress);
 
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   std::string warning, error;
-  std::ifstream stream = openForTinyObj(path);
+  ChunkedText chunks(text, progress);
+  std::istream stream(&chunks);
   MtlFileReader mtlReader(path.parent_path());
   // Not triangulated: tinyobjloader's triangulation may reorder corners, and
   // we fan-triangulate in linear time keeping the winding.
-  if (!stream || !tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &stream, &mtlReader,
-                                   /*triangulate=*/false, /*default_vcols_fallback=*/false))
+  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &stream, &mtlReader,
+                        /*triangulate=*/false, /*default_vcols_fallback=*/false))
     throw InputError(file + ": tinyobjloader: " +
                      (error.empty() ? "cannot read the file" : error.substr(0, error.find_last_not_of(" \n") + 1)));
   // tinyobjloader's warnings are not passed on: the validation pass rejects
   // or reports everything they can be about.
 
+  progress.finish();
   Scene scene = SceneBuilder(path, structure).build(attrib, shapes, materials);
   const std::size_t dropped = dropDegenerateTriangles(scene, file);
   if (requireEmitter && !scene.hasEmitter()) throw InputError(file + ": no emitter: no material has Ke > 0");

@@ -19,7 +19,8 @@ struct LoadReport {
 // have a material: a forgotten usemtl would otherwise go unnoticed. A dynamic
 // object need not emit, and faces without usemtl get a grey 0.8 "default"
 // material (with a warning), since meshes for objects often come without MTL.
-// Degenerate triangles are dropped and counted in the report.
-Scene loadObj(const std::filesystem::path& path, bool requireEmitter, LoadReport* report = nullptr);
+// Degenerate triangles are dropped and counted in the report. Unless quiet,
+// the reading shows progress (util/progress.h).
+Scene loadObj(const std::filesystem::path& path, bool requireEmitter, LoadReport* report = nullptr, bool quiet = true);
 
 } // namespace vlf

@@ -145,6 +145,45 @@ TEST_F(ObjLoader, RefusesBadFaces) {
       [&](const std::string& lines) { return writeObj(lampTriangle + lines); });
 }
 
+// Progress counts both passes over the bytes: the validation and tinyobjloader's.
+TEST_F(ObjLoader, ReadingShowsProgressOverBothPasses) {
+  const fs::path path = writeObj(lampTriangle);
+  testing::internal::CaptureStderr();
+  loadObj(path, true, nullptr, /*quiet=*/false);
+  const std::string shown = testing::internal::GetCapturedStderr();
+  expectContains(shown, {"reading scene.obj: done, " + std::to_string(2 * lampTriangle.size()) + " bytes in "});
+  testing::internal::CaptureStderr();
+  loadObj(path, true);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+}
+
+// tinyobjloader takes the text a megabyte at a time: lines that straddle a
+// chunk's end must come through whole.
+TEST_F(ObjLoader, ALargeFileReadsWholeAcrossChunks) {
+  std::ostringstream text;
+  text << "mtllib lamp.mtl\nusemtl lamp\n";
+  constexpr int rows = 300, columns = 300;
+  for (int y = 0; y <= rows; ++y)
+    for (int x = 0; x <= columns; ++x) text << "v " << x << " " << y << " " << (x * y) % 7 << "\n";
+  for (int y = 0; y < rows; ++y)
+    for (int x = 0; x < columns; ++x) {
+      const int a = y * (columns + 1) + x + 1;
+      text << "f " << a << " " << a + 1 << " " << a + columns + 2 << " " << a + columns + 1 << "\n";
+    }
+  ASSERT_GT(text.str().size(), std::size_t(2) << 20);
+  testing::internal::CaptureStderr();
+  const Scene scene = loadObj(writeObj(text.str()), true, nullptr, /*quiet=*/false);
+  expectContains(testing::internal::GetCapturedStderr(), {"reading scene.obj: done, "});
+  ASSERT_EQ(scene.triangleCount(), std::size_t(2 * rows * columns));
+  ASSERT_EQ(scene.positions.size(), std::size_t((rows + 1) * (columns + 1)));
+  for (std::size_t i = 0; i < scene.positions.size(); ++i) {
+    const int x = int(i % (columns + 1)), y = int(i / (columns + 1));
+    ASSERT_EQ(scene.positions[i], glm::dvec3(x, y, (x * y) % 7)) << "vertex " << i;
+  }
+  const unsigned lastRow = rows * (columns + 1); // the first vertex of the top row
+  EXPECT_EQ(scene.triangles.back(), glm::uvec3(lastRow - 2, lastRow + columns, lastRow + columns - 1));
+}
+
 TEST_F(ObjLoader, FaceReferringToALaterVertex) {
   const fs::path path = writeObj("mtllib lamp.mtl\nusemtl lamp\nv 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\n");
   EXPECT_EQ(loadError(path), path.string() +

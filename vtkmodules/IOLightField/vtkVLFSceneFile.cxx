@@ -124,13 +124,13 @@ Scene readVtpIsolated(const std::filesystem::path& path, bool requireEmitter, Lo
 
 } // namespace
 
-Scene readSceneFile(const std::filesystem::path& path, bool requireEmitter, LoadReport* report)
+Scene readSceneFile(const std::filesystem::path& path, bool requireEmitter, LoadReport* report, bool quiet)
 {
   if (hasVtpExtension(path))
   {
     return readVtpIsolated(path, requireEmitter, report);
   }
-  return loadObj(path, requireEmitter, report);
+  return loadObj(path, requireEmitter, report, quiet);
 }
 
 } // namespace vlf

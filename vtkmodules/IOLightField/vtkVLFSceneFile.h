@@ -20,10 +20,10 @@ namespace vlf
  * code), anything else through loadObj. InputError naming the file and the
  * problem when it is missing, unreadable, not a scene, crashes the reader,
  * or (requireEmitter) has no emitter; std::runtime_error naming the helper
- * when it cannot be run.
+ * when it cannot be run. Unless quiet, an OBJ file's reading shows progress.
  */
 VLFIOLIGHTFIELD_EXPORT Scene readSceneFile(
-  const std::filesystem::path& path, bool requireEmitter, LoadReport* report = nullptr);
+  const std::filesystem::path& path, bool requireEmitter, LoadReport* report = nullptr, bool quiet = true);
 
 } // namespace vlf
 
