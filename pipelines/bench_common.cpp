@@ -20,6 +20,12 @@ namespace vlf::cli {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+std::string percent(double value) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(value < 0.1 ? 2 : 1) << 100.0 * value << "%";
+  return s.str();
+}
+
 std::pair<int, int> benchImageSize(const std::string& size) {
   const auto [width, height] = parseSize(size);
   if (std::min(width, height) < 16 || std::max(width, height) > 4096)

@@ -20,6 +20,9 @@ inline double secondsSince(BenchClock::time_point start) {
   return std::chrono::duration<double>(BenchClock::now() - start).count();
 }
 
+// "3.02%" (two decimals below 10%, one from there on).
+std::string percent(double value);
+
 // --size (N or WIDTHxHEIGHT, each side 16..4096) and the render options of a
 // sweep's views, made quiet; InputError naming the option otherwise.
 std::pair<int, int> benchImageSize(const std::string& size);

@@ -1,7 +1,6 @@
 #include "bench_object.h"
 
-#include <sstream>
-
+#include "bench_common.h"
 #include "bench_reference.h"
 #include "geometry/shapes.h"
 #include "object/cases.h"
@@ -10,7 +9,6 @@
 #include "scene_vtk.h"
 
 #include <algorithm>
-#include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -20,14 +18,6 @@ namespace vlf::cli {
 namespace {
 
 using nlohmann::json;
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-std::string percent(double value) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(1) << 100.0 * value << "%";
-  return s.str();
-}
 std::string milliseconds(double seconds) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(1) << 1e3 * seconds << " ms";
@@ -108,9 +98,9 @@ MoveCost moveCost(const FieldCoupling& coupling, const DynamicObject& object) {
   std::vector<double> times;
   MoveCost cost;
   for (int k = 0; k < 5; ++k) {
-    const auto start = Clock::now();
+    const auto start = BenchClock::now();
     const ObjectPlacement placement = placeObjectInField(coupling, object, {}, {});
-    times.push_back(since(start));
+    times.push_back(secondsSince(start));
     cost.split = *placement.update;
   }
   std::sort(times.begin(), times.end());

@@ -2,11 +2,13 @@
 
 #include "bench_common.h"
 #include "bench_plot.h"
+#include "bench_reference.h"
 #include "geometry/overlap.h"
 #include "io/field_file.h"
 #include "io/text_file.h"
 #include "object_options.h"
 #include "render/framing.h"
+#include "render/image_metrics.h"
 #include "render_view.h"
 #include "scene_vtk.h"
 #include "util/child_process.h"
@@ -33,6 +35,10 @@ struct ScalingRow {
   json build; // BuildStats::toJson: elements, crossings, the phases
   double buildSeconds = 0, loadSeconds = 0, firstViewSeconds = 0, furtherViewSeconds = 0, moveSeconds = 0;
   std::uint64_t peakMemoryBytes = 0, fileBytes = 0;
+  // The first view without the object against the path tracer: 8x8-block
+  // errors, and what the ground truth's own noise adds to the mean.
+  BlockError accuracy;
+  double referenceNoise = 0;
 };
 
 // make_building.py's building of `size`, written into `folder` (run without
@@ -104,6 +110,12 @@ ScalingRow measure(const Scene& scene, const BuildingSize& size, Quality preset,
   const RenderedView again = renderView(scene, field, further, s.render, object, objectOptions);
   row.furtherViewSeconds = again.renderSeconds;
   row.moveSeconds = again.objectSeconds;
+
+  const RenderedView alone = renderView(scene, field, first, s.render, std::nullopt, ObjectOptions{});
+  const std::string name = "scaling-" + std::to_string(size.rooms) + "-" + std::to_string(size.level);
+  const ReferenceImage truth = cachedReference(scene, first, s.referenceSpp, 1, s.output, name);
+  row.accuracy = blockError(truth.radiance, alone.image);
+  row.referenceNoise = blockNoise(truth.radiance, truth.variance);
   return row;
 }
 
@@ -139,17 +151,22 @@ json rowJson(const ScalingRow& r) {
             {"file_bytes", r.fileBytes}};
   j["seconds"] = {{"build", r.buildSeconds}, {"load", r.loadSeconds}, {"first_view", r.firstViewSeconds},
                   {"further_view", r.furtherViewSeconds}, {"move", r.moveSeconds}};
+  j["against_path_tracer"] = {{"mean_block_error", r.accuracy.relativeMeanError},
+                              {"worst_block_error", r.accuracy.maxBlockError},
+                              {"worst_block_pixel", {r.accuracy.worstX, r.accuracy.worstY}},
+                              {"reference_block_noise", r.referenceNoise}};
   return j;
 }
 
 std::string csv(const std::vector<ScalingRow>& rows) {
   std::ostringstream out;
   out << "rooms,level,triangles,preset,elements,build_s,peak_memory_bytes,file_bytes,load_s,first_view_s,"
-         "further_view_s,move_s\n";
+         "further_view_s,move_s,mean_block_error,worst_block_error,reference_block_noise\n";
   for (const ScalingRow& r : rows)
     out << r.size.rooms << "," << r.size.level << "," << r.triangles << "," << toString(r.preset) << ","
         << r.build["elements"] << "," << r.buildSeconds << "," << r.peakMemoryBytes << "," << r.fileBytes << ","
-        << r.loadSeconds << "," << r.firstViewSeconds << "," << r.furtherViewSeconds << "," << r.moveSeconds << "\n";
+        << r.loadSeconds << "," << r.firstViewSeconds << "," << r.furtherViewSeconds << "," << r.moveSeconds << ","
+        << r.accuracy.relativeMeanError << "," << r.accuracy.maxBlockError << "," << r.referenceNoise << "\n";
   return out.str();
 }
 
@@ -176,10 +193,12 @@ std::string plotName(const ScalingSettings& s, const char* what) {
 std::string markdown(const std::vector<ScalingRow>& rows, const ScalingSettings& s) {
   std::ostringstream md;
   md << "Buildings from `pipelines/make_building.py` (rooms:level), views " << s.width << "x" << s.height
-     << " from the stored field with a sphere placed in the first room; times in seconds.\n\n"
+     << " from the stored field with a sphere placed in the first room; times in seconds. Against the path "
+        "tracer: the first view without the sphere, 8x8-block errors (mean / worst) against "
+     << s.referenceSpp << " paths a pixel, whose own noise adds up to about the figure in brackets to the mean.\n\n"
      << "| rooms:level | triangles | preset | elements | build | elements / trace / transport / direct / propagate "
-        "| peak memory | file | first view | further view | move |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "| peak memory | file | first view | further view | move | against the path tracer |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ScalingRow& r : rows) {
     const json& t = r.build["seconds"];
     md << "| " << r.size.rooms << ":" << r.size.level << " | " << r.triangles << " | " << toString(r.preset) << " | "
@@ -188,7 +207,8 @@ std::string markdown(const std::vector<ScalingRow>& rows, const ScalingSettings&
        << number(t["direct"].get<double>(), 2) << " / " << number(t["propagate"].get<double>(), 2) << " | "
        << number(double(r.peakMemoryBytes) / 1e6) << " MB | " << number(double(r.fileBytes) / 1e6) << " MB | "
        << number(r.firstViewSeconds) << " | " << number(r.furtherViewSeconds) << " | " << number(r.moveSeconds)
-       << " |\n";
+       << " | " << percent(r.accuracy.relativeMeanError) << " / " << percent(r.accuracy.maxBlockError) << " ("
+       << percent(r.referenceNoise) << ") |\n";
   }
   md << "\nGrowth with the triangle count n (least-squares exponent b of n^b over the sizes):\n\n";
   for (Quality preset : s.presets) {
@@ -259,8 +279,9 @@ void runScalingStudy(const ScalingSettings& s) {
       std::cout << "bench --scaling: " << size.rooms << ":" << size.level << ", " << r.triangles << " triangles, "
                 << toString(preset) << ": build " << number(r.buildSeconds) << " s, "
                 << number(double(r.peakMemoryBytes) / 1e6) << " MB, first view " << number(r.firstViewSeconds)
-                << " s, further " << number(r.furtherViewSeconds) << " s, move " << number(r.moveSeconds) << " s"
-                << std::endl;
+                << " s, further " << number(r.furtherViewSeconds) << " s, move " << number(r.moveSeconds)
+                << " s; against the path tracer " << percent(r.accuracy.relativeMeanError) << " mean block, "
+                << percent(r.accuracy.maxBlockError) << " worst" << std::endl;
     }
   }
   fs::remove_all(scenes);

@@ -3,9 +3,11 @@
 // buildings of growing size from pipelines/make_building.py, at each preset:
 // the build by phase, its peak memory and file size, the first view from the
 // stored file (load, the object's set-up, its first move, render), a further
-// view, and a move of the object. Writes scaling.json, scaling.csv and two
-// log-log plots to the output folder and, with --markdown, the table into
-// that file's section "scaling PRESETS" (one per set of presets run).
+// view, a move of the object, and the view without the object against the
+// path tracer (its ground truth kept in the output folder for the next run).
+// Writes scaling.json, scaling.csv and two log-log plots to the output folder
+// and, with --markdown, the table into that file's section "scaling PRESETS"
+// (one per set of presets run).
 #include "field/light_field.h"
 #include "render/renderer.h"
 
@@ -23,6 +25,7 @@ struct ScalingSettings {
   std::vector<BuildingSize> sizes;
   std::vector<Quality> presets;
   int width = 256, height = 256;
+  int referenceSpp = 256; // paths per pixel of the ground truths
   RenderOptions render;
 };
 

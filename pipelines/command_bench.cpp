@@ -134,11 +134,6 @@ std::pair<double, bool> timeToReach(const std::vector<CurvePoint>& curve, double
   return {anchor->seconds * std::pow(anchor->rmse / rmse, 2.0), extrapolated};
 }
 
-std::string percent(double value) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(value < 0.1 ? 2 : 1) << 100.0 * value << "%";
-  return s.str();
-}
 std::string seconds(double value) {
   std::ostringstream s;
   if (value < 1.0) s << std::fixed << std::setprecision(value < 0.01 ? 4 : 3) << value << " s";
@@ -225,19 +220,26 @@ struct BenchTable {
   BenchObjectSections object;
 };
 
+// --reference-spp, or `fallback` where it was not given (0); InputError below 16.
+int referenceSppOf(int given, int fallback) {
+  const int spp = given != 0 ? given : fallback;
+  if (spp < 16) throw InputError("--reference-spp " + std::to_string(spp) + ": must be at least 16");
+  return spp;
+}
+
 BenchSettings settingsOf(const std::string& scene, const std::string& output, const std::string& markdown,
                          const std::string& size, bool quick, int referenceSpp, const RenderOptions& render) {
   BenchSettings s{scene, output, markdown, quick, 0, 0, 0, quietRenderOptions(render)};
   std::tie(s.width, s.height) = benchImageSize(size);
-  s.referenceSpp = referenceSpp > 0 ? referenceSpp : (quick ? 1024 : 4096);
-  if (s.referenceSpp < 16) throw InputError("--reference-spp " + std::to_string(s.referenceSpp) + ": must be at least 16");
+  s.referenceSpp = referenceSppOf(referenceSpp, quick ? 1024 : 4096);
   checkBenchOutputs(output, markdown, {"bench.json", "bench.csv", "summary.md"});
   return s;
 }
 
 // What the scaling study is asked for, checked before any long work.
 ScalingSettings scalingSettingsOf(const std::string& output, const std::string& markdown, const std::string& size,
-                                  const std::string& sizes, const std::string& presets, const RenderOptions& render) {
+                                  const std::string& sizes, const std::string& presets, int referenceSpp,
+                                  const RenderOptions& render) {
   ScalingSettings s;
   s.output = output;
   s.markdown = markdown;
@@ -246,6 +248,7 @@ ScalingSettings scalingSettingsOf(const std::string& output, const std::string& 
   for (std::string name; std::getline(list, name, ',');) s.presets.push_back(parseQuality(name));
   if (s.presets.empty()) throw InputError("--scaling-presets " + presets + ": no preset given");
   std::tie(s.width, s.height) = benchImageSize(size);
+  s.referenceSpp = referenceSppOf(referenceSpp, s.referenceSpp);
   s.render = quietRenderOptions(render);
   checkBenchOutputs(output, markdown, {"scaling.json", "scaling.csv", "scaling.md"});
   return s;
@@ -606,7 +609,7 @@ void addBenchCommand(CLI::App& app) {
   command->add_option("--size", o->size, "Image size in pixels: N (square) or WIDTHxHEIGHT, each side 16..4096")
       ->capture_default_str();
   command->add_option("--reference-spp", o->referenceSpp,
-                      "Paths per pixel of the ground truth (default 4096, 1024 with --quick)");
+                      "Paths per pixel of the ground truth (default 4096, 1024 with --quick, 256 with --scaling)");
   command->add_option("--spp", o->render.samplesPerPixel, "Primary samples per pixel of the field's renders")
       ->capture_default_str();
   command->add_option("--edge-spp", o->render.edgeSamplesPerPixel,
@@ -625,7 +628,8 @@ void addBenchCommand(CLI::App& app) {
   command->callback([o] {
     limitThreads(o->threads);
     if (o->scaling) {
-      runScalingStudy(scalingSettingsOf(o->output, o->markdown, o->size, o->scalingSizes, o->scalingPresets, o->render));
+      runScalingStudy(scalingSettingsOf(o->output, o->markdown, o->size, o->scalingSizes, o->scalingPresets,
+                                        o->referenceSpp, o->render));
       return;
     }
     BenchTable table;

@@ -17,15 +17,20 @@ void checkSameSize(const Image& a, const Image& b) {
                                 std::to_string(b.height));
 }
 
+// Pixels per block: blockSize^2 but in the last column and row.
+std::vector<int> blockCounts(const Image& image, int blockSize, int columns) {
+  std::vector<int> counts(std::size_t(columns) * ((image.height + blockSize - 1) / blockSize), 0);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) ++counts[std::size_t(y / blockSize) * columns + x / blockSize];
+  return counts;
+}
+
 std::vector<glm::dvec3> blockMeans(const Image& image, int blockSize, int columns, int rows) {
   std::vector<glm::dvec3> sums(std::size_t(columns) * rows, glm::dvec3(0.0));
-  std::vector<int> counts(sums.size(), 0);
   for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      const std::size_t b = std::size_t(y / blockSize) * columns + x / blockSize;
-      sums[b] += glm::dvec3(image.at(x, y));
-      ++counts[b];
-    }
+    for (int x = 0; x < image.width; ++x)
+      sums[std::size_t(y / blockSize) * columns + x / blockSize] += glm::dvec3(image.at(x, y));
+  const std::vector<int> counts = blockCounts(image, blockSize, columns);
   for (std::size_t b = 0; b < sums.size(); ++b) sums[b] /= double(counts[b]);
   return sums;
 }
@@ -57,6 +62,21 @@ BlockError blockError(const Image& reference, const Image& image, int blockSize,
   return result;
 }
 
+double blockNoise(const Image& reference, const Image& variance, int blockSize) {
+  checkSameSize(reference, variance);
+  const int columns = (reference.width + blockSize - 1) / blockSize, rows = (reference.height + blockSize - 1) / blockSize;
+  const std::vector<glm::dvec3> m0 = blockMeans(reference, blockSize, columns, rows),
+                                v = blockMeans(variance, blockSize, columns, rows);
+  const std::vector<int> counts = blockCounts(reference, blockSize, columns);
+  double noise = 0.0, total = 0.0;
+  for (std::size_t b = 0; b < m0.size(); ++b)
+    for (int c = 0; c < 3; ++c) {
+      noise += std::sqrt(v[b][c] / counts[b]); // a block mean's variance: the pixels' mean over their count
+      total += m0[b][c];
+    }
+  return total > 0.0 ? noise / total : std::numeric_limits<double>::infinity();
+}
+
 DeltaError deltaError(const Image& referenceWith, const Image& referenceWithout, const Image& varianceWith,
                       const Image& varianceWithout, const Image& with, const Image& without, int blockSize) {
   for (const Image* other : {&referenceWithout, &varianceWith, &varianceWithout, &with, &without})
@@ -66,9 +86,7 @@ DeltaError deltaError(const Image& referenceWith, const Image& referenceWithout,
   const auto w = blockMeans(with, blockSize, columns, rows), o = blockMeans(without, blockSize, columns, rows);
   // The variance of a block mean is the pixels' mean variance over their count.
   const auto vw = blockMeans(varianceWith, blockSize, columns, rows), vo = blockMeans(varianceWithout, blockSize, columns, rows);
-  std::vector<int> counts(rw.size(), 0);
-  for (int y = 0; y < with.height; ++y)
-    for (int x = 0; x < with.width; ++x) ++counts[std::size_t(y / blockSize) * columns + x / blockSize];
+  const std::vector<int> counts = blockCounts(with, blockSize, columns);
   double error = 0.0, change = 0.0, noise = 0.0, brightness = 0.0;
   for (std::size_t b = 0; b < rw.size(); ++b)
     for (int c = 0; c < 3; ++c) {

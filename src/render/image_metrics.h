@@ -20,6 +20,11 @@ struct BlockError {
 };
 // Both images of one size (std::invalid_argument otherwise).
 BlockError blockError(const Image& reference, const Image& image, int blockSize = 8, double floorFraction = 0.05);
+// The scale of what a path-traced reference's own noise adds to blockError's
+// mean: sum over blocks and channels of the block mean's standard deviation
+// (from the reference's per-pixel variance), over the sum of the block
+// means. A mean block error not well above it is within the noise.
+double blockNoise(const Image& reference, const Image& variance, int blockSize = 8);
 
 // Per-pixel relative RMSE: sqrt(mean over pixels and channels of
 // (x - r)^2 / (r^2 + floor^2)), floor = floorFraction * the reference's mean,

@@ -120,12 +120,12 @@ TEST(MakeBuilding, AScannedMeshTakesTheSpheresPlace) {
 }
 
 // `vlf bench --scaling` over two of its buildings, relative paths from the
-// caller's folder: a row per building that grows with it, the table, the
-// plots, and the generated scenes removed.
+// caller's folder: a row per building that grows with it, its view against
+// the path tracer, the table, the plots, and the generated scenes removed.
 TEST(MakeBuilding, TheScalingStudyMeasuresEachBuilding) {
   const Folder folder("scaling");
   ASSERT_EQ(run(folder.path, "'" VLF_EXECUTABLE "' bench --scaling --scaling-sizes 1:1,2:2 --scaling-presets draft "
-                             "--size 32 -o out"),
+                             "--size 32 --reference-spp 64 -o out"),
             0)
       << readText(folder.path / "out.txt");
   const nlohmann::json table = nlohmann::json::parse(readText(folder.path / "out" / "scaling.json"));
@@ -142,11 +142,23 @@ TEST(MakeBuilding, TheScalingStudyMeasuresEachBuilding) {
     // The first view loads the stored field and sets the object up before the render a further view is.
     EXPECT_GT(row["seconds"]["first_view"].get<double>(), row["seconds"]["load"].get<double>());
     EXPECT_GT(row["seconds"]["move"].get<double>(), 0.0);
+    // Draft's error is within the noise of 64 paths a pixel (about 1% and 2%
+    // a block for the two).
+    const nlohmann::json& accuracy = row["against_path_tracer"];
+    const double noise = accuracy["reference_block_noise"].get<double>();
+    EXPECT_GT(noise, 0.002);
+    EXPECT_LT(noise, 0.05);
+    EXPECT_GT(accuracy["mean_block_error"].get<double>(), 0.0);
+    EXPECT_LT(accuracy["mean_block_error"].get<double>(), 1.5 * noise);
+    EXPECT_GE(accuracy["worst_block_error"].get<double>(), accuracy["mean_block_error"].get<double>());
   }
   const std::string md = readText(folder.path / "out" / "scaling.md");
   EXPECT_NE(md.find("| 1:1 | " + std::to_string(rows[0]["triangles"].get<int>()) + " | draft |"), std::string::npos)
       << md;
   EXPECT_NE(md.find("- draft: build n^"), std::string::npos) << md;
+  EXPECT_NE(md.find("against 64 paths a pixel"), std::string::npos) << md;
+  for (const char* truth : {"reference-scaling-1-1.exr", "reference-scaling-2-2.exr"})
+    EXPECT_TRUE(fs::exists(folder.path / "out" / truth)) << truth << ", kept for the next run";
   for (const char* plot : {"scaling-time-draft.png", "scaling-memory-draft.png"})
     EXPECT_GT(fs::file_size(folder.path / "out" / plot), 1000u) << plot;
   EXPECT_FALSE(fs::exists(folder.path / "out" / "scaling-scenes"));

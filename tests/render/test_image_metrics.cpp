@@ -34,6 +34,16 @@ TEST(ImageMetrics, BlockErrorSeesBias) {
   EXPECT_NEAR(e.maxBlockError, 0.05, 1e-6);
 }
 
+TEST(ImageMetrics, BlockNoiseIsTheBlockMeansStandardDeviation) {
+  // Per-pixel variance 0.04 over 8x8 blocks: each block mean's deviation is
+  // sqrt(0.04 / 64) = 0.025, an eightieth of the block mean 2. The short
+  // bottom row of 8x2 blocks has sqrt(0.04 / 16) = 0.05 of its mean.
+  const Image reference = filled(16, 18, 2.0f), variance = filled(16, 18, 0.04f);
+  const double expected = (4 * 0.025 + 2 * 0.05) / (6 * 2.0);
+  EXPECT_NEAR(blockNoise(reference, variance), expected, 1e-7);
+  EXPECT_THROW(blockNoise(reference, filled(16, 16, 0.04f)), std::invalid_argument);
+}
+
 TEST(ImageMetrics, WorstBlockIsLocated) {
   const Image reference = filled(32, 16, 1.0f);
   Image image = reference;
