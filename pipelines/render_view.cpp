@@ -19,7 +19,7 @@ RenderedView renderView(const Scene& scene, const LightField& field, const Camer
   RenderedView view;
   if (!object) {
     const EmbreeScene embree(scene);
-    const FieldShading shading(scene, field);
+    const FieldShading shading(scene, field, options.quiet);
     const auto start = Clock::now();
     view.image = render(scene, embree, shading, camera, options);
     view.renderSeconds = since(start);

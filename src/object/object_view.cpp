@@ -17,7 +17,7 @@ ObjectView renderObjectView(const Scene& scene, const LightField& field, const C
   ObjectView view;
   auto start = Clock::now();
   const EmbreeScene embree(scene);
-  const FieldShading staticShading(scene, field);
+  const FieldShading staticShading(scene, field, options.quiet);
   const ObjectShading objectShading(scene, field, embree);
   const FieldCoupling coupling(objectShading);
   view.staticSetupSeconds = since(start);

@@ -88,7 +88,7 @@ std::uint64_t latticeVertexIndex(std::uint64_t m, std::uint64_t a, std::uint64_t
 
 } // namespace
 
-FieldShading::FieldShading(const Scene& scene, const LightField& field)
+FieldShading::FieldShading(const Scene& scene, const LightField& field, bool quiet)
     : scene_(scene), field_(field), light_(scene) {
   const std::size_t sides = 2 * field.elements.size();
   if (field.sceneHash != scene.hash())
@@ -98,10 +98,11 @@ FieldShading::FieldShading(const Scene& scene, const LightField& field)
     throw InputError("the light field holds no complete solution (radiance, irradiance and direct irradiance per side)");
   normals_.reserve(scene.triangleCount());
   for (std::size_t t = 0; t < scene.triangleCount(); ++t) normals_.push_back(scene.normal(t));
-  computeVertexValues();
+  Progress progress("preparing the shading (3 passes)", 3 * field.elements.size(), "elements", quiet);
+  computeVertexValues(progress);
 }
 
-void FieldShading::computeVertexValues() {
+void FieldShading::computeVertexValues(Progress& progress) {
   const ElementMesh& mesh = field_.elements;
   const Radiosity& solution = field_.solution;
   const Bounds bounds = scene_.bounds();
@@ -122,6 +123,7 @@ void FieldShading::computeVertexValues() {
       for (std::uint32_t a = 0; a + b <= m; ++a)
         welded[firstVertex[t] + latticeVertexIndex(m, a, b)] =
             welder.weld(p0 + (double(a) / m) * e1 + (double(b) / m) * e2, normals_[t], scene_.triangleMaterial[t]);
+    progress.advance(std::size_t(m) * m);
   }
 
   // Each element's corners as welded vertices (a cut cell's parts share
@@ -135,6 +137,7 @@ void FieldShading::computeVertexValues() {
       elementVertices_[e][c] = welded[firstVertex[t] + latticeVertexIndex(m, a, b)];
     }
   }
+  progress.advance(mesh.size() - mesh.latticeCells()); // the parts of cut cells
   const std::size_t vertexCount = splitVerticesAtContacts(welder.size());
   partOf_.assign(mesh.size(), noPart);
   for (std::uint32_t e = 0; e < mesh.size(); ++e)
@@ -142,11 +145,14 @@ void FieldShading::computeVertexValues() {
       partOf_[e] = std::uint32_t(partCentroids_.size());
       partCentroids_.push_back({e, cellWeights(e, mesh.centroidUV(e))});
     }
-  reconstructionTerms(vertexCount);
+  reconstructionTerms(vertexCount, progress);
   std::vector<glm::dvec3> indirect(solution.irradiance.size());
   for (std::size_t x = 0; x < indirect.size(); ++x) indirect[x] = solution.irradiance[x] - solution.directIrradiance[x];
   radiance_ = smoothed(solution.radiance);
+  progress.advance(mesh.size() / 2);
   indirectIrradiance_ = smoothed(indirect);
+  progress.advance(mesh.size() - mesh.size() / 2);
+  progress.finish();
 }
 
 std::size_t FieldShading::splitVerticesAtContacts(std::size_t vertexCount) {
@@ -285,7 +291,7 @@ void FieldShading::vertexTerms(std::uint32_t v, const VertexRings& rings, std::v
   std::sort(terms.begin(), terms.end(), [](const Term& x, const Term& y) { return x.element < y.element; });
 }
 
-void FieldShading::reconstructionTerms(std::size_t vertexCount) {
+void FieldShading::reconstructionTerms(std::size_t vertexCount, Progress& progress) {
   const VertexRings rings = vertexRings(vertexCount);
   // In blocks of vertices in parallel, each block's terms then joined in
   // vertex order: the same terms for any thread count.
@@ -309,6 +315,9 @@ void FieldShading::reconstructionTerms(std::size_t vertexCount) {
       }
       termStart_[v + 1] = std::uint32_t(out.size() - first); // a count until joined
     }
+    // The block's share of one pass over the elements; the shares sum to it.
+    const auto share = [&](std::size_t vertex) { return field_.elements.size() * vertex / vertexCount; };
+    progress.advance(share(last) - share(std::size_t(b) * block));
   });
   std::size_t total = 0;
   for (const std::vector<Term>& part : blockTerms) total += part.size();

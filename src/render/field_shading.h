@@ -7,6 +7,7 @@
 #include "geometry/embree_scene.h"
 #include "field/light_field.h"
 #include "geometry/scene.h"
+#include "util/progress.h"
 
 #include <glm/glm.hpp>
 
@@ -59,9 +60,9 @@ public:
   using Mode = FieldMode;
 
   // Keeps references to both, which must outlive it. Precomputes the smooth
-  // per-vertex values, O(elements). InputError if the field was built for
-  // another scene.
-  FieldShading(const Scene& scene, const LightField& field);
+  // per-vertex values, O(elements), with progress unless quiet. InputError
+  // if the field was built for another scene.
+  FieldShading(const Scene& scene, const LightField& field, bool quiet = true);
 
   glm::dvec3 radiance(const EmbreeScene& occluders, const SurfacePoint& point, const glm::dvec3& toEye,
                       const ShadingSettings& settings, SampleRandom& random) const override;
@@ -109,11 +110,13 @@ private:
     std::uint32_t element;
     double weight;
   };
-  void computeVertexValues();
+  // `progress` counts three passes over the elements: welding their
+  // vertices, the reconstruction terms, and smoothing the solution.
+  void computeVertexValues(Progress& progress);
   // Gives the elements on each side of a contact their own copy of the
   // vertices they share; returns the new vertex count.
   std::size_t splitVerticesAtContacts(std::size_t vertexCount);
-  void reconstructionTerms(std::size_t vertexCount);
+  void reconstructionTerms(std::size_t vertexCount, Progress& progress);
   // The elements around each vertex, each element's centroid and each vertex's position.
   struct VertexRings {
     std::vector<std::uint32_t> start, ring; // per vertex, into ring; one more at the end

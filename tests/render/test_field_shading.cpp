@@ -145,6 +145,21 @@ TEST(FieldShading, LookupReadsTheRadianceOfTheSideFacingTheEye) {
   }
 }
 
+// The three passes advance the progress to its end, the parts of the cells
+// cut along the blocks' contacts included; quiet shows nothing.
+TEST(FieldShading, PreparationShowsProgressToTheEnd) {
+  const Scene scene = loadObj(VLF_DATA_DIR "/scenes/cornell-box.obj", true);
+  const LightField field = build(scene, parameters(108, 32, scene.bounds().radius() / 8.0));
+  ASSERT_GT(field.elements.size(), field.elements.latticeCells());
+  testing::internal::CaptureStderr();
+  { const FieldShading shading(scene, field, /*quiet=*/false); }
+  const std::string shown = testing::internal::GetCapturedStderr();
+  EXPECT_NE(shown.find("preparing the shading (3 passes): done, "), std::string::npos) << shown;
+  testing::internal::CaptureStderr();
+  { const FieldShading shading(scene, field); }
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+}
+
 TEST(FieldShading, RefusesAFieldOfAnotherScene) {
   const Scene scene = scenes::squareEmitterOverFloor(0.2, 0.5, 1.0, 1.0);
   const LightField field = build(scene, parameters(108, 32, 0.25));
