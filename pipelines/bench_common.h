@@ -2,10 +2,10 @@
 // What vlf bench's sweeps share: the machine they ran on, each build's own
 // peak memory, and their section of a Markdown file.
 #include "render/renderer.h"
+#include "util/seconds.h"
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <initializer_list>
 #include <utility>
 
@@ -14,11 +14,6 @@
 #include <string>
 
 namespace vlf::cli {
-
-using BenchClock = std::chrono::steady_clock;
-inline double secondsSince(BenchClock::time_point start) {
-  return std::chrono::duration<double>(BenchClock::now() - start).count();
-}
 
 // "3.02%" (two decimals below 10%, one from there on).
 std::string percent(double value);

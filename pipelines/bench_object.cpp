@@ -7,6 +7,7 @@
 #include "object/object_view.h"
 #include "render/image_metrics.h"
 #include "scene_vtk.h"
+#include "util/seconds.h"
 
 #include <algorithm>
 #include <iomanip>
@@ -98,7 +99,7 @@ MoveCost moveCost(const FieldCoupling& coupling, const DynamicObject& object) {
   std::vector<double> times;
   MoveCost cost;
   for (int k = 0; k < 5; ++k) {
-    const auto start = BenchClock::now();
+    const auto start = SteadyClock::now();
     const ObjectPlacement placement = placeObjectInField(coupling, object, {}, {});
     times.push_back(secondsSince(start));
     cost.split = *placement.update;

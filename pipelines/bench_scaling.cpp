@@ -13,8 +13,8 @@
 #include "scene_vtk.h"
 #include "util/child_process.h"
 #include "util/error.h"
+#include "util/seconds.h"
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -84,7 +84,7 @@ ScalingRow measure(const Scene& scene, const BuildingSize& size, Quality preset,
   BuildOptions quiet;
   quiet.quiet = true;
   resetPeakMemory();
-  const auto start = BenchClock::now();
+  const auto start = SteadyClock::now();
   const FieldParameters parameters = FieldParameters::preset(preset, scene);
   const fs::path file = fs::path(s.output) / ".scaling-field.vdb";
   {
@@ -101,7 +101,7 @@ ScalingRow measure(const Scene& scene, const BuildingSize& size, Quality preset,
   const glm::dvec3 room(2000.0, 1500.0, 2000.0);
   const Camera first = frameScene(scene, room, std::nullopt, s.width, s.height);
   const Camera further = frameScene(scene, room + glm::dvec3(300.0, 0.0, 0.0), std::nullopt, s.width, s.height);
-  const auto loading = BenchClock::now();
+  const auto loading = SteadyClock::now();
   const LightField field = loadLightField(file, scene);
   row.loadSeconds = secondsSince(loading);
   fs::remove(file);

@@ -20,13 +20,13 @@
 #include "render_view.h"
 #include "scene_vtk.h"
 #include "io/text_file.h"
+#include "util/seconds.h"
 
 #include <nlohmann/json.hpp>
 
 #include <malloc.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -306,7 +306,7 @@ FieldRow measureField(const Measure& m, const SweepPoint& point) {
   BuildOptions buildOptions;
   buildOptions.quiet = true;
   resetPeakMemory();
-  const auto buildStart = BenchClock::now();
+  const auto buildStart = SteadyClock::now();
   const LightField field = buildLightField(m.scene, point.parameters, buildOptions);
   row.buildSeconds = secondsSince(buildStart);
   row.peakMemoryBytes = peakMemoryBytes();

@@ -11,6 +11,7 @@
 
 #include "util/child_process.h"
 #include "util/error.h"
+#include "util/seconds.h"
 
 #include <unistd.h>
 
@@ -84,7 +85,7 @@ void buildAndSave(const BuildCommandOptions& o, const Scene& scene, const FieldP
   if (o.reproducible) field.stats.clearRunFigures();
   const auto saving = std::chrono::steady_clock::now();
   saveLightField(field, scene, o.output, {o.half, !o.uncompressed});
-  const double saveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - saving).count();
+  const double saveSeconds = secondsSince(saving);
   printFieldSummary(field, std::cout);
   if (!o.report.empty()) {
     const nlohmann::json report = {{"units", unitsJson()}, {"scene", o.scene}, {"scene_hash", field.sceneHash},

@@ -11,6 +11,7 @@
 #include "render/renderer.h"
 #include "io/text_file.h"
 #include "summary.h"
+#include "util/seconds.h"
 
 #include <chrono>
 #include <filesystem>
@@ -110,7 +111,7 @@ void addRenderCommand(CLI::App& app) {
     const LightField field = o->field.empty()
                                  ? buildLightField(scene, o->build.resolve(scene), o->build.buildOptions())
                                  : loadLightField(o->field, scene, false);
-    const double loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loading).count();
+    const double loadSeconds = secondsSince(loading);
     if (o->field.empty()) printFieldSummary(field, std::cout);
 
     const RenderedView view = renderView(scene, field, camera, options, object, o->object);

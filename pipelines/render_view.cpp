@@ -4,15 +4,9 @@
 #include "render/field_shading.h"
 #include "object/energy.h"
 #include "object/object_view.h"
-
-#include <chrono>
+#include "util/seconds.h"
 
 namespace vlf::cli {
-
-namespace {
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-} // namespace
 
 RenderedView renderView(const Scene& scene, const LightField& field, const Camera& camera, const RenderOptions& options,
                         const std::optional<DynamicObject>& object, const ObjectOptions& objectOptions) {
@@ -20,9 +14,9 @@ RenderedView renderView(const Scene& scene, const LightField& field, const Camer
   if (!object) {
     const EmbreeScene embree(scene);
     const FieldShading shading(scene, field, options.quiet);
-    const auto start = Clock::now();
+    const auto start = SteadyClock::now();
     view.image = render(scene, embree, shading, camera, options);
-    view.renderSeconds = since(start);
+    view.renderSeconds = secondsSince(start);
     return view;
   }
   const ObjectView placed = renderObjectView(scene, field, camera, options, *object, objectOptions.shadingSettings(),

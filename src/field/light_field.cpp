@@ -5,12 +5,12 @@
 #include "util/error.h"
 #include "util/names.h"
 #include "field/final_gather.h"
+#include "util/seconds.h"
 
 #include <tbb/parallel_for.h>
 #include <sys/resource.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -22,8 +22,6 @@
 namespace vlf {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 std::uint64_t peakResidentBytes() {
   rusage usage{};
@@ -369,7 +367,7 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
   field.directions = DirectionSet::withCount(parameters.directions);
   BuildStats& stats = field.stats;
 
-  auto start = Clock::now();
+  auto start = SteadyClock::now();
   const bool quiet = options.quiet || rank != 0;
   Progress elementProgress("cutting the scene into elements", scene.triangleCount(), "triangles", quiet,
                            options.observer);
@@ -377,13 +375,13 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
   elementProgress.finish();
   stats.elements = field.elements.size();
   stats.unsubdividedTriangles = field.elements.unsubdividedTriangles();
-  stats.secondsElements = since(start);
+  stats.secondsElements = secondsSince(start);
 
-  start = Clock::now();
+  start = SteadyClock::now();
   const EmbreeScene embree(scene);
-  stats.secondsAccelerator = since(start);
+  stats.secondsAccelerator = secondsSince(start);
 
-  start = Clock::now();
+  start = SteadyClock::now();
   const std::vector<std::size_t> pairParts = parts(field.directions.pairCount(), ranks);
   std::vector<Subfield> subfields = traceSubfields(embree, scene, field, pairParts[std::size_t(rank)],
                                                    pairParts[std::size_t(rank) + 1], options, quiet);
@@ -393,9 +391,9 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
     counts[1] += s.skippedCells;
     counts[2] += s.crossings.size();
   }
-  stats.secondsTrace = since(start);
+  stats.secondsTrace = secondsSince(start);
 
-  start = Clock::now();
+  start = SteadyClock::now();
   TransportMatrix transport = assembleTransport(scene, field.elements, subfields,
                                                 fluxPerRay(scene, field.directions, parameters.resolution), communicator);
   counts[3] = transport.nonZeros();
@@ -404,19 +402,19 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
   stats.skippedCells = counts[1];
   stats.crossings = counts[2];
   stats.couplings = counts[3];
-  stats.secondsTransport = since(start);
+  stats.secondsTransport = secondsSince(start);
 
   std::optional<DirectLight> direct;
   if (parameters.directSamples > 0) {
-    start = Clock::now();
+    start = SteadyClock::now();
     direct = sampleDirectLight(scene, field.elements, embree, parameters.directSamples, communicator, quiet,
                                options.observer);
     for (std::size_t e = 0; e < field.elements.size(); ++e)
       stats.directShadowRays += 2 * 4 * std::uint64_t(samplesPerPoint(scene, field.elements, e, parameters.directSamples));
-    stats.secondsDirect = since(start);
+    stats.secondsDirect = secondsSince(start);
   }
 
-  start = Clock::now();
+  start = SteadyClock::now();
   field.solution = propagate(scene, field.elements, transport,
                              {parameters.tolerance, parameters.maxIterations, quiet, options.observer},
                              direct ? &*direct : nullptr, communicator);
@@ -424,7 +422,7 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
                  communicator);
   stats.iterations = field.solution.iterations;
   stats.converged = field.solution.converged;
-  stats.secondsPropagate = since(start);
+  stats.secondsPropagate = secondsSince(start);
   stats.peakMemoryBytes = communicator.max(peakResidentBytes());
   return field;
 }

@@ -2,23 +2,20 @@
 
 #include "field/emitters.h"
 #include "util/error.h"
+#include "util/seconds.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 
 namespace vlf {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 using Field3 = std::vector<glm::dvec3>;
-
 
 } // namespace
 
@@ -154,25 +151,25 @@ struct FieldCoupling::System {
 FieldUpdate FieldCoupling::place(const DynamicObject& object, const FieldUpdateSettings& settings) const {
   settings.validate();
   FieldUpdate result;
-  auto start = Clock::now();
+  auto start = SteadyClock::now();
   const CutTransport cut = cutTransport(statics_.staticScene(), statics_.field(), object);
   result.cutRays = cut.cutRays;
   result.objectHits = cut.objectHits;
-  result.secondsCut = since(start);
+  result.secondsCut = secondsSince(start);
 
-  start = Clock::now();
+  start = SteadyClock::now();
   System system;
   directLight(object, settings, result.lighting, system.directChange);
-  result.secondsDirect = since(start);
+  result.secondsDirect = secondsSince(start);
 
-  start = Clock::now();
+  start = SteadyClock::now();
   ProductBuffers buffers;
   assemble(object, cut, result.lighting, system, buffers);
   solve(system, cut, settings, result, buffers);
   result.ledger = ledger(system);
   result.changes = staticChanges(system, cut, buffers);
   objectLighting(system, cut, object, result.lighting);
-  result.secondsSolve = since(start);
+  result.secondsSolve = secondsSince(start);
   return result;
 }
 

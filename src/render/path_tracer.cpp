@@ -4,6 +4,7 @@
 #include "field/emitters.h"
 #include "util/error.h"
 #include "render/sampling.h"
+#include "util/seconds.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -211,7 +212,7 @@ ReferenceImage pathTrace(const Scene& scene, const Camera& camera, const PathTra
   });
   progress.finish();
   result.rays = rays.load();
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = secondsSince(start);
   return result;
 }
 

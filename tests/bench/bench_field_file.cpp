@@ -8,12 +8,12 @@
 #include "geometry/obj_loader.h"
 #include "io/field_file.h"
 #include "util/child_process.h"
+#include "util/seconds.h"
 
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -26,9 +26,6 @@ using namespace vlf;
 namespace fs = std::filesystem;
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 const char* const kScene = VLF_DATA_DIR "/scenes/cornell-box.obj";
 
@@ -83,12 +80,12 @@ void LoadField(benchmark::State& state, Quality quality) {
   for (auto _ : state) {
     const LightField loaded = loadLightField(s.file, cornellBox());
     state.PauseTiming();
-    auto start = Clock::now();
+    auto start = SteadyClock::now();
     benchmark::DoNotOptimize(loaded.subfields->size());
-    decode = since(start);
-    start = Clock::now();
+    decode = secondsSince(start);
+    start = SteadyClock::now();
     benchmark::DoNotOptimize(loaded.transport->sides());
-    transport = since(start);
+    transport = secondsSince(start);
     state.ResumeTiming();
   }
   state.counters["decode_subfields_s"] = decode;
@@ -108,9 +105,9 @@ struct ProcessRun {
 ProcessRun runProcess(const std::vector<std::string>& command, const fs::path& peakFile) {
   std::vector<std::string> args = {"/usr/bin/time", "-f", "%M", "-o", peakFile.string()};
   args.insert(args.end(), command.begin(), command.end());
-  const auto start = Clock::now();
+  const auto start = SteadyClock::now();
   const ChildExit exit = runChild(args, {.out = "/dev/null", .err = "/dev/null"});
-  const double seconds = since(start);
+  const double seconds = secondsSince(start);
   if (!exit.succeeded()) throw std::runtime_error(command[0] + " failed (" + exit.describe() + ")");
   double kilobytes = 0.0;
   std::ifstream(peakFile) >> kilobytes;
