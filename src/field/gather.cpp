@@ -1,6 +1,5 @@
 #include "field/gather.h"
 
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,9 +17,7 @@ double crossingDepth(const Scene& scene, const ElementMesh& elements, const Subf
 }
 
 FieldGather::FieldGather(const Scene& scene, const LightField& field)
-    : scene_(scene), field_(field), normals_(scene.triangleCount()) {
-  tbb::parallel_for(std::size_t(0), normals_.size(), [&](std::size_t t) { normals_[t] = scene.normal(t); });
-}
+    : scene_(scene), field_(field), normals_(triangleNormals(scene)) {}
 
 bool FieldGather::upstream(std::size_t pair, std::size_t cell, const glm::dvec3& x, bool forward,
                            const Reading& reading, glm::dvec3& radiance) const {

@@ -172,6 +172,12 @@ std::size_t dropDegenerateTriangles(Scene& scene, const std::string& source) {
   return total - kept;
 }
 
+std::vector<glm::dvec3> triangleNormals(const Scene& scene) {
+  std::vector<glm::dvec3> normals(scene.triangleCount());
+  tbb::parallel_for(std::size_t(0), normals.size(), [&](std::size_t t) { normals[t] = scene.normal(t); });
+  return normals;
+}
+
 std::vector<std::uint32_t> planarSurfaces(const Scene& scene) {
   const Bounds bounds = scene.bounds();
   const double scale = std::max(bounds.radius(), 1e-300);

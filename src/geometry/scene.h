@@ -62,6 +62,10 @@ struct Scene {
 // scene's unit. Throws InputError naming `source` when no triangle is left.
 std::size_t dropDegenerateTriangles(Scene& scene, const std::string& source);
 
+// Scene::normal of every triangle, computed in parallel: the table that the
+// field's gather, the object's gather and the shading keep.
+std::vector<glm::dvec3> triangleNormals(const Scene& scene);
+
 // Which surface each triangle belongs to, numbered from 0: triangles of one
 // material in one plane (a quad's two halves, a wall cut into strips) are one
 // surface. Planes agree when their normals do to 1e-6 and their offsets to

@@ -15,11 +15,9 @@ ObjectGather::ObjectGather(const Scene& scene, const LightField& field)
   const std::size_t sides = 2 * field.elements.size();
   if (field.sceneHash != scene.hash() || field.solution.radiance.size() != sides)
     throw InputError("the light field was built for another scene, or holds no solution");
+  const std::vector<glm::dvec3> normals = triangleNormals(scene);
   planes_.reserve(scene.triangleCount());
-  for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
-    const glm::dvec3 n = scene.normal(t);
-    planes_.push_back({n, glm::dot(n, scene.vertex(t, 0))});
-  }
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t) planes_.push_back({normals[t], glm::dot(normals[t], scene.vertex(t, 0))});
   // Vogel spirals of k points over the unit disk, uniform in area: point j at
   // radius sqrt((j + 1/2) / k), turned by the golden angle from the last; one
   // point sits at the centre.

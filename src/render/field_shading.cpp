@@ -96,8 +96,7 @@ FieldShading::FieldShading(const Scene& scene, const LightField& field, bool qui
   if (field.solution.radiance.size() != sides || field.solution.irradiance.size() != sides ||
       field.solution.directIrradiance.size() != sides)
     throw InputError("the light field holds no complete solution (radiance, irradiance and direct irradiance per side)");
-  normals_.reserve(scene.triangleCount());
-  for (std::size_t t = 0; t < scene.triangleCount(); ++t) normals_.push_back(scene.normal(t));
+  normals_ = triangleNormals(scene);
   Progress progress("preparing the shading (3 passes)", 3 * field.elements.size(), "elements", quiet);
   computeVertexValues(progress);
 }
