@@ -52,10 +52,13 @@ void addScriptCommand(CLI::App& app, const std::string& name, const std::string&
     arguments.insert(arguments.begin(), program);
     // xvfb-run -a takes the first free display from -n on; starting from one
     // of this process's own keeps scripts started at once (ctest -j) from
-    // racing for the same display.
+    // racing for the same display. -noreset: an X server resets when its
+    // last client leaves, and ParaView opens and closes a connection before
+    // the one it draws through; under load that one arrived during the reset
+    // and was refused ("bad X server connection").
     if (!haveDisplay())
       arguments.insert(arguments.begin(), {"/usr/bin/xvfb-run", "-n", std::to_string(100 + getpid() % 800), "-a",
-                                           "-s", "-screen 0 1280x1024x24"});
+                                           "-s", "-screen 0 1280x1024x24 -noreset"});
     execProgram(arguments);
   });
 }

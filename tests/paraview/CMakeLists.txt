@@ -14,25 +14,18 @@ file(MAKE_DIRECTORY ${out})
 add_test(NAME paraview_field
   COMMAND $<TARGET_FILE:vlf> build ${PROJECT_SOURCE_DIR}/data/scenes/cornell-box.obj --quality draft
     -o ${out}/cornell-box.vdb)
-# The programs that draw through ParaView run under retry_x.cmake (it says
-# why), and one at a time: two ParaView programs drawing at once fail to
-# connect to their X servers far more often (3 concurrent pvbatch on one
-# Xvfb: 8 of 36 aborted), with or without MPI.
 add_test(NAME paraview_pvbatch
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:vlf>;pvbatch;${CMAKE_CURRENT_SOURCE_DIR}/test_pvbatch.py;${PROJECT_SOURCE_DIR}/data;${out}/cornell-box.vdb;${out}"
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/retry_x.cmake)
+  COMMAND $<TARGET_FILE:vlf> pvbatch ${CMAKE_CURRENT_SOURCE_DIR}/test_pvbatch.py ${PROJECT_SOURCE_DIR}/data ${out}/cornell-box.vdb ${out})
 add_test(NAME paraview_pvbatch_screenshot
   COMMAND regression_compare png ${PROJECT_SOURCE_DIR}/data/baselines/paraview-cornell.png
     ${out}/paraview-pvbatch.png --diff ${out}/paraview-pvbatch-diff.png)
 add_test(NAME paraview_window COMMAND regression_compare paraview --vlf $<TARGET_FILE:vlf> --out ${out})
 set_tests_properties(paraview_field PROPERTIES LABELS paraview FIXTURES_SETUP vlf_paraview_field)
 set_tests_properties(paraview_pvbatch PROPERTIES LABELS paraview ${VLF_WITHOUT_X} TIMEOUT 300
-  FIXTURES_REQUIRED vlf_paraview_field FIXTURES_SETUP vlf_paraview_screenshot RESOURCE_LOCK vlf_paraview_drawing)
+  FIXTURES_REQUIRED vlf_paraview_field FIXTURES_SETUP vlf_paraview_screenshot)
 set_tests_properties(paraview_pvbatch_screenshot PROPERTIES LABELS paraview FIXTURES_REQUIRED vlf_paraview_screenshot)
 set_tests_properties(paraview_window PROPERTIES LABELS "paraview;window" TIMEOUT 300 SKIP_RETURN_CODE 77)
 # The example pipeline runs to its end (pipelines/python/paraview_cornell.py).
 add_test(NAME paraview_example
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:vlf>;pvpython;${PROJECT_SOURCE_DIR}/pipelines/python/paraview_cornell.py;${out}/example;--frames;2;--size;64"
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/retry_x.cmake)
-set_tests_properties(paraview_example PROPERTIES LABELS paraview ${VLF_WITHOUT_X} TIMEOUT 300
-  RESOURCE_LOCK vlf_paraview_drawing)
+  COMMAND $<TARGET_FILE:vlf> pvpython ${PROJECT_SOURCE_DIR}/pipelines/python/paraview_cornell.py ${out}/example --frames 2 --size 64)
+set_tests_properties(paraview_example PROPERTIES LABELS paraview ${VLF_WITHOUT_X} TIMEOUT 300)

@@ -45,7 +45,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -460,14 +459,7 @@ int runParaView(const Arguments& a) {
   std::vector<std::string> environment;
   for (char** v = environ; *v; ++v) environment.push_back(*v);
   environment.push_back("VLF_SCREENSHOT=" + screenshot.string());
-  // Debian's ParaView now and then cannot connect to an X server that other
-  // clients reach, and aborts (tests/paraview/retry_x.cmake): three tries.
-  int status = 0;
-  for (int attempt = 1; attempt <= 3; ++attempt) {
-    status = runProgram({a.vlf, "paraview", field.string(), "--dr", VLF_PARAVIEW_GUI_SCRIPT}, environment);
-    if (status != 128 + SIGABRT) break;
-    std::cout << "ParaView aborted (attempt " << attempt << " of 3)\n";
-  }
+  const int status = runProgram({a.vlf, "paraview", field.string(), "--dr", VLF_PARAVIEW_GUI_SCRIPT}, environment);
   if (status != 0) throw std::runtime_error("vlf paraview failed with status " + std::to_string(status));
   if (!fs::exists(screenshot)) {
     std::cout << "FAIL: ParaView wrote no screenshot " << screenshot.string() << "\n";
