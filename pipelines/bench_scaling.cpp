@@ -224,12 +224,15 @@ std::string markdown(const std::vector<ScalingRow>& rows, const ScalingSettings&
       md << " " << q.name << " n^" << number(growthExponent(n, y), 2) << (&q == &kQuantities[5] ? "\n" : ",");
     }
   }
-  md << "\n![time](bench/" << plotName(s, "time") << ") ![memory](bench/" << plotName(s, "memory") << ")\n";
+  md << "\n![time](bench/" << plotName(s, "time") << ") ![memory](bench/" << plotName(s, "memory")
+     << ") ![accuracy](bench/" << plotName(s, "accuracy") << ")\n";
   return md.str();
 }
 
-// scaling-time-PRESETS.png (build, first and further view, move) and
-// scaling-memory-PRESETS.png (peak memory, file), against triangles, per preset.
+// scaling-time-PRESETS.png (build, first and further view, move),
+// scaling-memory-PRESETS.png (peak memory, file) and
+// scaling-accuracy-PRESETS.png (mean and worst block error against the path
+// tracer, and the truth's noise), against triangles, per preset.
 void writePlots(const std::vector<ScalingRow>& rows, const ScalingSettings& s) {
   const unsigned char colours[6][3] = {{200, 30, 30}, {30, 90, 200}, {30, 160, 60},
                                        {150, 60, 180}, {230, 140, 20}, {90, 90, 90}};
@@ -246,9 +249,29 @@ void writePlots(const std::vector<ScalingRow>& rows, const ScalingSettings& s) {
         }
       (std::string(q.unit) == "s" ? time : memory).push_back(series);
     }
+  std::vector<PlotSeries> accuracy;
+  const struct {
+    const char* name;
+    double (*of)(const ScalingRow&);
+  } errors[] = {{"mean block error", [](const ScalingRow& r) { return 100.0 * r.accuracy.relativeMeanError; }},
+                {"worst block", [](const ScalingRow& r) { return 100.0 * r.accuracy.maxBlockError; }},
+                {"truth's noise", [](const ScalingRow& r) { return 100.0 * r.referenceNoise; }}};
+  for (Quality preset : s.presets)
+    for (std::size_t k = 0; k < std::size(errors); ++k) {
+      PlotSeries series{std::string(errors[k].name) + " (" + toString(preset) + ")", {}, {},
+                        preset == s.presets.front(), colours[k][0], colours[k][1], colours[k][2]};
+      for (const ScalingRow& r : rows)
+        if (r.preset == preset) {
+          series.x.push_back(double(r.triangles));
+          series.y.push_back(errors[k].of(r));
+        }
+      accuracy.push_back(series);
+    }
   const fs::path folder = s.output;
   writeLogLogPlot(time, "Time against scene size", "triangles", "seconds", folder / plotName(s, "time"));
   writeLogLogPlot(memory, "Memory and file size against scene size", "triangles", "MB", folder / plotName(s, "memory"));
+  writeLogLogPlot(accuracy, "Error against the path tracer (8x8 blocks)", "triangles", "%",
+                  folder / plotName(s, "accuracy"));
 }
 } // namespace
 
@@ -295,7 +318,7 @@ void runScalingStudy(const ScalingSettings& s) {
   writeTextFile(folder / "scaling.md", md);
   if (!s.markdown.empty()) {
     const fs::path pictures = fs::path(s.markdown).parent_path() / "bench";
-    for (const char* what : {"time", "memory"})
+    for (const char* what : {"time", "memory", "accuracy"})
       fs::copy_file(folder / plotName(s, what), pictures / plotName(s, what), fs::copy_options::overwrite_existing);
     replaceSection(s.markdown, "scaling " + presetsName(s), md);
   }

@@ -159,7 +159,7 @@ TEST(MakeBuilding, TheScalingStudyMeasuresEachBuilding) {
   EXPECT_NE(md.find("against 64 paths a pixel"), std::string::npos) << md;
   for (const char* truth : {"reference-scaling-1-1.exr", "reference-scaling-2-2.exr"})
     EXPECT_TRUE(fs::exists(folder.path / "out" / truth)) << truth << ", kept for the next run";
-  for (const char* plot : {"scaling-time-draft.png", "scaling-memory-draft.png"})
+  for (const char* plot : {"scaling-time-draft.png", "scaling-memory-draft.png", "scaling-accuracy-draft.png"})
     EXPECT_GT(fs::file_size(folder.path / "out" / plot), 1000u) << plot;
   EXPECT_FALSE(fs::exists(folder.path / "out" / "scaling-scenes"));
 
