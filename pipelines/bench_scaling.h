@@ -6,9 +6,8 @@
 // view, a move of the object, and the view without the object against the
 // path tracer (its ground truth kept in the output folder for the next run).
 // Writes scaling.json, scaling.csv and three log-log plots (time, memory,
-// error) to the output folder
-// and, with --markdown, the table into that file's section "scaling PRESETS"
-// (one per set of presets run).
+// error) to the output folder and, with --markdown, the table into that
+// file's section "scaling PRESETS" (one per set of presets run).
 #include "field/light_field.h"
 #include "render/renderer.h"
 
