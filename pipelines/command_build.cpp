@@ -83,8 +83,8 @@ void buildAndSave(const BuildCommandOptions& o, const Scene& scene, const FieldP
   LightField field = buildLightField(scene, parameters, buildOptions);
   if (rank != 0) return;
   if (o.reproducible) field.stats.clearRunFigures();
-  const auto saving = std::chrono::steady_clock::now();
-  saveLightField(field, scene, o.output, {o.half, !o.uncompressed});
+  const auto saving = SteadyClock::now();
+  saveLightField(field, scene, o.output, {o.half, !o.uncompressed, buildOptions.quiet});
   const double saveSeconds = secondsSince(saving);
   printFieldSummary(field, std::cout);
   if (!o.report.empty()) {

@@ -3,6 +3,7 @@
 #include "io/atomic_file.h"
 #include "util/error.h"
 #include "io/vdb_walk.h"
+#include "util/progress.h"
 
 #include <openvdb/openvdb.h>
 
@@ -28,6 +29,7 @@
 #include <map>
 #include <memory>
 #include <new>
+#include <numeric>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -872,9 +874,18 @@ void saveLightField(const LightField& field, const Scene& scene, const fs::path&
   const std::optional<std::size_t> digitsAt = metadataValueAt(head, kFileChecksum, "string", kChecksumDigits);
   if (!digitsAt) throw std::logic_error("saveLightField: OpenVDB did not write " + kFileChecksum + " where expected");
   writer.append(head);
+  // The progress counts each grid's values: a pair's ray starts and
+  // crossings, a solution grid's element sides.
+  std::vector<std::size_t> values(grids);
+  for (std::size_t g = 0; g < grids; ++g) {
+    const Subfield* pair = g < pairs ? &(*field.subfields)[g] : nullptr;
+    values[g] = pair ? pair->rayStart.size() + pair->crossings.size() : solution[g - pairs]->size();
+  }
+  Progress progress("writing " + path.filename().string(), std::accumulate(values.begin(), values.end(), std::size_t(0)),
+                    "values", options.quiet);
   // Grids made and encoded in parallel, written in order as they come: a few
   // in memory at a time rather than every one.
-  std::size_t next = 0;
+  std::size_t next = 0, written = 0;
   tbb::parallel_pipeline(
       std::size_t(2 * tbb::this_task_arena::max_concurrency()),
       tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
@@ -893,9 +904,11 @@ void saveLightField(const LightField& field, const Scene& scene, const fs::path&
                                                       [&](GridEncoder::Encoded encoded) {
                                                         encoded.moveTo(writer.position());
                                                         writer.append(encoded.bytes);
+                                                        progress.advance(values[written++]);
                                                       }));
   writer.finish(*digitsAt);
   out.commit();
+  progress.finish();
 }
 
 FieldFileInfo readFieldFileInfo(const fs::path& path) {

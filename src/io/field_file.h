@@ -56,6 +56,7 @@ struct FieldFileOptions {
   // Blosc (or zlib when OpenVDB lacks Blosc) on the voxel buffers. Without it
   // the inactive voxels of a node are still left out, which costs nothing.
   bool compress = true;
+  bool quiet = true; // no progress on the terminal
 };
 
 // Throws InputError naming the file when it cannot be written; leaves no

@@ -248,6 +248,22 @@ TEST_F(FieldFile, UncompressedFilesAreLargerAndLoadTheSame) {
   EXPECT_NE(readFieldFileInfo(rawPath).compression, readFieldFileInfo(packed).compression);
 }
 
+// Writing shows progress, counting every grid's values (each pair's ray
+// starts and crossings, the three solution grids' sides) to the end, and
+// the same bytes as quietly.
+TEST_F(FieldFile, WritingShowsProgressToTheEnd) {
+  FieldFileOptions shown;
+  shown.quiet = false;
+  testing::internal::CaptureStderr();
+  const fs::path loud = saved("loud.vdb", shown);
+  const std::string progress = testing::internal::GetCapturedStderr();
+  EXPECT_NE(progress.find("writing loud.vdb: done, "), std::string::npos) << progress;
+  testing::internal::CaptureStderr();
+  const fs::path quiet = saved("quiet.vdb");
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_EQ(readBytes(loud), readBytes(quiet));
+}
+
 TEST_F(FieldFile, InfoDescribesEveryGridWithoutReadingVoxels) {
   const LightField& field = builtField();
   const FieldFileInfo info = readFieldFileInfo(saved("field.vdb"));
