@@ -41,12 +41,18 @@ void writeLogLogPlot(const std::vector<PlotSeries>& series, const std::string& t
         lower[0] = std::min(lower[0], s.x[i]), upper[0] = std::max(upper[0], s.x[i]);
         lower[1] = std::min(lower[1], s.y[i]), upper[1] = std::max(upper[1], s.y[i]);
       }
-  if (upper[0] > 0.0)
+  if (upper[0] > 0.0) {
+    // Room above the points for the legend in the top right corner: a line
+    // per series, each about a thirtieth of the plot's height.
+    const double legend = std::min(0.5, 0.05 + series.size() / 30.0);
+    const double span = std::log10(upper[1] * 1.5) - std::log10(lower[1] / 1.5);
+    const double headroom[2] = {1.5, 1.5 * std::pow(10.0, span * legend / (1.0 - legend))};
     for (int k = 0; k < 2; ++k) {
       vtkAxis* axis = chart->GetAxis(k == 0 ? vtkAxis::BOTTOM : vtkAxis::LEFT);
       axis->SetBehavior(vtkAxis::FIXED);
-      axis->SetUnscaledRange(lower[k] / 1.5, upper[k] * 1.5);
+      axis->SetUnscaledRange(lower[k] / 1.5, upper[k] * headroom[k]);
     }
+  }
   for (const PlotSeries& s : series) {
     vtkNew<vtkTable> table;
     vtkNew<vtkDoubleArray> x, y;
