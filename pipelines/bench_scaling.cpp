@@ -20,6 +20,7 @@
 #include <iomanip>
 #include <iostream>
 #include <regex>
+#include <span>
 #include <sstream>
 
 namespace vlf::cli {
@@ -144,6 +145,12 @@ const Quantity kQuantities[] = {
     {"further view", "s", [](const ScalingRow& r) { return r.furtherViewSeconds; }},
     {"move", "s", [](const ScalingRow& r) { return r.moveSeconds; }},
 };
+// Against the path tracer, plotted but not fitted.
+const Quantity kErrors[] = {
+    {"mean block error", "%", [](const ScalingRow& r) { return 100.0 * r.accuracy.relativeMeanError; }},
+    {"worst block", "%", [](const ScalingRow& r) { return 100.0 * r.accuracy.maxBlockError; }},
+    {"truth's noise", "%", [](const ScalingRow& r) { return 100.0 * r.referenceNoise; }},
+};
 
 json rowJson(const ScalingRow& r) {
   json j = {{"rooms", r.size.rooms}, {"level", r.size.level}, {"triangles", r.triangles},
@@ -236,37 +243,24 @@ std::string markdown(const std::vector<ScalingRow>& rows, const ScalingSettings&
 void writePlots(const std::vector<ScalingRow>& rows, const ScalingSettings& s) {
   const unsigned char colours[6][3] = {{200, 30, 30}, {30, 90, 200}, {30, 160, 60},
                                        {150, 60, 180}, {230, 140, 20}, {90, 90, 90}};
-  std::vector<PlotSeries> time, memory;
-  for (Quality preset : s.presets)
-    for (std::size_t k = 0; k < std::size(kQuantities); ++k) {
-      const Quantity& q = kQuantities[k];
-      PlotSeries series{std::string(q.name) + " (" + toString(preset) + ")", {}, {}, preset == s.presets.front(),
-                        colours[k][0], colours[k][1], colours[k][2]};
-      for (const ScalingRow& r : rows)
-        if (r.preset == preset) {
-          series.x.push_back(double(r.triangles));
-          series.y.push_back(q.of(r));
-        }
-      (std::string(q.unit) == "s" ? time : memory).push_back(series);
-    }
-  std::vector<PlotSeries> accuracy;
-  const struct {
-    const char* name;
-    double (*of)(const ScalingRow&);
-  } errors[] = {{"mean block error", [](const ScalingRow& r) { return 100.0 * r.accuracy.relativeMeanError; }},
-                {"worst block", [](const ScalingRow& r) { return 100.0 * r.accuracy.maxBlockError; }},
-                {"truth's noise", [](const ScalingRow& r) { return 100.0 * r.referenceNoise; }}};
-  for (Quality preset : s.presets)
-    for (std::size_t k = 0; k < std::size(errors); ++k) {
-      PlotSeries series{std::string(errors[k].name) + " (" + toString(preset) + ")", {}, {},
-                        preset == s.presets.front(), colours[k][0], colours[k][1], colours[k][2]};
-      for (const ScalingRow& r : rows)
-        if (r.preset == preset) {
-          series.x.push_back(double(r.triangles));
-          series.y.push_back(errors[k].of(r));
-        }
-      accuracy.push_back(series);
-    }
+  std::vector<PlotSeries> time, memory, accuracy;
+  const auto add = [&](std::span<const Quantity> quantities) {
+    for (Quality preset : s.presets)
+      for (std::size_t k = 0; k < quantities.size(); ++k) {
+        const Quantity& q = quantities[k];
+        PlotSeries series{std::string(q.name) + " (" + toString(preset) + ")", {}, {}, preset == s.presets.front(),
+                          colours[k][0], colours[k][1], colours[k][2]};
+        for (const ScalingRow& r : rows)
+          if (r.preset == preset) {
+            series.x.push_back(double(r.triangles));
+            series.y.push_back(q.of(r));
+          }
+        const std::string unit = q.unit;
+        (unit == "s" ? time : unit == "MB" ? memory : accuracy).push_back(series);
+      }
+  };
+  add(kQuantities);
+  add(kErrors);
   const fs::path folder = s.output;
   writeLogLogPlot(time, "Time against scene size", "triangles", "seconds", folder / plotName(s, "time"));
   writeLogLogPlot(memory, "Memory and file size against scene size", "triangles", "MB", folder / plotName(s, "memory"));
