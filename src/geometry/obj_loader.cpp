@@ -1,8 +1,7 @@
 #include "geometry/obj_loader.h"
 
-#include "util/progress.h"
-
 #include "util/error.h"
+#include "util/progress.h"
 
 #include <tiny_obj_loader.h>
 
@@ -265,8 +264,10 @@ public:
     while (lines.next(line)) {
       lineNumber_ = lines.number();
       if (lineNumber_ % 4096 == 0) {
-        progress.advance(lines.position() - reported);
-        reported = lines.position();
+        // The position passes the end by one after a last line without its end of line.
+        const std::size_t scanned = std::min(lines.position(), text.size());
+        progress.advance(scanned - reported);
+        reported = scanned;
       }
       Words words(line);
       const std::optional<std::string_view> keyword = words.next();
