@@ -40,15 +40,16 @@ std::uint64_t availableMemoryBytes() {
 }
 
 // Shadow rays a side for each of an element's four quadrature points: the
-// preset's `samples` on a triangle of at least half an element's area,
-// fewer in proportion to the area on a smaller one (a facet of a finely
-// tessellated surface), at least one. The ratio estimator is exact wherever
+// preset's `samples` on a triangle (or cluster) of at least half an
+// element's area, fewer in proportion to the area on a smaller one (a facet
+// of a finely tessellated surface left alone), at least one. The ratio estimator is exact wherever
 // a point sees its emitters whole, so a few rays lose little, and the cost
 // of the direct light follows the area, not the tessellation. The parts of a
 // larger triangle cut along a contact keep them all: they lie at the foot of
 // a shadow.
 int samplesPerPoint(const Scene& scene, const ElementMesh& elements, std::size_t e, int samples) {
-  const double share = std::min(1.0, 2.0 * scene.area(elements.parent(e)) / elementArea(elements.elementSize()));
+  const double covered = elements.clustered(e) ? elements.area(e) : scene.area(elements.parent(e));
+  const double share = std::min(1.0, 2.0 * covered / elementArea(elements.elementSize()));
   return std::max(1, int(std::lround(samples / 4.0 * share)));
 }
 
@@ -67,14 +68,13 @@ DirectLight sampleDirectLight(const Scene& scene, const ElementMesh& elements, c
   Progress progress("direct light", elementParts[rank + 1] - elementParts[rank], "elements", quiet, observer);
   tbb::parallel_for(elementParts[rank], elementParts[rank + 1], [&](std::size_t e) {
     const auto points = elements.quadrature(scene, e);
-    const glm::dvec3 n = scene.normal(elements.parent(e));
     const int perPoint = samplesPerPoint(scene, elements, e, samples);
     for (std::uint32_t side = 0; side < 2; ++side) {
-      const glm::dvec3 facing = side == Front ? n : -n;
       glm::dvec3 sum(0.0);
       for (int k = 0; k < 4; ++k)
-        sum += points[k].weight *
-               emitters.irradiance(embree, points[k].position, facing, perPoint, hashMix(2 * e + side, std::uint64_t(k)));
+        sum += points[k].weight * emitters.irradiance(embree, points[k].position,
+                                                      side == Front ? points[k].normal : -points[k].normal, perPoint,
+                                                      hashMix(2 * e + side, std::uint64_t(k)));
       direct.irradiance[2 * e + side] = sum;
     }
     progress.advance();
@@ -369,9 +369,9 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
 
   auto start = SteadyClock::now();
   const bool quiet = options.quiet || rank != 0;
-  Progress elementProgress("cutting the scene into elements", scene.triangleCount(), "triangles", quiet,
+  Progress elementProgress("cutting the scene into elements", 2 * scene.triangleCount(), "triangles", quiet,
                            options.observer);
-  field.elements = ElementMesh(scene, parameters.elementSize, ContactCuts::Cut, &elementProgress);
+  field.elements = ElementMesh(scene, parameters.elementSize, ElementUse::Field, &elementProgress);
   elementProgress.finish();
   stats.elements = field.elements.size();
   stats.unsubdividedTriangles = field.elements.unsubdividedTriangles();

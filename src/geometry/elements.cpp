@@ -3,6 +3,8 @@
 #include "geometry/contacts.h"
 #include "util/error.h"
 
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -21,7 +23,6 @@ std::uint32_t localIndex(std::uint32_t m, std::uint32_t a, std::uint32_t b, bool
 }
 
 constexpr std::uint32_t maxSubdivision = 4096; // 16.7 M elements in one triangle
-constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 // A contact within this fraction of the element size of a triangle's plane
 // lies on it (the Cornell emitter hangs 0.5 mm below the ceiling; the default
 // element there is 30 mm).
@@ -30,6 +31,16 @@ constexpr double contactTolerance = 1.0 / 8.0;
 constexpr double emptyPart = 1e-9;
 // A contact touches a cell when it comes this close, in lattice units.
 constexpr double touching = 1e-7;
+// A cluster's triangles face within this angle of its first one's normal,
+// which stands for the sides of all of them: a ray's chord under a curved
+// cluster, entering and leaving it, has one end on the side that normal does
+// not face. Within 3 degrees and the flatness below, no measurable light
+// reaches a sphere's inside that way (test_final_gather; 20-degree caps
+// without the flatness bound sent 2.5% of a cluster's light there). In radians.
+constexpr double clusterAngle = 3.0 * 0.017453292519943295;
+// And their corners lie within this fraction of the element size of its
+// first one's plane, which stands for where rays cross it.
+constexpr double clusterFlatness = 1.0 / 64.0;
 
 double signedArea(const ElementOutline& outline) {
   double twice = 0.0;
@@ -84,7 +95,7 @@ struct CellContact {
 };
 } // namespace
 
-ElementMesh::ElementMesh(const Scene& scene, double elementSize, ContactCuts cuts, Progress* progress)
+ElementMesh::ElementMesh(const Scene& scene, double elementSize, ElementUse use, Progress* progress)
     : elementSize_(elementSize) {
   if (!(elementSize > 0.0) || !std::isfinite(elementSize))
     throw ParameterError("elementSize", std::to_string(elementSize) + ": must be a positive length");
@@ -111,7 +122,10 @@ ElementMesh::ElementMesh(const Scene& scene, double elementSize, ContactCuts cut
     std::fill_n(area_.begin() + firstElement_[t], std::size_t(m) * m, a);
   }
   latticeCells_ = parent_.size();
-  if (cuts == ContactCuts::Cut) cutAlongContacts(scene, progress);
+  if (use == ElementUse::Field) {
+    cutAlongContacts(scene, progress);
+    clusterSmallTriangles(scene, progress);
+  }
 }
 
 namespace {
@@ -166,6 +180,146 @@ void ElementMesh::cutAlongContacts(const Scene& scene, Progress* progress) {
   if (parent_.size() >= (1ull << 31))
     throw ParameterError("elementSize", std::to_string(elementSize_) + ": more than 2^31 elements; use a larger size");
   outlineOf_.resize(parent_.size(), none);
+}
+
+std::vector<std::vector<std::uint32_t>> ElementMesh::growClusters(const Scene& scene, Progress* progress,
+                                                                  double& thickness) const {
+  const std::size_t n = scene.triangleCount();
+  const auto whole = [&](std::size_t t) {
+    return subdivision_[t] == 1 && (cutOf_.empty() || cutOf_[firstElement_[t]] == none);
+  };
+  // Each edge of a whole triangle, keyed by its two vertex indices.
+  struct EdgeOf {
+    std::uint64_t key;
+    std::uint32_t triangle;
+  };
+  std::vector<EdgeOf> edges;
+  for (std::uint32_t t = 0; t < n; ++t) {
+    if (!whole(t)) continue;
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = scene.triangles[t][k], b = scene.triangles[t][(k + 1) % 3];
+      edges.push_back({std::uint64_t(std::min(a, b)) << 32 | std::max(a, b), t});
+    }
+  }
+  tbb::parallel_sort(edges.begin(), edges.end(), [](const EdgeOf& x, const EdgeOf& y) {
+    return x.key != y.key ? x.key < y.key : x.triangle < y.triangle;
+  });
+  // Neighbours across the edges that exactly two whole triangles share.
+  std::vector<std::array<std::uint32_t, 3>> neighbours(n, {none, none, none});
+  const auto link = [&](std::uint32_t t, std::uint32_t other) {
+    for (std::uint32_t& slot : neighbours[t])
+      if (slot == none) {
+        slot = other;
+        return;
+      }
+  };
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i + 1;
+    while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+    if (j - i == 2 && edges[i].triangle != edges[i + 1].triangle) {
+      link(edges[i].triangle, edges[i + 1].triangle);
+      link(edges[i + 1].triangle, edges[i].triangle);
+    }
+    i = j;
+  }
+  const std::vector<glm::dvec3> normals = triangleNormals(scene);
+  const auto centre = [&](std::uint32_t t) { return (scene.vertex(t, 0) + scene.vertex(t, 1) + scene.vertex(t, 2)) / 3.0; };
+  const double target = elementArea(elementSize_), minCosine = std::cos(clusterAngle);
+  const auto height = [&](std::uint32_t t, std::uint32_t seed) {
+    double most = 0.0;
+    for (int k = 0; k < 3; ++k)
+      most = std::max(most, std::abs(glm::dot(scene.vertex(t, k) - scene.vertex(seed, 0), normals[seed])));
+    return most;
+  };
+  // Grown in rings (the member list is the queue) from the lowest-numbered
+  // triangle not yet taken, so the grouping is the same on every run; within
+  // an element size of the seed, so that a cluster stays about an element wide.
+  std::vector<unsigned char> taken(n, 0);
+  std::vector<std::vector<std::uint32_t>> groups;
+  std::vector<std::uint32_t> members;
+  constexpr std::size_t progressStep = 4096;
+  for (std::uint32_t seed = 0; seed < n; ++seed) {
+    if (progress && (seed + 1) % progressStep == 0) progress->advance(progressStep);
+    if (taken[seed] || !whole(seed)) continue;
+    taken[seed] = 1;
+    members.assign(1, seed);
+    double area = scene.area(seed);
+    const glm::dvec3 seedCentre = centre(seed);
+    for (std::size_t i = 0; i < members.size(); ++i)
+      for (const std::uint32_t t : neighbours[members[i]]) {
+        if (t == none || taken[t] || scene.triangleMaterial[t] != scene.triangleMaterial[seed] ||
+            glm::dot(normals[t], normals[seed]) < minCosine || area + scene.area(t) > target ||
+            glm::distance(centre(t), seedCentre) > elementSize_ || height(t, seed) > clusterFlatness * elementSize_)
+          continue;
+        taken[t] = 1;
+        members.push_back(t);
+        area += scene.area(t);
+      }
+    if (members.size() > 1) {
+      for (const std::uint32_t t : members) thickness = std::max(thickness, height(t, seed));
+      groups.push_back(members);
+    }
+  }
+  if (progress) progress->advance(n % progressStep);
+  return groups;
+}
+
+void ElementMesh::renumberClusters(const Scene& scene, const std::vector<std::vector<std::uint32_t>>& groups) {
+  // A cluster keeps its first triangle's cell; the other members' cells go,
+  // and every element after one moves down by one.
+  std::vector<unsigned char> dropped(latticeCells_, 0);
+  for (const auto& group : groups)
+    for (std::size_t i = 1; i < group.size(); ++i) dropped[firstElement_[group[i]]] = 1;
+  std::vector<std::uint32_t> renumbered(parent_.size(), none);
+  std::uint32_t next = 0;
+  for (std::size_t e = 0; e < parent_.size(); ++e)
+    if (e >= latticeCells_ || !dropped[e]) renumbered[e] = next++;
+  for (std::size_t e = 0; e < parent_.size(); ++e) {
+    if (renumbered[e] == none) continue;
+    parent_[renumbered[e]] = parent_[e];
+    area_[renumbered[e]] = area_[e];
+    if (!outlineOf_.empty()) outlineOf_[renumbered[e]] = outlineOf_[e];
+    if (e < latticeCells_ && !cutOf_.empty()) cutOf_[renumbered[e]] = cutOf_[e];
+  }
+  const std::size_t cells = latticeCells_ - (parent_.size() - next);
+  parent_.resize(next);
+  area_.resize(next);
+  if (!outlineOf_.empty()) outlineOf_.resize(next);
+  if (!cutOf_.empty()) cutOf_.resize(cells);
+  for (Cut& cut : cuts_)
+    for (std::uint32_t& element : cut.elementOf)
+      if (element != none) element = renumbered[element];
+  for (std::uint32_t& cell : partCell_) cell = renumbered[cell];
+  std::vector<std::uint32_t> clusterElement;
+  for (const auto& group : groups) clusterElement.push_back(renumbered[firstElement_[group.front()]]);
+  for (std::uint32_t& first : firstElement_)
+    if (renumbered[first] != none) first = renumbered[first];
+  latticeCells_ = cells;
+
+  clusterOf_.assign(parent_.size(), none);
+  clusterStart_.assign(1, 0);
+  for (std::size_t k = 0; k < groups.size(); ++k) {
+    const std::uint32_t e = clusterElement[k];
+    clusterOf_[e] = std::uint32_t(k);
+    area_[e] = 0.0;
+    for (const std::uint32_t t : groups[k]) {
+      firstElement_[t] = e;
+      area_[e] += scene.area(t);
+      clusterTriangles_.push_back(t);
+    }
+    clusterStart_.push_back(std::uint32_t(clusterTriangles_.size()));
+  }
+}
+
+void ElementMesh::clusterSmallTriangles(const Scene& scene, Progress* progress) {
+  const std::vector<std::vector<std::uint32_t>> groups = growClusters(scene, progress, clusterThickness_);
+  if (!groups.empty()) renumberClusters(scene, groups);
+}
+
+std::span<const std::uint32_t> ElementMesh::triangles(std::size_t element) const {
+  if (!clustered(element)) return {&parent_[element], 1};
+  const std::uint32_t k = clusterOf_[element];
+  return {clusterTriangles_.data() + clusterStart_[k], clusterTriangles_.data() + clusterStart_[k + 1]};
 }
 
 ElementMesh::Cut ElementMesh::linesThrough(const Scene& scene, std::uint32_t cell,
@@ -287,6 +441,12 @@ ElementOutline ElementMesh::outline(std::size_t element) const {
 }
 
 std::vector<glm::dvec3> ElementMesh::corners(const Scene& scene, std::size_t element) const {
+  if (clustered(element)) {
+    std::vector<glm::dvec3> result;
+    for (const std::uint32_t t : triangles(element))
+      for (int k = 0; k < 3; ++k) result.push_back(scene.vertex(t, k));
+    return result;
+  }
   const ElementOutline o = outline(element);
   const std::uint32_t t = parent_[element];
   const glm::dvec3 p0 = scene.vertex(t, 0), e1 = scene.vertex(t, 1) - p0, e2 = scene.vertex(t, 2) - p0;
@@ -296,6 +456,12 @@ std::vector<glm::dvec3> ElementMesh::corners(const Scene& scene, std::size_t ele
 }
 
 glm::dvec3 ElementMesh::centroid(const Scene& scene, std::size_t element) const {
+  if (clustered(element)) {
+    glm::dvec3 sum(0.0);
+    for (const std::uint32_t t : triangles(element))
+      sum += scene.area(t) * (scene.vertex(t, 0) + scene.vertex(t, 1) + scene.vertex(t, 2)) / 3.0;
+    return sum / area_[element];
+  }
   const std::uint32_t t = parent_[element];
   const glm::dvec3 p0 = scene.vertex(t, 0), e1 = scene.vertex(t, 1) - p0, e2 = scene.vertex(t, 2) - p0;
   const glm::dvec2 uv = centroidUV(element);
@@ -322,17 +488,30 @@ glm::dvec2 ElementMesh::centroidUV(std::size_t element) const {
 }
 
 std::array<QuadraturePoint, 4> ElementMesh::quadrature(const Scene& scene, std::size_t element) const {
+  std::array<QuadraturePoint, 4> result;
+  if (clustered(element)) {
+    const std::span<const std::uint32_t> members = triangles(element);
+    std::size_t i = 0;
+    double below = 0.0; // the area of the members before member i
+    for (int k = 0; k < 4; ++k) {
+      const double middle = (k + 0.5) / 4.0 * area_[element];
+      while (i + 1 < members.size() && below + scene.area(members[i]) < middle) below += scene.area(members[i++]);
+      const std::uint32_t t = members[i];
+      result[k] = {(scene.vertex(t, 0) + scene.vertex(t, 1) + scene.vertex(t, 2)) / 3.0, scene.normal(t), 0.25};
+    }
+    return result;
+  }
   const ElementOutline o = outline(element);
   const std::uint32_t t = parent_[element];
   const glm::dvec3 p0 = scene.vertex(t, 0), e1 = scene.vertex(t, 1) - p0, e2 = scene.vertex(t, 2) - p0;
+  const glm::dvec3 n = scene.normal(t);
   const auto at = [&](const glm::dvec2& uv) { return p0 + uv.x * e1 + uv.y * e2; };
-  std::array<QuadraturePoint, 4> result;
   if (o.count == 3) {
     const glm::dvec3 c[3] = {at(o.points[0]), at(o.points[1]), at(o.points[2])};
-    result = {{{(4.0 * c[0] + c[1] + c[2]) / 6.0, 0.25},
-               {(c[0] + 4.0 * c[1] + c[2]) / 6.0, 0.25},
-               {(c[0] + c[1] + 4.0 * c[2]) / 6.0, 0.25},
-               {(c[0] + c[1] + c[2]) / 3.0, 0.25}}};
+    result = {{{(4.0 * c[0] + c[1] + c[2]) / 6.0, n, 0.25},
+               {(c[0] + 4.0 * c[1] + c[2]) / 6.0, n, 0.25},
+               {(c[0] + c[1] + 4.0 * c[2]) / 6.0, n, 0.25},
+               {(c[0] + c[1] + c[2]) / 3.0, n, 0.25}}};
     return result;
   }
   // The fan, then the largest piece halved through its longest edge until
@@ -368,7 +547,7 @@ std::array<QuadraturePoint, 4> ElementMesh::quadrature(const Scene& scene, std::
   double total = 0.0;
   for (const Piece& p : pieces) total += p.area;
   for (int k = 0; k < 4; ++k)
-    result[k] = {at((pieces[k].p[0] + pieces[k].p[1] + pieces[k].p[2]) / 3.0), pieces[k].area / total};
+    result[k] = {at((pieces[k].p[0] + pieces[k].p[1] + pieces[k].p[2]) / 3.0), n, pieces[k].area / total};
   return result;
 }
 

@@ -83,13 +83,18 @@ private:
   std::uint64_t state_ = 0xcbf29ce484222325ull;
 };
 
-// The subdivision of every triangle and the cells cut along contacts fix
-// the element numbering.
+// The subdivision of every triangle, the cells cut along contacts and the
+// triangles' clusters fix the element numbering.
 std::uint64_t elementMeshChecksum(const Scene& scene, const ElementMesh& elements) {
   Checksum checksum;
   for (std::size_t t = 0; t < scene.triangleCount(); ++t) checksum.add(elements.subdivision(t));
   checksum.add(elements.cutCells());
   for (std::size_t e = elements.latticeCells(); e < elements.size(); ++e) checksum.add(elements.cell(e));
+  if (elements.clusters() > 0) { // so that files of scenes without a cluster still load
+    checksum.add(elements.clusters());
+    for (std::size_t t = 0; t < scene.triangleCount(); ++t)
+      if (elements.subdivision(t) == 1) checksum.add(elements.firstElement(t));
+  }
   return checksum.value();
 }
 
@@ -927,8 +932,8 @@ LightField loadLightField(const fs::path& path, const Scene& scene, bool quiet) 
     field.parameters = info.parameters;
     field.sceneHash = info.sceneHash;
     field.directions = DirectionSet::withCount(info.parameters.directions);
-    Progress progress("cutting the scene into elements", scene.triangleCount(), "triangles", quiet);
-    field.elements = ElementMesh(scene, info.parameters.elementSize, ContactCuts::Cut, &progress);
+    Progress progress("cutting the scene into elements", 2 * scene.triangleCount(), "triangles", quiet);
+    field.elements = ElementMesh(scene, info.parameters.elementSize, ElementUse::Field, &progress);
     progress.finish();
     if (field.elements.size() != info.elements ||
         elementMeshChecksum(scene, field.elements) != info.elementMeshChecksum)

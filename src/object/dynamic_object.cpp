@@ -126,7 +126,7 @@ DynamicObject::DynamicObject(Scene mesh, const std::string& name, const ObjectTr
 }
 
 void DynamicObject::buildSamples(double sampleSpacing) {
-  lattice_ = ElementMesh(local_, sampleSpacing * localRadius_, ContactCuts::Ignore);
+  lattice_ = ElementMesh(local_, sampleSpacing * localRadius_, ElementUse::Lattice);
   const std::vector<std::uint32_t> welded = weldPositions(local_);
   const std::size_t triangles = local_.triangleCount();
 

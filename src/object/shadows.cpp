@@ -190,7 +190,8 @@ ElementChanges ObjectInfluence::elementChanges() const {
       if (shadowable) {
         glm::dvec3 sum(0.0);
         for (int k = 0; k < 4; ++k)
-          sum += points[k].weight * directChange(points[k].position, n, perPoint, hashMix(x, std::uint64_t(k)));
+          sum += points[k].weight * directChange(points[k].position, side == Front ? points[k].normal : -points[k].normal,
+                                                 perPoint, hashMix(x, std::uint64_t(k)));
         result.directIrradiance[x] = sum;
       }
       result.indirectIrradiance[x] = indirectChange(centroid, n);

@@ -125,15 +125,16 @@ void FieldShading::computeVertexValues(Progress& progress) {
     progress.advance(std::size_t(m) * m);
   }
 
-  // Each element's corners as welded vertices (a cut cell's parts share
+  // Each piece's corners as welded vertices (a cut cell's parts share
   // the cell's corners), then split along contacts, then the area around each.
-  elementVertices_.resize(mesh.size());
-  for (std::uint32_t e = 0; e < mesh.size(); ++e) {
-    const std::uint32_t t = mesh.parent(e), m = mesh.subdivision(t);
-    const auto corners = mesh.latticeCorners(e);
+  numberPieces();
+  pieceVertices_.resize(pieceCount());
+  for (std::uint32_t p = 0; p < pieceCount(); ++p) {
+    const std::uint32_t t = pieceTriangle(p), m = mesh.subdivision(t);
+    const auto corners = mesh.latticeCorners(pieceElement(p));
     for (int c = 0; c < 3; ++c) {
       const auto a = std::uint64_t(std::lround(corners[c].x * m)), b = std::uint64_t(std::lround(corners[c].y * m));
-      elementVertices_[e][c] = welded[firstVertex[t] + latticeVertexIndex(m, a, b)];
+      pieceVertices_[p][c] = welded[firstVertex[t] + latticeVertexIndex(m, a, b)];
     }
   }
   progress.advance(mesh.size() - mesh.latticeCells()); // the parts of cut cells
@@ -163,7 +164,7 @@ std::size_t FieldShading::splitVerticesAtContacts(std::size_t vertexCount) {
     const std::vector<ContactPlane> planes = mesh.contactsOf(mesh.cell(e));
     if (planes.empty()) continue;
     for (int c = 0; c < 3; ++c) {
-      std::vector<ContactPlane>& list = planesAt[elementVertices_[e][c]];
+      std::vector<ContactPlane>& list = planesAt[pieceVertices_[e][c]];
       for (const ContactPlane& plane : planes) {
         const bool known = std::any_of(list.begin(), list.end(), [&](const ContactPlane& p) {
           return (glm::length(p.normal - plane.normal) < 1e-9 && std::abs(p.offset - plane.offset) < offsetTolerance) ||
@@ -176,16 +177,16 @@ std::size_t FieldShading::splitVerticesAtContacts(std::size_t vertexCount) {
   if (planesAt.empty()) return vertexCount;
   // Around such a vertex the elements on different sides of a contact get
   // vertices of their own: one per pattern of sides, read at each element's
-  // centroid, so that no value is averaged across a contact. In element
+  // centroid, so that no value is averaged across a contact. In piece
   // order, so the numbering is deterministic.
   std::unordered_map<std::uint32_t, std::vector<std::pair<std::uint32_t, std::uint32_t>>> sidesAt; // pattern -> vertex
-  for (std::uint32_t e = 0; e < mesh.size(); ++e) {
+  for (std::uint32_t p = 0; p < pieceCount(); ++p) {
     glm::dvec3 centroid(0.0);
     bool known = false;
     for (int c = 0; c < 3; ++c) {
-      const auto found = planesAt.find(elementVertices_[e][c]);
+      const auto found = planesAt.find(pieceVertices_[p][c]);
       if (found == planesAt.end()) continue;
-      if (!known) centroid = mesh.centroid(scene_, e);
+      if (!known) centroid = pieceCentroid(p);
       known = true;
       std::uint32_t pattern = 0;
       for (std::size_t i = 0; i < found->second.size(); ++i)
@@ -193,11 +194,11 @@ std::size_t FieldShading::splitVerticesAtContacts(std::size_t vertexCount) {
       auto& seen = sidesAt[found->first];
       const auto same = std::find_if(seen.begin(), seen.end(), [&](const auto& p) { return p.first == pattern; });
       if (same != seen.end()) {
-        elementVertices_[e][c] = same->second;
+        pieceVertices_[p][c] = same->second;
       } else {
         const auto vertex = seen.empty() ? found->first : std::uint32_t(vertexCount++);
         seen.emplace_back(pattern, vertex);
-        elementVertices_[e][c] = vertex;
+        pieceVertices_[p][c] = vertex;
       }
     }
   }
@@ -235,25 +236,52 @@ FieldShading::VertexRings FieldShading::vertexRings(std::size_t vertexCount) con
   const ElementMesh& mesh = field_.elements;
   VertexRings rings;
   rings.start.assign(vertexCount + 1, 0);
-  rings.ring.resize(3 * mesh.size());
-  for (const auto& corners : elementVertices_)
+  rings.ring.resize(3 * pieceCount());
+  for (const auto& corners : pieceVertices_)
     for (const std::uint32_t v : corners) ++rings.start[v + 1];
   for (std::size_t v = 0; v < vertexCount; ++v) rings.start[v + 1] += rings.start[v];
   std::vector<std::uint32_t> filled(rings.start.begin(), rings.start.end() - 1);
-  rings.centroid.resize(mesh.size());
+  rings.centroid.resize(pieceCount());
+  rings.area.resize(pieceCount());
   rings.position.resize(vertexCount);
-  for (std::uint32_t e = 0; e < mesh.size(); ++e) {
-    rings.centroid[e] = mesh.centroid(scene_, e);
-    const std::uint32_t t = mesh.parent(e);
+  for (std::uint32_t p = 0; p < pieceCount(); ++p) {
+    rings.centroid[p] = pieceCentroid(p);
+    const std::uint32_t e = pieceElement(p), t = pieceTriangle(p);
+    rings.area[p] = mesh.clustered(e) ? scene_.area(t) : mesh.area(e);
     const glm::dvec3 p0 = scene_.vertex(t, 0), e1 = scene_.vertex(t, 1) - p0, e2 = scene_.vertex(t, 2) - p0;
     const auto corners = mesh.latticeCorners(e);
     for (int c = 0; c < 3; ++c) {
-      const std::uint32_t v = elementVertices_[e][c];
-      rings.ring[filled[v]++] = e;
+      const std::uint32_t v = pieceVertices_[p][c];
+      rings.ring[filled[v]++] = p;
       rings.position[v] = p0 + corners[c].x * e1 + corners[c].y * e2;
     }
   }
   return rings;
+}
+
+void FieldShading::numberPieces() {
+  const ElementMesh& mesh = field_.elements;
+  if (mesh.clusters() == 0) return;
+  extraPieceOf_.assign(scene_.triangleCount(), noPart);
+  for (std::uint32_t e = 0; e < mesh.size(); ++e) {
+    const std::span<const std::uint32_t> members = mesh.triangles(e);
+    for (std::size_t i = 1; i < members.size(); ++i) {
+      extraPieceOf_[members[i]] = std::uint32_t(mesh.size() + extraElement_.size());
+      extraElement_.push_back(e);
+      extraTriangle_.push_back(members[i]);
+    }
+  }
+}
+
+std::uint32_t FieldShading::pieceAt(std::uint32_t triangle, std::uint32_t element) const {
+  return extraPieceOf_.empty() || extraPieceOf_[triangle] == noPart ? element : extraPieceOf_[triangle];
+}
+
+glm::dvec3 FieldShading::pieceCentroid(std::uint32_t piece) const {
+  const std::uint32_t e = pieceElement(piece);
+  if (!field_.elements.clustered(e)) return field_.elements.centroid(scene_, e);
+  const std::uint32_t t = pieceTriangle(piece);
+  return (scene_.vertex(t, 0) + scene_.vertex(t, 1) + scene_.vertex(t, 2)) / 3.0;
 }
 
 // A vertex on a surface's edge or on a contact has its elements on one side:
@@ -270,21 +298,21 @@ void FieldShading::vertexTerms(std::uint32_t v, const VertexRings& rings, std::v
   wide.clear();
   double area = 0.0;
   glm::dvec3 mean(0.0);
-  for (const std::uint32_t e : rings.around(v)) {
-    area += mesh.area(e);
-    mean += mesh.area(e) * rings.centroid[e];
+  for (const std::uint32_t p : rings.around(v)) {
+    area += rings.area[p];
+    mean += rings.area[p] * rings.centroid[p];
   }
   if (area > 0.0) {
     mean /= area;
-    for (const std::uint32_t e : rings.around(v)) terms.push_back({e, mesh.area(e) / area});
+    for (const std::uint32_t p : rings.around(v)) terms.push_back({pieceElement(p), rings.area[p] / area});
     // Inside a surface the ring's centroid is the vertex, up to rounding.
     if (glm::length(rings.position[v] - mean) > centredTolerance * mesh.elementSize()) {
-      for (const std::uint32_t e : rings.around(v))
-        for (const std::uint32_t w : elementVertices_[e])
+      for (const std::uint32_t p : rings.around(v))
+        for (const std::uint32_t w : pieceVertices_[p])
           for (const std::uint32_t f : rings.around(w)) wide.push_back(f);
       std::sort(wide.begin(), wide.end());
       wide.erase(std::unique(wide.begin(), wide.end()), wide.end());
-      addGradientTerms(wide, rings.centroid, rings.position[v] - mean, terms);
+      addGradientTerms(wide, rings, rings.position[v] - mean, terms);
     }
   }
   std::sort(terms.begin(), terms.end(), [](const Term& x, const Term& y) { return x.element < y.element; });
@@ -329,35 +357,36 @@ void FieldShading::reconstructionTerms(std::size_t vertexCount, Progress& progre
   for (std::size_t v = 0; v < vertexCount; ++v) termStart_[v + 1] += termStart_[v];
 }
 
-void FieldShading::addGradientTerms(std::span<const std::uint32_t> elements, const std::vector<glm::dvec3>& centroid,
+void FieldShading::addGradientTerms(std::span<const std::uint32_t> pieces, const VertexRings& rings,
                                     const glm::dvec3& offset, std::vector<Term>& terms) const {
-  const ElementMesh& mesh = field_.elements;
-  const glm::dvec3 normal = normals_[mesh.parent(elements.front())];
+  const std::vector<glm::dvec3>& centroid = rings.centroid;
+  const glm::dvec3 normal = normals_[pieceTriangle(pieces.front())];
   const glm::dvec3 t1 = glm::normalize(std::abs(normal.x) < 0.9 ? glm::cross(normal, glm::dvec3(1, 0, 0))
                                                                 : glm::cross(normal, glm::dvec3(0, 1, 0)));
   const glm::dvec3 t2 = glm::cross(normal, t1);
   double area = 0.0;
   glm::dvec3 mean(0.0);
-  for (const std::uint32_t e : elements) {
-    area += mesh.area(e);
-    mean += mesh.area(e) * centroid[e];
+  for (const std::uint32_t p : pieces) {
+    area += rings.area[p];
+    mean += rings.area[p] * centroid[p];
   }
   mean /= area;
   const auto tangent = [&](const glm::dvec3& d) { return glm::dvec2(glm::dot(d, t1), glm::dot(d, t2)); };
   // Normal equations of f(x) = a + g . (x - mean): M g = sum A_e d_e f_e.
   double m00 = 0.0, m01 = 0.0, m11 = 0.0;
-  for (const std::uint32_t e : elements) {
-    const glm::dvec2 d = tangent(centroid[e] - mean);
-    m00 += mesh.area(e) * d.x * d.x;
-    m01 += mesh.area(e) * d.x * d.y;
-    m11 += mesh.area(e) * d.y * d.y;
+  for (const std::uint32_t p : pieces) {
+    const glm::dvec2 d = tangent(centroid[p] - mean);
+    m00 += rings.area[p] * d.x * d.x;
+    m01 += rings.area[p] * d.x * d.y;
+    m11 += rings.area[p] * d.y * d.y;
   }
   const double det = m00 * m11 - m01 * m01, trace = m00 + m11;
   if (!(det > gradientConditioning * trace * trace)) return; // the centroids (nearly) on a line: no gradient
   // The value at the vertex moves by g . offset = sum A_e (d_e . M^-1 offset) f_e.
   const glm::dvec2 o = tangent(offset);
   const glm::dvec2 q{(m11 * o.x - m01 * o.y) / det, (m00 * o.y - m01 * o.x) / det};
-  for (const std::uint32_t e : elements) terms.push_back({e, mesh.area(e) * glm::dot(tangent(centroid[e] - mean), q)});
+  for (const std::uint32_t p : pieces)
+    terms.push_back({pieceElement(p), rings.area[p] * glm::dot(tangent(centroid[p] - mean), q)});
 }
 
 FieldShading::VertexField FieldShading::smoothed(const std::vector<glm::dvec3>& perSide) const {
@@ -390,7 +419,7 @@ FieldShading::VertexField FieldShading::smoothed(const std::vector<glm::dvec3>& 
     for (Side side : {Front, Back}) {
       glm::dvec3 atCentroid(0.0);
       for (int c = 0; c < 3; ++c)
-        atCentroid += part.weights[c] * glm::dvec3(field.values[elementVertices_[part.element][c]][side]);
+        atCentroid += part.weights[c] * glm::dvec3(field.values[pieceVertices_[part.element][c]][side]);
       offsets[side] = glm::vec3(perSide[sideIndex(part.element, side)] - atCentroid);
     }
   }
@@ -400,7 +429,8 @@ FieldShading::VertexField FieldShading::smoothed(const std::vector<glm::dvec3>& 
 glm::dvec3 FieldShading::interpolate(const VertexField& field, const SurfacePoint& point, Side side) const {
   const Interpolation in = interpolation(point);
   glm::dvec3 value(0.0);
-  for (int c = 0; c < 3; ++c) value += in.weights[c] * glm::dvec3(field.values[elementVertices_[in.element][c]][side]);
+  const std::uint32_t piece = pieceAt(point.triangle, in.element);
+  for (int c = 0; c < 3; ++c) value += in.weights[c] * glm::dvec3(field.values[pieceVertices_[piece][c]][side]);
   if (const std::uint32_t part = partOf_[in.element]; part != noPart) value += glm::dvec3(field.partOffsets[part][side]);
   return value;
 }

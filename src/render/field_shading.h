@@ -73,7 +73,9 @@ public:
   // vertex holds the area-weighted mean of the elements around it, over every
   // triangle of the same material and normal whose lattice vertex coincides
   // with it (so the two halves of a quad show no seam); within an element,
-  // barycentric interpolation of its corners. Where neighbouring triangles
+  // barycentric interpolation of its corners. A cluster's triangles are
+  // pieces of their own, so each is shaded from its corners' values (its
+  // cluster's inside the cluster, a mean with the neighbours' at its edge). Where neighbouring triangles
   // are cut differently (lattice T-junctions) it is continuous within each
   // triangle only.
   glm::dvec3 smoothRadiance(const SurfacePoint& point, Side side) const;
@@ -117,10 +119,12 @@ private:
   // vertices they share; returns the new vertex count.
   std::size_t splitVerticesAtContacts(std::size_t vertexCount);
   void reconstructionTerms(std::size_t vertexCount, Progress& progress);
-  // The elements around each vertex, each element's centroid and each vertex's position.
+  // The pieces around each vertex, each piece's centroid and area, and each
+  // vertex's position.
   struct VertexRings {
     std::vector<std::uint32_t> start, ring; // per vertex, into ring; one more at the end
     std::vector<glm::dvec3> centroid, position;
+    std::vector<double> area;
     std::span<const std::uint32_t> around(std::uint32_t v) const {
       return {ring.data() + start[v], ring.data() + start[v + 1]};
     }
@@ -131,9 +135,22 @@ private:
   void vertexTerms(std::uint32_t v, const VertexRings& rings, std::vector<Term>& terms,
                    std::vector<std::uint32_t>& wide) const;
   // Appends the terms that move a vertex's ring mean by `offset` along the
-  // gradient that `elements` fit.
-  void addGradientTerms(std::span<const std::uint32_t> elements, const std::vector<glm::dvec3>& centroid,
-                        const glm::dvec3& offset, std::vector<Term>& terms) const;
+  // gradient that `pieces` fit.
+  void addGradientTerms(std::span<const std::uint32_t> pieces, const VertexRings& rings, const glm::dvec3& offset,
+                        std::vector<Term>& terms) const;
+  // The shaded pieces: piece e is element e in its parent triangle; after
+  // the elements come the further triangles of each cluster.
+  void numberPieces();
+  std::size_t pieceCount() const { return field_.elements.size() + extraElement_.size(); }
+  std::uint32_t pieceElement(std::uint32_t piece) const {
+    return piece < field_.elements.size() ? piece : extraElement_[piece - field_.elements.size()];
+  }
+  std::uint32_t pieceTriangle(std::uint32_t piece) const {
+    return piece < field_.elements.size() ? field_.elements.parent(piece)
+                                          : extraTriangle_[piece - field_.elements.size()];
+  }
+  std::uint32_t pieceAt(std::uint32_t triangle, std::uint32_t element) const;
+  glm::dvec3 pieceCentroid(std::uint32_t piece) const;
   // Weights of the element's lattice corners at (u, v).
   std::array<double, 3> cellWeights(std::uint32_t element, const glm::dvec2& uv) const;
 
@@ -141,7 +158,9 @@ private:
   const LightField& field_;
   LightSampler light_;
   std::vector<glm::dvec3> normals_; // per triangle, unit, front side
-  std::vector<std::array<std::uint32_t, 3>> elementVertices_; // welded vertex of each corner
+  std::vector<std::uint32_t> extraElement_, extraTriangle_; // per piece after the elements
+  std::vector<std::uint32_t> extraPieceOf_;                 // per triangle: its piece after the elements, or none
+  std::vector<std::array<std::uint32_t, 3>> pieceVertices_; // welded vertex of each corner
   // Each vertex's value as a weighted sum of element values: the
   // area-weighted mean of the elements around it, moved along the gradient
   // that the elements around those fit (see reconstructionTerms).

@@ -15,16 +15,25 @@ using namespace vlf;
 namespace {
 
 // The furnace box (walls emitting 1, reflecting nothing) around a black
-// sphere of radius 0.2 tessellated far below the ray spacing (level 5: facets
-// of 7 mm, rays 54 mm apart).
-Scene blackSphereInAFurnace() {
+// sphere tessellated far below the ray spacing (level 5: at radius 0.2,
+// facets of 7 mm, rays 54 mm apart). As a triangle soup (no vertex shared),
+// no two facets are neighbours, so each stays an element of its own.
+Scene blackSphereInAFurnace(bool soup, double radius = 0.2) {
   Scene scene = scenes::furnaceBox(0.0, 1.0);
   const Scene sphere = makeSphere(5);
   const auto base = std::uint32_t(scene.positions.size()), material = std::uint32_t(scene.materials.size());
   scene.materials.push_back({"black", glm::dvec3(0.0), glm::dvec3(0.0)});
-  for (const glm::dvec3& p : sphere.positions) scene.positions.push_back(glm::dvec3(0.5) + 0.2 * p);
+  const auto placed = [&](const glm::dvec3& p) { return glm::dvec3(0.5) + radius * p; };
+  if (!soup)
+    for (const glm::dvec3& p : sphere.positions) scene.positions.push_back(placed(p));
   for (const glm::uvec3& t : sphere.triangles) {
-    scene.triangles.push_back(t + glm::uvec3(base));
+    if (soup) {
+      const auto first = std::uint32_t(scene.positions.size());
+      for (int k = 0; k < 3; ++k) scene.positions.push_back(placed(sphere.positions[t[k]]));
+      scene.triangles.push_back({first, first + 1, first + 2});
+    } else {
+      scene.triangles.push_back(t + glm::uvec3(base));
+    }
     scene.triangleMaterial.push_back(material);
   }
   return scene;
@@ -47,7 +56,7 @@ void addTiledSquare(Scene& scene, double size, int k, double y, bool up, std::ui
 // facet's gathered irradiance is pi, unless a ray beside it takes the
 // sphere itself, black, for its source.
 TEST(FinalGather, ASphereFinerThanTheRaysGathersTheFurnaceAndNotItself) {
-  const Scene scene = blackSphereInAFurnace();
+  const Scene scene = blackSphereInAFurnace(true);
   FieldParameters p = fields::parameters(300, 32, 0.25, 1e-6);
   p.directSamples = 0; // the field carries the walls' emission
   const LightField field = fields::build(scene, p);
@@ -65,6 +74,34 @@ TEST(FinalGather, ASphereFinerThanTheRaysGathersTheFurnaceAndNotItself) {
   EXPECT_LT(worst, 0.06 * std::numbers::pi); // 4.2% here, 22% with the planes through the centres
 }
 
+// Such a sphere with its vertices shared, twice as large, under rays half as
+// far apart: its facets join clusters (3-degree caps), most of which the
+// rays cross often enough to need no gather. Their irradiance is still the
+// furnace's, and none reaches their back, inside the sphere: a ray's chord
+// under a cap, entering and leaving one cluster, has one end on the side its
+// normal does not face, which with 20-degree caps and no flatness bound put
+// 2.5% of a cluster's light on its back. (A gathered element's back reads light from beside the
+// sphere through the rays around it, so only the solved ones are asked.)
+TEST(FinalGather, ASphereOfClustersSeesTheFurnaceWithoutGathering) {
+  const Scene scene = blackSphereInAFurnace(false, 0.4);
+  FieldParameters p = fields::parameters(300, 64, 0.25, 1e-6);
+  p.directSamples = 0;
+  const LightField field = fields::build(scene, p);
+  ASSERT_LT(field.elements.size(), (scene.triangleCount() - 12) / 5); // 20480 facets in 2902 clusters
+  double area = 0.0, solvedArea = 0.0, worst = 0.0, worstBack = 0.0;
+  for (std::uint32_t e = 0; e < field.elements.size(); ++e) {
+    if (field.elements.parent(e) < 12) continue; // the walls
+    area += field.elements.area(e);
+    worst = std::max(worst, std::abs(field.solution.irradiance[sideIndex(e, Front)].x - std::numbers::pi));
+    if (field.transport->crossings[e] < finalGatherBelow) continue;
+    solvedArea += field.elements.area(e);
+    worstBack = std::max(worstBack, field.solution.irradiance[sideIndex(e, Back)].x);
+  }
+  EXPECT_GT(solvedArea, 0.5 * area);
+  EXPECT_LT(worst, 0.01 * std::numbers::pi);
+  EXPECT_LT(worstBack, 0.01 * std::numbers::pi);
+}
+
 TEST(FinalGather, PatchesFollowTheAreaAndKeepToOneSurface) {
   Scene scene;
   scene.materials.push_back({"grey", glm::dvec3(0.5), glm::dvec3(0.0)});
@@ -72,7 +109,7 @@ TEST(FinalGather, PatchesFollowTheAreaAndKeepToOneSurface) {
   addTiledSquare(scene, size, 50, 0.0, true, 0);          // 5000 facets facing up
   addTiledSquare(scene, size, 50, 0.0, false, 0);         // their back-to-back copy facing down
   addTiledSquare(scene, size, 50, cell / 2, true, 0);     // and a sheet half a cell above
-  const ElementMesh elements(scene, 1.0, ContactCuts::Ignore);
+  const ElementMesh elements(scene, 1.0, ElementUse::Lattice);
   const std::vector<std::uint32_t> uncrossed(elements.size(), 0);
   const GatherPatches patches = gatherPatches(scene, elements, uncrossed, cell);
   ASSERT_EQ(patches.members.size(), elements.size());
@@ -100,7 +137,7 @@ TEST(FinalGather, WellCrossedAndLargeElementsKeepTheirOwnLight) {
   Scene scene;
   scene.materials.push_back({"grey", glm::dvec3(0.5), glm::dvec3(0.0)});
   addTiledSquare(scene, 1.0, 4, 0.0, true, 0);
-  const ElementMesh elements(scene, 1.0, ContactCuts::Ignore);
+  const ElementMesh elements(scene, 1.0, ElementUse::Lattice);
   std::vector<std::uint32_t> crossings(elements.size(), finalGatherBelow);
   crossings[3] = finalGatherBelow - 1;
   crossings[5] = 0;

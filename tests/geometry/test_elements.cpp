@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <random>
 
 using namespace vlf;
@@ -47,9 +50,84 @@ TEST(Elements, EveryElementMapsBackFromPointsInsideIt) {
 
 TEST(Elements, LargeElementsLeaveTrianglesWhole) {
   const Scene box = scenes::furnaceBox(0.5, 1.0);
-  const ElementMesh mesh(box, 10.0);
+  const ElementMesh mesh(box, 10.0, ElementUse::Lattice);
   EXPECT_EQ(mesh.size(), box.triangleCount());
   EXPECT_EQ(mesh.unsubdividedTriangles(), box.triangleCount());
+  EXPECT_EQ(mesh.clusters(), 0u);
+}
+
+// A field's elements join a face's two halves (of one material, coplanar,
+// together under an element's area): six elements, a face each.
+TEST(Elements, WholeTrianglesOfOneSurfaceShareAnElement) {
+  const Scene box = scenes::furnaceBox(0.5, 1.0);
+  const ElementMesh mesh(box, 10.0);
+  ASSERT_EQ(mesh.size(), 6u);
+  EXPECT_EQ(mesh.clusters(), 6u);
+  EXPECT_EQ(mesh.clusteredTriangles(), box.triangleCount());
+  std::vector<int> seen(box.triangleCount(), 0);
+  for (std::uint32_t e = 0; e < mesh.size(); ++e) {
+    ASSERT_TRUE(mesh.clustered(e));
+    const auto members = mesh.triangles(e);
+    ASSERT_EQ(members.size(), 2u);
+    EXPECT_EQ(members[0], mesh.parent(e));
+    EXPECT_GT(glm::dot(box.normal(members[0]), box.normal(members[1])), 1.0 - 1e-12);
+    EXPECT_NEAR(mesh.area(e), box.area(members[0]) + box.area(members[1]), 1e-12);
+    for (const std::uint32_t t : members) {
+      ++seen[t];
+      EXPECT_EQ(mesh.elementAt(t, 0.2, 0.3), e);
+    }
+    // The quadrature covers both halves, a quarter each, on the face.
+    const auto points = mesh.quadrature(box, e);
+    glm::dvec3 mean(0.0);
+    for (const QuadraturePoint& q : points) {
+      EXPECT_DOUBLE_EQ(q.weight, 0.25);
+      EXPECT_NEAR(glm::dot(q.position - box.vertex(members[0], 0), box.normal(members[0])), 0.0, 1e-12);
+      EXPECT_EQ(q.normal, box.normal(members[0]));
+      mean += q.weight * q.position;
+    }
+    EXPECT_LT(glm::distance(mean, mesh.centroid(box, e)), 1e-12);
+  }
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), std::ptrdiff_t(box.triangleCount()));
+}
+
+// A finely tessellated sphere: clusters under an element's area, of facets
+// within 3 degrees of the first's normal and within the thickness of its
+// plane; the triangles' areas add up; the numbering is the same for any
+// scale and position.
+TEST(Elements, ClustersOfASphereFollowTheElementSize) {
+  const Scene sphere = makeSphere(5); // 20480 facets of a unit sphere
+  const double size = 0.25;
+  const ElementMesh mesh(sphere, size);
+  EXPECT_LT(mesh.size(), sphere.triangleCount() / 5); // 2614: 8 facets a cluster
+  EXPECT_GT(mesh.size(), std::size_t(4 * std::numbers::pi / elementArea(size))); // no cluster above an element's area
+  double total = 0.0;
+  for (std::uint32_t e = 0; e < mesh.size(); ++e) {
+    const auto members = mesh.triangles(e);
+    double area = 0.0;
+    const glm::dvec3 first = sphere.normal(members[0]);
+    for (const std::uint32_t t : members) {
+      area += sphere.area(t);
+      EXPECT_GE(glm::dot(sphere.normal(t), first), std::cos(std::numbers::pi / 60) - 1e-12);
+      for (int k = 0; k < 3; ++k)
+        EXPECT_LE(std::abs(glm::dot(sphere.vertex(t, k) - sphere.vertex(members[0], 0), first)),
+                  mesh.clusterThickness() + 1e-12);
+      EXPECT_EQ(mesh.elementAt(t, 1.0 / 3, 1.0 / 3), e);
+    }
+    EXPECT_NEAR(mesh.area(e), area, 1e-12);
+    EXPECT_LE(area, elementArea(size) * (1 + 1e-12));
+    total += area;
+  }
+  double sphereArea = 0.0;
+  for (std::size_t t = 0; t < sphere.triangleCount(); ++t) sphereArea += sphere.area(t);
+  EXPECT_NEAR(total, sphereArea, 1e-9);
+  EXPECT_GT(mesh.clusterThickness(), 0.0);
+  EXPECT_LE(mesh.clusterThickness(), size / 64);
+
+  Scene moved = sphere;
+  for (glm::dvec3& p : moved.positions) p = 1e3 * p + glm::dvec3(5e3, -2e3, 7e3);
+  const ElementMesh scaled(moved, 1e3 * size);
+  ASSERT_EQ(scaled.size(), mesh.size());
+  for (std::size_t t = 0; t < sphere.triangleCount(); ++t) ASSERT_EQ(scaled.firstElement(t), mesh.firstElement(t));
 }
 
 TEST(Elements, SubdivisionFollowsScale) {
@@ -130,7 +208,7 @@ TEST(Elements, APartsQuadratureCoversItsOutline) {
 }
 
 TEST(Elements, AnObjectsLatticeIgnoresContacts) {
-  const ElementMesh mesh(scenes::wallOnFloor(0.3), 0.1, ContactCuts::Ignore);
+  const ElementMesh mesh(scenes::wallOnFloor(0.3), 0.1, ElementUse::Lattice);
   EXPECT_EQ(mesh.cutCells(), 0u);
   EXPECT_EQ(mesh.size(), mesh.latticeCells());
 }

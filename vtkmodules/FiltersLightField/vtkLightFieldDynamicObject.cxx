@@ -200,7 +200,8 @@ struct vtkLightFieldDynamicObject::Cache
   std::unique_ptr<vlf::ObjectShading> shading;
   std::unique_ptr<vlf::FieldCoupling> coupling; // reads *shading: declared after it, reset before it
   vtkSmartPointer<vtkPolyData> elementMesh;
-  std::vector<double> elementArea; // per cell of elementMesh
+  std::vector<double> elementArea;         // per cell of elementMesh: the area it weighs
+  std::vector<std::uint32_t> cellElement; // per cell of elementMesh: its element
 
   // The object, while its polydata and look are the same.
   vtkMTimeType objectTime = 0;
@@ -321,10 +322,18 @@ void vtkLightFieldDynamicObject::UpdateStaticSide(vtkLightFieldDataObject* input
     c.coupling = std::make_unique<vlf::FieldCoupling>(*c.shading);
     c.elementMesh = vlf::elementMeshPolyData(*c.scene, *c.field);
     const vtkIdType cells = c.elementMesh->GetNumberOfCells();
+    vtkDataArray* elementId = c.elementMesh->GetCellData()->GetArray("element_id");
+    vtkDataArray* triangleId = c.elementMesh->GetCellData()->GetArray("triangle_id");
+    c.cellElement.assign(static_cast<std::size_t>(cells), 0);
     c.elementArea.assign(static_cast<std::size_t>(cells), 0.0);
-    for (vtkIdType e = 0; e < cells; ++e)
+    for (vtkIdType cell = 0; cell < cells; ++cell)
     {
-      c.elementArea[static_cast<std::size_t>(e)] = c.field->elements.area(static_cast<std::size_t>(e));
+      const auto e = static_cast<std::size_t>(elementId->GetTuple1(cell));
+      c.cellElement[static_cast<std::size_t>(cell)] = static_cast<std::uint32_t>(e);
+      // A cluster's triangle weighs its own area in the points' means.
+      c.elementArea[static_cast<std::size_t>(cell)] = c.field->elements.clustered(e)
+        ? c.scene->area(static_cast<std::size_t>(triangleId->GetTuple1(cell)))
+        : c.field->elements.area(e);
     }
   }
   catch (...)
@@ -516,7 +525,7 @@ void vtkLightFieldDynamicObject::FillElementOutput(vtkPolyData* output)
   const bool changed = !changes.radiance.empty();
   for (vtkIdType e = 0; e < cells; ++e)
   {
-    const auto i = static_cast<std::size_t>(e);
+    const std::size_t i = c.cellElement[static_cast<std::size_t>(e)];
     const glm::dvec3 df = changed ? changes.radiance[2 * i] : glm::dvec3(0.0);
     const glm::dvec3 db = changed ? changes.radiance[2 * i + 1] : glm::dvec3(0.0);
     const glm::dvec3 de =

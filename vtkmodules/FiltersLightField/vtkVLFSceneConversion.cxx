@@ -397,7 +397,9 @@ struct CornerKeyHash
 vtkSmartPointer<vtkPolyData> elementMeshPolyData(const Scene& scene, const LightField& field)
 {
   const ElementMesh& elements = field.elements;
-  const auto elementCount = static_cast<vtkIdType>(elements.size());
+  // A cell per element, but one per triangle of a cluster.
+  const auto elementCount =
+    static_cast<vtkIdType>(elements.size() + elements.clusteredTriangles() - elements.clusters());
   const double quantum = std::max(scene.bounds().radius(), 1e-300) * mergeTolerance;
   const std::vector<std::uint32_t> surface = planarSurfaces(scene);
 
@@ -419,36 +421,50 @@ vtkSmartPointer<vtkPolyData> elementMeshPolyData(const Scene& scene, const Light
   triangleId->SetName("triangle_id");
   triangleId->SetNumberOfTuples(elementCount);
 
-  for (vtkIdType e = 0; e < elementCount; ++e)
+  vtkIdType cell = 0;
+  for (std::uint32_t element = 0; element < elements.size(); ++element)
   {
-    const auto element = static_cast<std::uint32_t>(e);
-    const std::uint32_t parent = elements.parent(element);
     const glm::dvec3& front = field.radiance(element, Front);
-    // A lattice triangle, or the polygon of a cell cut along a contact.
-    const std::vector<glm::dvec3> corners = elements.corners(scene, element);
-    std::array<vtkIdType, ElementOutline::capacity> ids;
-    for (std::size_t c = 0; c < corners.size(); ++c)
+    for (const std::uint32_t triangle : elements.triangles(element))
     {
-      const glm::dvec3& p = corners[c];
-      const CornerKey key{ std::llround(p.x / quantum), std::llround(p.y / quantum), std::llround(p.z / quantum),
-        surface[parent] };
-      auto [entry, added] = cornerPoint.try_emplace(key, points->GetNumberOfPoints());
-      if (added)
+      // A lattice triangle, the polygon of a cell cut along a contact, or a
+      // cluster's triangle.
+      std::vector<glm::dvec3> corners;
+      double area = elements.area(element);
+      if (elements.clustered(element))
       {
-        points->InsertNextPoint(p.x, p.y, p.z);
-        weightedRadiance.emplace_back(0.0);
-        weight.push_back(0.0);
+        corners = { scene.vertex(triangle, 0), scene.vertex(triangle, 1), scene.vertex(triangle, 2) };
+        area = scene.area(triangle);
       }
-      ids[c] = entry->second;
-      weightedRadiance[static_cast<std::size_t>(ids[c])] += elements.area(element) * front;
-      weight[static_cast<std::size_t>(ids[c])] += elements.area(element);
+      else
+      {
+        corners = elements.corners(scene, element);
+      }
+      std::array<vtkIdType, ElementOutline::capacity> ids;
+      for (std::size_t c = 0; c < corners.size(); ++c)
+      {
+        const glm::dvec3& p = corners[c];
+        const CornerKey key{ std::llround(p.x / quantum), std::llround(p.y / quantum),
+          std::llround(p.z / quantum), surface[triangle] };
+        auto [entry, added] = cornerPoint.try_emplace(key, points->GetNumberOfPoints());
+        if (added)
+        {
+          points->InsertNextPoint(p.x, p.y, p.z);
+          weightedRadiance.emplace_back(0.0);
+          weight.push_back(0.0);
+        }
+        ids[c] = entry->second;
+        weightedRadiance[static_cast<std::size_t>(ids[c])] += area * front;
+        weight[static_cast<std::size_t>(ids[c])] += area;
+      }
+      polygons->InsertNextCell(static_cast<vtkIdType>(corners.size()), ids.data());
+      setTuple3(radianceFront, cell, front);
+      setTuple3(radianceBack, cell, field.radiance(element, Back));
+      setTuple3(irradianceFront, cell, field.solution.irradiance[sideIndex(element, Front)]);
+      elementId->SetValue(cell, element);
+      triangleId->SetValue(cell, triangle);
+      ++cell;
     }
-    polygons->InsertNextCell(static_cast<vtkIdType>(corners.size()), ids.data());
-    setTuple3(radianceFront, e, front);
-    setTuple3(radianceBack, e, field.radiance(element, Back));
-    setTuple3(irradianceFront, e, field.solution.irradiance[sideIndex(element, Front)]);
-    elementId->SetValue(e, e);
-    triangleId->SetValue(e, parent);
   }
 
   auto radiance = newDoubleArray("radiance", 3, points->GetNumberOfPoints());

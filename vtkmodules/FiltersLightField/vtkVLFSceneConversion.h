@@ -44,9 +44,10 @@ VLFFILTERSLIGHTFIELD_EXPORT Scene sceneFromPolyData(
 VLFFILTERSLIGHTFIELD_EXPORT vtkSmartPointer<vtkPolyData> polyDataFromScene(const Scene& scene);
 
 /**
- * The field's surface elements, one triangle each, with cell arrays
- * `radiance_front`, `radiance_back`, `irradiance_front` (3 components),
- * `element_id` and `triangle_id` (the scene triangle cut into it), and the
+ * The field's surface elements, a cell each (a cluster of triangles: a
+ * cell per triangle), with cell arrays `radiance_front`, `radiance_back`,
+ * `irradiance_front` (3 components), `element_id` and `triangle_id` (the
+ * scene triangle cut into it), and the
  * point array `radiance`: at each corner, the mean front radiance of the
  * elements around it weighted by their areas. Corners are shared only
  * between triangles of the same material and plane, so that colours are
