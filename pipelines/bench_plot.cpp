@@ -66,7 +66,8 @@ void writeLogLogPlot(const std::vector<PlotSeries>& series, const std::string& t
     if (x->GetNumberOfTuples() == 0) continue;
     table->AddColumn(x);
     table->AddColumn(y);
-    vtkPlot* plot = chart->AddPlot(s.line ? vtkChart::LINE : vtkChart::POINTS);
+    // VTK refuses a line through one point (a study of one size): its marker alone.
+    vtkPlot* plot = chart->AddPlot(s.line && x->GetNumberOfTuples() > 1 ? vtkChart::LINE : vtkChart::POINTS);
     plot->SetInputData(table, 0, 1);
     plot->SetColor(s.red, s.green, s.blue, 255);
     plot->SetWidth(2.0);

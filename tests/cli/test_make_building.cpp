@@ -122,6 +122,20 @@ TEST(MakeBuilding, AScannedMeshTakesTheSpheresPlace) {
 // `vlf bench --scaling` over two of its buildings, relative paths from the
 // caller's folder: a row per building that grows with it, its view against
 // the path tracer, the table, the plots, and the generated scenes removed.
+// One size: a row, and plots of one point each, but no growth to fit.
+TEST(MakeBuilding, AScalingStudyOfOneSizePlotsItsPoints) {
+  const Folder folder("scaling-one");
+  ASSERT_EQ(run(folder.path, "'" VLF_EXECUTABLE "' bench --scaling --scaling-sizes 1:1 --scaling-presets draft "
+                             "--size 16 --reference-spp 16 -o out"),
+            0)
+      << readText(folder.path / "out.txt");
+  const nlohmann::json table = nlohmann::json::parse(readText(folder.path / "out" / "scaling.json"));
+  EXPECT_EQ(table["rows"].size(), 1u);
+  for (const char* plot : {"scaling-time-draft.png", "scaling-memory-draft.png", "scaling-accuracy-draft.png"})
+    EXPECT_GT(fs::file_size(folder.path / "out" / plot), 1000u) << plot;
+  EXPECT_EQ(readText(folder.path / "out" / "scaling.md").find("- draft: build n^"), std::string::npos);
+}
+
 TEST(MakeBuilding, TheScalingStudyMeasuresEachBuilding) {
   const Folder folder("scaling");
   ASSERT_EQ(run(folder.path, "'" VLF_EXECUTABLE "' bench --scaling --scaling-sizes 1:1,2:2 --scaling-presets draft "
