@@ -133,10 +133,7 @@ void finalGather(const Scene& scene, LightField& field, bool directSampled, bool
   Progress progress("gathering the light of thinly crossed elements", patches.members.size(), "elements",
                     quiet || patches.members.empty());
   const FieldGather gather(scene, field);
-  // The tracer's step past a crossing, and how far off its plane a
-  // cluster's crossing may lie: crossings that close to a patch are its own
-  // surface's, not its sources.
-  const double offset = rayOffset * scene.bounds().radius() + field.elements.clusterThickness();
+  const double offset = rayOffset * scene.bounds().radius(); // the tracer's step past a crossing
   Radiosity& solution = field.solution;
   // The gather reads the solve's radiance, so the new radiance waits here
   // until every patch has read: two sides per member.

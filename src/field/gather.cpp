@@ -34,8 +34,21 @@ bool FieldGather::upstream(std::size_t pair, std::size_t cell, const glm::dvec3&
   const auto depthOf = [&](std::uint32_t element) {
     return crossingDepth(scene_, field_.elements, g, cell, element, normals_[field_.elements.parent(element)]);
   };
-  const auto beyond = forward ? std::partition_point(first, last, [&](std::uint32_t e) { return depthOf(e) < depth; })
-                              : std::partition_point(first, last, [&](std::uint32_t e) { return depthOf(e) <= depth; });
+  auto beyond = forward ? std::partition_point(first, last, [&](std::uint32_t e) { return depthOf(e) < depth; })
+                        : std::partition_point(first, last, [&](std::uint32_t e) { return depthOf(e) <= depth; });
+  // Where a ray crosses a cluster is known to its thickness over its
+  // parent's plane: a cluster's crossing that close to x is x's own
+  // surface (curving under that plane), not its source.
+  const auto ownSurface = [&](std::uint32_t e) {
+    if (!field_.elements.clustered(e)) return false;
+    const double across = std::abs(glm::dot(normals_[field_.elements.parent(e)], g.w));
+    return std::abs(depthOf(e) - depth) * across <= field_.elements.clusterThickness();
+  };
+  if (forward) {
+    while (beyond != first && ownSurface(*(beyond - 1))) --beyond;
+  } else {
+    while (beyond != last && ownSurface(*beyond)) ++beyond;
+  }
   if (forward ? beyond == first : beyond == last) return false;
   const std::uint32_t element = forward ? *(beyond - 1) : *beyond;
   const glm::dvec3 travel = forward ? g.w : -g.w;

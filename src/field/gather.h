@@ -51,7 +51,8 @@ private:
     bool withEmission = true;
   };
   // Radiance arriving at x along +w (forward) or -w on ray `cell` of pair p;
-  // nothing when the ray has no crossing upstream of x.
+  // nothing when the ray has no crossing upstream of x. A cluster's crossing
+  // within the clusters' thickness of x is x's own surface, not upstream.
   bool upstream(std::size_t pair, std::size_t cell, const glm::dvec3& x, bool forward, const Reading& reading,
                 glm::dvec3& radiance) const;
   glm::dvec3 incoming(const glm::dvec3& x, std::size_t direction, const Reading& reading) const;
