@@ -182,20 +182,19 @@ void ElementMesh::cutAlongContacts(const Scene& scene, Progress* progress) {
   outlineOf_.resize(parent_.size(), none);
 }
 
-std::vector<std::vector<std::uint32_t>> ElementMesh::growClusters(const Scene& scene, Progress* progress,
-                                                                  double& thickness) const {
-  const std::size_t n = scene.triangleCount();
-  const auto whole = [&](std::size_t t) {
-    return subdivision_[t] == 1 && (cutOf_.empty() || cutOf_[firstElement_[t]] == none);
-  };
-  // Each edge of a whole triangle, keyed by its two vertex indices.
+namespace {
+constexpr std::uint32_t noTriangle = std::numeric_limits<std::uint32_t>::max();
+
+// Each candidate's neighbours across the edges that exactly two candidates
+// share (by vertex index), noTriangle in the slots left.
+std::vector<std::array<std::uint32_t, 3>> edgeNeighbours(const Scene& scene, const std::vector<unsigned char>& candidate) {
   struct EdgeOf {
-    std::uint64_t key;
+    std::uint64_t key; // the two vertex indices
     std::uint32_t triangle;
   };
   std::vector<EdgeOf> edges;
-  for (std::uint32_t t = 0; t < n; ++t) {
-    if (!whole(t)) continue;
+  for (std::uint32_t t = 0; t < scene.triangleCount(); ++t) {
+    if (!candidate[t]) continue;
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t a = scene.triangles[t][k], b = scene.triangles[t][(k + 1) % 3];
       edges.push_back({std::uint64_t(std::min(a, b)) << 32 | std::max(a, b), t});
@@ -204,11 +203,10 @@ std::vector<std::vector<std::uint32_t>> ElementMesh::growClusters(const Scene& s
   tbb::parallel_sort(edges.begin(), edges.end(), [](const EdgeOf& x, const EdgeOf& y) {
     return x.key != y.key ? x.key < y.key : x.triangle < y.triangle;
   });
-  // Neighbours across the edges that exactly two whole triangles share.
-  std::vector<std::array<std::uint32_t, 3>> neighbours(n, {none, none, none});
+  std::vector<std::array<std::uint32_t, 3>> neighbours(scene.triangleCount(), {noTriangle, noTriangle, noTriangle});
   const auto link = [&](std::uint32_t t, std::uint32_t other) {
     for (std::uint32_t& slot : neighbours[t])
-      if (slot == none) {
+      if (slot == noTriangle) {
         slot = other;
         return;
       }
@@ -222,6 +220,18 @@ std::vector<std::vector<std::uint32_t>> ElementMesh::growClusters(const Scene& s
     }
     i = j;
   }
+  return neighbours;
+}
+} // namespace
+
+std::vector<std::vector<std::uint32_t>> ElementMesh::growClusters(const Scene& scene, Progress* progress,
+                                                                  double& thickness) const {
+  const std::size_t n = scene.triangleCount();
+  // Whole triangles (m = 1) that no contact cuts.
+  std::vector<unsigned char> whole(n, 0);
+  for (std::size_t t = 0; t < n; ++t)
+    whole[t] = subdivision_[t] == 1 && (cutOf_.empty() || cutOf_[firstElement_[t]] == none);
+  const std::vector<std::array<std::uint32_t, 3>> neighbours = edgeNeighbours(scene, whole);
   const std::vector<glm::dvec3> normals = triangleNormals(scene);
   const auto centre = [&](std::uint32_t t) { return (scene.vertex(t, 0) + scene.vertex(t, 1) + scene.vertex(t, 2)) / 3.0; };
   const double target = elementArea(elementSize_), minCosine = std::cos(clusterAngle);
@@ -240,14 +250,14 @@ std::vector<std::vector<std::uint32_t>> ElementMesh::growClusters(const Scene& s
   constexpr std::size_t progressStep = 4096;
   for (std::uint32_t seed = 0; seed < n; ++seed) {
     if (progress && (seed + 1) % progressStep == 0) progress->advance(progressStep);
-    if (taken[seed] || !whole(seed)) continue;
+    if (taken[seed] || !whole[seed]) continue;
     taken[seed] = 1;
     members.assign(1, seed);
     double area = scene.area(seed);
     const glm::dvec3 seedCentre = centre(seed);
     for (std::size_t i = 0; i < members.size(); ++i)
       for (const std::uint32_t t : neighbours[members[i]]) {
-        if (t == none || taken[t] || scene.triangleMaterial[t] != scene.triangleMaterial[seed] ||
+        if (t == noTriangle || taken[t] || scene.triangleMaterial[t] != scene.triangleMaterial[seed] ||
             glm::dot(normals[t], normals[seed]) < minCosine || area + scene.area(t) > target ||
             glm::distance(centre(t), seedCentre) > elementSize_ || height(t, seed) > clusterFlatness * elementSize_)
           continue;
