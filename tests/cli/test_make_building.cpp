@@ -45,6 +45,14 @@ int run(const fs::path& folder, const std::string& command) {
 
 std::string generate(const std::string& arguments) { return "python3 '" + kScript.string() + "' " + arguments; }
 
+// `vlf bench --scaling` at the draft preset in the folder, writing to out/:
+// its table, or an empty one if it failed.
+nlohmann::json scalingTable(const Folder& folder, const std::string& options) {
+  const int status = run(folder.path, "'" VLF_EXECUTABLE "' bench --scaling --scaling-presets draft " + options + " -o out");
+  EXPECT_EQ(status, 0) << readText(folder.path / "out.txt");
+  return status == 0 ? nlohmann::json::parse(readText(folder.path / "out" / "scaling.json")) : nlohmann::json::object();
+}
+
 } // namespace
 
 TEST(MakeBuilding, WritesTheTrianglesItCountsAndTheSameBytesTwice) {
@@ -119,30 +127,22 @@ TEST(MakeBuilding, AScannedMeshTakesTheSpheresPlace) {
   EXPECT_FALSE(fs::exists(folder.path / "c.obj"));
 }
 
-// `vlf bench --scaling` over two of its buildings, relative paths from the
-// caller's folder: a row per building that grows with it, its view against
-// the path tracer, the table, the plots, and the generated scenes removed.
 // One size: a row, and plots of one point each, but no growth to fit.
 TEST(MakeBuilding, AScalingStudyOfOneSizePlotsItsPoints) {
   const Folder folder("scaling-one");
-  ASSERT_EQ(run(folder.path, "'" VLF_EXECUTABLE "' bench --scaling --scaling-sizes 1:1 --scaling-presets draft "
-                             "--size 16 --reference-spp 16 -o out"),
-            0)
-      << readText(folder.path / "out.txt");
-  const nlohmann::json table = nlohmann::json::parse(readText(folder.path / "out" / "scaling.json"));
-  EXPECT_EQ(table["rows"].size(), 1u);
+  nlohmann::json table = scalingTable(folder, "--scaling-sizes 1:1 --size 16 --reference-spp 16");
+  ASSERT_EQ(table["rows"].size(), 1u);
   for (const char* plot : {"scaling-time-draft.png", "scaling-memory-draft.png", "scaling-accuracy-draft.png"})
     EXPECT_GT(fs::file_size(folder.path / "out" / plot), 1000u) << plot;
   EXPECT_EQ(readText(folder.path / "out" / "scaling.md").find("- draft: build n^"), std::string::npos);
 }
 
+// `vlf bench --scaling` over two of its buildings, relative paths from the
+// caller's folder: a row per building that grows with it, its view against
+// the path tracer, the table, the plots, and the generated scenes removed.
 TEST(MakeBuilding, TheScalingStudyMeasuresEachBuilding) {
   const Folder folder("scaling");
-  ASSERT_EQ(run(folder.path, "'" VLF_EXECUTABLE "' bench --scaling --scaling-sizes 1:1,2:2 --scaling-presets draft "
-                             "--size 32 --reference-spp 64 -o out"),
-            0)
-      << readText(folder.path / "out.txt");
-  const nlohmann::json table = nlohmann::json::parse(readText(folder.path / "out" / "scaling.json"));
+  nlohmann::json table = scalingTable(folder, "--scaling-sizes 1:1,2:2 --size 32 --reference-spp 64");
   const nlohmann::json& rows = table["rows"];
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_GT(rows[1]["triangles"].get<int>(), rows[0]["triangles"].get<int>());
