@@ -10,6 +10,8 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <set>
+#include <vector>
 
 using namespace vlf;
 using namespace vlf::fields;
@@ -104,6 +106,71 @@ TEST(FieldShading, ElementsModeIsContinuousAcrossTheCornellFloorDiagonal) {
   EXPECT_LE(jumpAtDiagonal, 2.0 * largestElsewhere);
   // A seam would be of the size of the raw element values' steps at element edges.
   EXPECT_GT(largestRawStep, 10.0 * largestElsewhere);
+}
+
+// A floor [-1, 1]^2 tiled in 40 x 40 squares with shared corners (3200
+// triangles, all of one cluster's plane) under a small emitter, elements of
+// 0.5: the tiles form clusters. With each element's radiance linear in its
+// centroid, the shading inside a cluster is its value, and it runs smoothly
+// from cluster to cluster along a line across the floor: each triangle is
+// shaded from its own corners, so the step between clusters is spread over
+// the triangles at their border rather than left at it.
+TEST(FieldShading, ElementsModeShadesEachTriangleOfAClusterFromItsCorners) {
+  Scene scene;
+  scene.materials = {{"floor", glm::dvec3(0.5), glm::dvec3(0.0)}, {"light", glm::dvec3(0.0), glm::dvec3(1.0)}};
+  const int k = 40;
+  for (int j = 0; j <= k; ++j)
+    for (int i = 0; i <= k; ++i) scene.positions.push_back({-1.0 + 2.0 * i / k, 0.0, -1.0 + 2.0 * j / k});
+  const auto at = [&](int i, int j) { return std::uint32_t(j * (k + 1) + i); };
+  for (int j = 0; j < k; ++j)
+    for (int i = 0; i < k; ++i) {
+      // Counter-clockwise seen from above (+y).
+      scene.triangles.push_back({at(i, j), at(i, j + 1), at(i + 1, j + 1)});
+      scene.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i + 1, j)});
+      scene.triangleMaterial.insert(scene.triangleMaterial.end(), {0u, 0u});
+    }
+  scenes::addQuad(scene, {-0.1, 1.0, -0.1}, {0.1, 1.0, -0.1}, {0.1, 1.0, 0.1}, {-0.1, 1.0, 0.1}, 1);
+  LightField field = build(scene, parameters(108, 32, 0.5));
+  ASSERT_GT(field.elements.clusters(), 20u);
+  for (std::uint32_t e = 0; e < field.elements.size(); ++e)
+    for (Side side : {Front, Back}) field.solution.radiance[sideIndex(e, side)] = linear(field.elements.centroid(scene, e), 1.0);
+  const FieldShading shading(scene, field);
+  const EmbreeScene embree(scene);
+  // Inside: a triangle whose corners touch only its own cluster's triangles.
+  std::vector<std::uint32_t> clusterOf(scene.triangleCount());
+  for (std::uint32_t e = 0; e < field.elements.size(); ++e)
+    for (const std::uint32_t t : field.elements.triangles(e)) clusterOf[t] = e;
+  std::vector<std::set<std::uint32_t>> aroundVertex(scene.positions.size());
+  for (std::uint32_t t = 0; t < scene.triangleCount(); ++t)
+    for (int c = 0; c < 3; ++c) aroundVertex[scene.triangles[t][c]].insert(clusterOf[t]);
+  int inside = 0;
+  for (std::uint32_t t = 0; t < 2 * k * k; ++t) {
+    bool interior = true;
+    for (int c = 0; c < 3; ++c) interior &= aroundVertex[scene.triangles[t][c]].size() == 1;
+    if (!interior) continue;
+    ++inside;
+    const glm::dvec3 centre = (scene.vertex(t, 0) + scene.vertex(t, 1) + scene.vertex(t, 2)) / 3.0;
+    const SurfacePoint p{t, 1.0 / 3, 1.0 / 3, centre};
+    // Up to the gradient step of corners whose rings are lopsided (at most
+    // 0.37% here; 3.3% when a triangle reads its cluster's first one's corners).
+    ASSERT_NEAR(shading.smoothRadiance(p, Front).x, field.radiance(clusterOf[t], Front).x, 1e-2) << "triangle " << t;
+  }
+  EXPECT_GT(inside, 200);
+  // Across: the largest step between samples 0.01 apart is a fraction of
+  // the largest step of the clusters' own values there.
+  double largest = 0.0, largestRaw = 0.0;
+  std::optional<glm::dvec2> last;
+  for (double x = -0.9; x <= 0.9; x += 0.01) {
+    const SurfacePoint p = pointHit(scene, embree, {x, 0.5, 0.3 * x + 0.013}, {0, -1, 0});
+    const glm::dvec2 value(shading.smoothRadiance(p, Front).x, field.radiance(clusterOf[p.triangle], Front).x);
+    if (last) {
+      largest = std::max(largest, std::abs(value.x - last->x));
+      largestRaw = std::max(largestRaw, std::abs(value.y - last->y));
+    }
+    last = value;
+  }
+  EXPECT_GT(largestRaw, 0.03);
+  EXPECT_LT(largest, 0.5 * largestRaw);
 }
 
 TEST(FieldShading, HybridDirectLightIsExactUnderASquareEmitter) {
