@@ -79,7 +79,8 @@ TEST_P(ObjectDelta, AgainstThePathTracer) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, ObjectDelta,
     testing::Values(Expected{"sphere-floor", 0.015}, Expected{"cube-under-light", 0.015},
-                    Expected{"coloured-by-wall", 0.015}, Expected{"doorway", 0.015}),
+                    Expected{"coloured-by-wall", 0.015}, Expected{"doorway", 0.015},
+                    Expected{"beside-the-bunny", 0.015}),
     [](const testing::TestParamInfo<Expected>& info) {
       std::string name = info.param.name;
       std::replace(name.begin(), name.end(), '-', '_');
