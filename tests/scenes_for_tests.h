@@ -99,6 +99,26 @@ inline Scene squareEmitterOverFloor(double s, double h, double L, double floorHa
   return scene;
 }
 
+// A grey floor [-1, 1]^2 at y = 0 in k x k squares with shared corners
+// (2 k^2 triangles facing up, one plane), under a lamp of half side 0.1 at
+// height 1 facing down: a field with elements larger than the tiles groups
+// them into clusters.
+inline Scene tiledFloorUnderLamp(int k) {
+  Scene scene;
+  scene.materials = {{"floor", glm::dvec3(0.5), glm::dvec3(0.0)}, {"light", glm::dvec3(0.0), glm::dvec3(1.0)}};
+  for (int j = 0; j <= k; ++j)
+    for (int i = 0; i <= k; ++i) scene.positions.push_back({-1.0 + 2.0 * i / k, 0.0, -1.0 + 2.0 * j / k});
+  const auto at = [&](int i, int j) { return std::uint32_t(j * (k + 1) + i); };
+  for (int j = 0; j < k; ++j)
+    for (int i = 0; i < k; ++i) {
+      scene.triangles.push_back({at(i, j), at(i, j + 1), at(i + 1, j + 1)});
+      scene.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i + 1, j)});
+      scene.triangleMaterial.insert(scene.triangleMaterial.end(), {0u, 0u});
+    }
+  addQuad(scene, {-0.1, 1.0, -0.1}, {0.1, 1.0, -0.1}, {0.1, 1.0, 0.1}, {-0.1, 1.0, 0.1}, 1);
+  return scene;
+}
+
 // squareEmitterOverFloor (the floor of half side 1) with a second, equal
 // lamp beyond a wall: at x = 5, the wall standing at x = 2.5 between it and
 // the origin, 3 high, black like the floor. At the origin the far lamp gives

@@ -42,9 +42,10 @@ std::uint64_t availableMemoryBytes() {
 // Shadow rays a side for each of an element's four quadrature points: the
 // preset's `samples` on a triangle (or cluster) of at least half an
 // element's area, fewer in proportion to the area on a smaller one (a facet
-// of a finely tessellated surface left alone), at least one. The ratio estimator is exact wherever
-// a point sees its emitters whole, so a few rays lose little, and the cost
-// of the direct light follows the area, not the tessellation. The parts of a
+// of a finely tessellated surface left alone), at least one. The ratio
+// estimator is exact wherever a point sees its emitters whole, so a few rays
+// lose little, and the cost of the direct light follows the area, not the
+// tessellation. The parts of a
 // larger triangle cut along a contact keep them all: they lie at the foot of
 // a shadow.
 int samplesPerPoint(const Scene& scene, const ElementMesh& elements, std::size_t e, int samples) {
@@ -369,7 +370,7 @@ LightField buildLightField(const Scene& scene, const FieldParameters& parameters
 
   auto start = SteadyClock::now();
   const bool quiet = options.quiet || rank != 0;
-  Progress elementProgress("cutting the scene into elements", 2 * scene.triangleCount(), "triangles", quiet,
+  Progress elementProgress("cutting the scene into elements", ElementMesh::progressTotal(scene), "triangles", quiet,
                            options.observer);
   field.elements = ElementMesh(scene, parameters.elementSize, ElementUse::Field, &elementProgress);
   elementProgress.finish();

@@ -74,9 +74,11 @@ public:
   // grown edge to edge from the lowest-numbered triangle not yet taken, in
   // rings, over triangles of its material whose normals are within 3
   // degrees of its own and whose corners are within elementSize / 64 of its
-  // plane, up to an element's area and an element size away. `progress`, if given,
-  // advances twice per triangle: searched for contacts, then grouped.
+  // plane, up to an element's area and an element size away. `progress`,
+  // if given, advances progressTotal(scene) times: once per triangle searched
+  // for contacts, once per triangle grouped.
   ElementMesh(const Scene& scene, double elementSize, ElementUse use = ElementUse::Field, Progress* progress = nullptr);
+  static std::size_t progressTotal(const Scene& scene) { return 2 * scene.triangleCount(); }
 
   std::size_t size() const { return parent_.size(); }
   double elementSize() const { return elementSize_; }
@@ -92,6 +94,11 @@ public:
   // Whether the element is a cluster of whole triangles (more than one).
   bool clustered(std::size_t element) const { return !clusterOf_.empty() && clusterOf_[element] != none; }
   std::size_t clusters() const { return clusterStart_.empty() ? 0 : clusterStart_.size() - 1; }
+  // The area of the element within one of its triangles: a cluster's
+  // triangle's own, the element's otherwise.
+  double areaIn(const Scene& scene, std::size_t element, std::size_t triangle) const {
+    return clustered(element) ? scene.area(triangle) : area_[element];
+  }
   std::size_t clusteredTriangles() const { return clusterTriangles_.size(); }
   // How far a cluster's triangles reach off its parent's plane, at most
   // (element size / 64): where a ray crosses a cluster is known to this.

@@ -932,7 +932,7 @@ LightField loadLightField(const fs::path& path, const Scene& scene, bool quiet) 
     field.parameters = info.parameters;
     field.sceneHash = info.sceneHash;
     field.directions = DirectionSet::withCount(info.parameters.directions);
-    Progress progress("cutting the scene into elements", 2 * scene.triangleCount(), "triangles", quiet);
+    Progress progress("cutting the scene into elements", ElementMesh::progressTotal(scene), "triangles", quiet);
     field.elements = ElementMesh(scene, info.parameters.elementSize, ElementUse::Field, &progress);
     progress.finish();
     if (field.elements.size() != info.elements ||

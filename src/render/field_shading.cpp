@@ -247,7 +247,7 @@ FieldShading::VertexRings FieldShading::vertexRings(std::size_t vertexCount) con
   for (std::uint32_t p = 0; p < pieceCount(); ++p) {
     rings.centroid[p] = pieceCentroid(p);
     const std::uint32_t e = pieceElement(p), t = pieceTriangle(p);
-    rings.area[p] = mesh.clustered(e) ? scene_.area(t) : mesh.area(e);
+    rings.area[p] = mesh.areaIn(scene_, e, t);
     const glm::dvec3 p0 = scene_.vertex(t, 0), e1 = scene_.vertex(t, 1) - p0, e2 = scene_.vertex(t, 2) - p0;
     const auto corners = mesh.latticeCorners(e);
     for (int c = 0; c < 3; ++c) {

@@ -108,28 +108,15 @@ TEST(FieldShading, ElementsModeIsContinuousAcrossTheCornellFloorDiagonal) {
   EXPECT_GT(largestRawStep, 10.0 * largestElsewhere);
 }
 
-// A floor [-1, 1]^2 tiled in 40 x 40 squares with shared corners (3200
-// triangles, all of one cluster's plane) under a small emitter, elements of
-// 0.5: the tiles form clusters. With each element's radiance linear in its
+// The tiled floor (scenes::tiledFloorUnderLamp, 3200 triangles) with elements
+// of 0.5: the tiles form clusters. With each element's radiance linear in its
 // centroid, the shading inside a cluster is its value, and it runs smoothly
 // from cluster to cluster along a line across the floor: each triangle is
 // shaded from its own corners, so the step between clusters is spread over
 // the triangles at their border rather than left at it.
 TEST(FieldShading, ElementsModeShadesEachTriangleOfAClusterFromItsCorners) {
-  Scene scene;
-  scene.materials = {{"floor", glm::dvec3(0.5), glm::dvec3(0.0)}, {"light", glm::dvec3(0.0), glm::dvec3(1.0)}};
   const int k = 40;
-  for (int j = 0; j <= k; ++j)
-    for (int i = 0; i <= k; ++i) scene.positions.push_back({-1.0 + 2.0 * i / k, 0.0, -1.0 + 2.0 * j / k});
-  const auto at = [&](int i, int j) { return std::uint32_t(j * (k + 1) + i); };
-  for (int j = 0; j < k; ++j)
-    for (int i = 0; i < k; ++i) {
-      // Counter-clockwise seen from above (+y).
-      scene.triangles.push_back({at(i, j), at(i, j + 1), at(i + 1, j + 1)});
-      scene.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i + 1, j)});
-      scene.triangleMaterial.insert(scene.triangleMaterial.end(), {0u, 0u});
-    }
-  scenes::addQuad(scene, {-0.1, 1.0, -0.1}, {0.1, 1.0, -0.1}, {0.1, 1.0, 0.1}, {-0.1, 1.0, 0.1}, 1);
+  const Scene scene = scenes::tiledFloorUnderLamp(k);
   LightField field = build(scene, parameters(108, 32, 0.5));
   ASSERT_GT(field.elements.clusters(), 20u);
   for (std::uint32_t e = 0; e < field.elements.size(); ++e)

@@ -331,9 +331,8 @@ void vtkLightFieldDynamicObject::UpdateStaticSide(vtkLightFieldDataObject* input
       const auto e = static_cast<std::size_t>(elementId->GetTuple1(cell));
       c.cellElement[static_cast<std::size_t>(cell)] = static_cast<std::uint32_t>(e);
       // A cluster's triangle weighs its own area in the points' means.
-      c.elementArea[static_cast<std::size_t>(cell)] = c.field->elements.clustered(e)
-        ? c.scene->area(static_cast<std::size_t>(triangleId->GetTuple1(cell)))
-        : c.field->elements.area(e);
+      c.elementArea[static_cast<std::size_t>(cell)] =
+        c.field->elements.areaIn(*c.scene, e, static_cast<std::size_t>(triangleId->GetTuple1(cell)));
     }
   }
   catch (...)

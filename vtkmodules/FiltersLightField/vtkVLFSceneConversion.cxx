@@ -429,17 +429,10 @@ vtkSmartPointer<vtkPolyData> elementMeshPolyData(const Scene& scene, const Light
     {
       // A lattice triangle, the polygon of a cell cut along a contact, or a
       // cluster's triangle.
-      std::vector<glm::dvec3> corners;
-      double area = elements.area(element);
-      if (elements.clustered(element))
-      {
-        corners = { scene.vertex(triangle, 0), scene.vertex(triangle, 1), scene.vertex(triangle, 2) };
-        area = scene.area(triangle);
-      }
-      else
-      {
-        corners = elements.corners(scene, element);
-      }
+      const std::vector<glm::dvec3> corners = elements.clustered(element)
+        ? std::vector<glm::dvec3>{ scene.vertex(triangle, 0), scene.vertex(triangle, 1), scene.vertex(triangle, 2) }
+        : elements.corners(scene, element);
+      const double area = elements.areaIn(scene, element, triangle);
       std::array<vtkIdType, ElementOutline::capacity> ids;
       for (std::size_t c = 0; c < corners.size(); ++c)
       {
