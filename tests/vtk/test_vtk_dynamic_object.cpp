@@ -22,11 +22,14 @@
 
 #include "field/light_field.h"
 #include "geometry/shapes.h"
+#include "scenes_for_tests.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
+#include <map>
+#include <set>
 
 namespace
 {
@@ -399,4 +402,64 @@ TEST_F(DynamicObject, ByDefaultTheObjectIsInTheFieldAndItsLedgerCloses)
   inField->Update();
   EXPECT_LT(shadowed, 0.7 * floorRadiance(inField->GetElementMesh(), 390.0, 182.0, 45.0));
   EXPECT_NEAR(farAway, floorRadiance(inField->GetElementMesh(), 100.0, 450.0, 45.0), 0.05 * farAway);
+}
+
+// A field whose floor is clusters of tiles (scenes::tiledFloorUnderLamp): the
+// element mesh has a cell per triangle, each naming its element and carrying
+// its element's radiance, and the object's changes reach each cell from its
+// element, the same for every triangle of a cluster.
+TEST(DynamicObjectOnClusters, EachTriangleOfAClusterCarriesItsElementsChange)
+{
+  vtkNew<vtkLightFieldBuilder> builder;
+  builder->SetInputData(vlf::polyDataFromScene(vlf::scenes::tiledFloorUnderLamp(24)));
+  builder->SetQualityToDraft();
+  builder->Update();
+  const vlf::LightField& field = *builder->GetField()->GetField();
+  const vlf::Scene& scene = *builder->GetField()->GetScene();
+  ASSERT_GT(field.elements.clusters(), 10u);
+  vtkPolyData* mesh = builder->GetElementMesh();
+  ASSERT_EQ(mesh->GetNumberOfCells(),
+    static_cast<vtkIdType>(field.elements.size() + field.elements.clusteredTriangles() - field.elements.clusters()));
+  vtkDataArray* elementId = mesh->GetCellData()->GetArray("element_id");
+  vtkDataArray* triangleId = mesh->GetCellData()->GetArray("triangle_id");
+  vtkDataArray* front = mesh->GetCellData()->GetArray("radiance_front");
+  ASSERT_TRUE(elementId && triangleId && front);
+  std::set<vtkIdType> triangles;
+  for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
+  {
+    const auto e = static_cast<std::uint32_t>(elementId->GetTuple1(cell));
+    const auto t = static_cast<std::size_t>(triangleId->GetTuple1(cell));
+    triangles.insert(static_cast<vtkIdType>(t));
+    if (field.elements.clustered(e))
+    {
+      ASSERT_EQ(field.elements.elementAt(t, 1.0 / 3, 1.0 / 3), e) << "cell " << cell;
+    }
+    ASSERT_DOUBLE_EQ(front->GetTuple3(cell)[1], field.radiance(e, vlf::Front).y) << "cell " << cell;
+  }
+  EXPECT_EQ(triangles.size(), scene.triangleCount());
+
+  vtkNew<vtkLightFieldDynamicObject> filter;
+  filter->SetInputConnection(0, builder->GetOutputPort(1));
+  filter->SetObjectData(ball());
+  filter->SetScale(0.2);
+  filter->SetTranslation(0.3, 0.3, 0.0);
+  filter->Update();
+  vtkPolyData* changed = filter->GetElementMesh();
+  ASSERT_EQ(changed->GetNumberOfCells(), mesh->GetNumberOfCells());
+  vtkDataArray* change = changed->GetCellData()->GetArray("radiance_change_front");
+  ASSERT_NE(change, nullptr);
+  std::map<vtkIdType, double> ofElement;
+  double darkest = 0.0;
+  for (vtkIdType cell = 0; cell < changed->GetNumberOfCells(); ++cell)
+  {
+    const auto e = static_cast<vtkIdType>(elementId->GetTuple1(cell));
+    const double value = change->GetTuple3(cell)[1];
+    const auto [known, added] = ofElement.try_emplace(e, value);
+    if (!added)
+    {
+      ASSERT_EQ(known->second, value) << "cell " << cell << " of element " << e;
+    }
+    darkest = std::min(darkest, value);
+  }
+  EXPECT_LT(darkest, 0.0) << "the ball shadows the floor";
 }
